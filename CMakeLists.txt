@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(battswarm VERSION 0.1.0 LANGUAGES C CXX)
+
+# battswarm: energy-aware swarm foraging workbench (ODE + OSMesa + OpenCV + Cairo).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(BATTSWARM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(BATTSWARM_WERROR "Treat warnings in the project's own code as errors" ON)
+option(BATTSWARM_BENCHMARKS "Build the Google Benchmark suites" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(GTest REQUIRED)
+if(BATTSWARM_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# One interface target carries the warning and sanitizer flags for project code only.
+add_library(battswarm_flags INTERFACE)
+target_compile_options(battswarm_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(BATTSWARM_WERROR)
+  target_compile_options(battswarm_flags INTERFACE -Werror)
+endif()
+if(BATTSWARM_SANITIZE)
+  target_compile_options(battswarm_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(battswarm_flags INTERFACE -fsanitize=address,undefined)
+endif()
+target_include_directories(battswarm_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+
+# Version and git commit baked in for provenance (re-read at every build).
+add_custom_target(battswarm_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/battswarm_version.h
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/scripts/version.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/battswarm_version.h)
+
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(analysis)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

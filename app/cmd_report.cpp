@@ -1,0 +1,6 @@
+// Placeholder until the analysis commands land (owned by the analysis work).
+#include <cstdio>
+#include "app/commands.h"
+namespace battswarm {
+int cmd_report(const Args&) { std::fprintf(stderr, "battswarm report: not built yet\n"); return 1; }
+}  // namespace battswarm

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs battswarm's Debian 12 packages with apt-get; skips what is already installed.
+set -euo pipefail
+PACKAGES=(build-essential cmake pkg-config git
+          libode-dev libosmesa6-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
+          libbenchmark-dev libgtest-dev libcairo2-dev ffmpeg fonts-dejavu-core)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+$SUDO apt-get update -q
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,127 @@
+// The controller interface: what a robot senses, what it decides, and the per-robot state it
+// keeps. A controller is a plain function of (params, readings, state, rng) -> action with no
+// access to ODE or the world (style.md, principle 4). The world turns actions into motion,
+// pick-ups, drops and charging, and does all energy accounting itself.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "sim/config.h"
+#include "sim/rng.h"
+#include "sim/robot_state.h"
+
+namespace battswarm {
+
+inline constexpr int kMaxProximitySensors = 64;
+
+// One tick of sensor readings for one robot.
+struct Readings {
+  int64_t tick = 0;
+  bool on_nest = false;          // floor sensor: chassis centre over the nest patch
+  double light_bearing = 0.0;    // rad, direction of the nest light relative to the heading, (-pi, pi]
+  bool resource_seen = false;    // a free resource within the resource sensor range
+  double resource_bearing = 0.0; // rad, to the nearest free resource, relative to the heading
+  double resource_distance = 0;  // m, centre to centre
+  bool resource_in_reach = false;  // the nearest free resource is within pickup range (hull to centre)
+  int proximity_count = 8;       // sensors in the IR ring; sensor i points at bearing 2*pi*i/count
+  // m, hull-to-obstacle distance seen by each IR sensor; proximity_range when nothing is seen
+  std::array<float, kMaxProximitySensors> proximity{};
+  int encounters = 0;            // encounter onsets this tick (with hysteresis), outside the nest
+  bool carrying = false;         // holds a resource
+  Energy battery = 0;            // current battery level
+};
+
+// What the controller asks of the world this tick.
+struct Action {
+  double v_left = 0.0;   // m/s, left treel linear speed (clamped by the world)
+  double v_right = 0.0;  // m/s, right treel linear speed
+  bool pickup = false;   // grab the resource in reach; the result shows in next tick's carrying
+  bool drop = false;     // deposit the carried resource (counts as collected when on the nest)
+  bool charge = false;   // set the battery to charge_to; the world counts the energy put in
+  Energy charge_to = 0;
+  bool round_ended = false;  // state.last_round holds a finished round to record
+};
+
+// The method a run uses, parsed once from RunConfig::method.
+enum class Method : uint8_t {
+  RandomWalk,  // issue-2 arena controller: random walk with avoidance, no energy use
+  Baseline,
+  Well,
+  Ill,
+  Null,
+  Labella,
+  Liu,
+  LabellaNull,
+  LiuNull,
+};
+Method parse_method(const std::string& name);  // throws std::invalid_argument on unknown
+const char* method_name(Method m);
+
+// Derived, read-only controller parameters in ticks and energy units (built once per run).
+struct ControllerParams {
+  Method method = Method::Baseline;
+  double dt = 0.2;                 // s per control tick
+  double speed = 0.15;             // m/s cruise
+  double wheel_base = 0.116;       // m, distance between treels
+  double heading_noise = 0.1;      // rad per tick
+  double proximity_range = 0.15;   // m
+  double avoid_gain = 1.0;
+  RunConfig config;                // the source values, for anything not derived above
+};
+ControllerParams make_controller_params(const RunConfig& config);
+
+// One finished round, as written to rounds.csv.
+struct RoundRecord {
+  int robot = 0;
+  int round = 0;
+  double t_leave_s = 0, t_return_s = 0;
+  int f = 0;
+  int v = 0;
+  double dE = 0;
+  double EL_before = 0, C_before = 0, EL_after = 0, C_after = 0, EU_after = 0;
+  int eee = 0;
+  double nest_delay_s = 0;
+  double P = 0;     // Labella only
+  double Ts_s = 0;  // Liu only
+};
+
+// Everything a robot's controller remembers between ticks.
+struct ControllerState {
+  RobotState state = RobotState::Searching;
+  // adaptive thresholds, battery fractions
+  double EL = 0.3, C = 0.5, EU = 0.8;
+  bool eee = false;              // entered the Energy Efficiency Endgame
+  int64_t timer = 0;             // ticks left in the current timed phase (collecting, nest delay)
+  int64_t nest_delay = 0;        // ticks, current nest delay (grows in the endgame)
+  // the current round
+  int round = 0;
+  int64_t leave_tick = 0, return_tick = 0;
+  Energy battery_at_leave = 0, battery_at_return = 0;
+  int v = 0;                     // encounters this round
+  int f = 0;                     // brought a resource home this round
+  int64_t search_ticks = 0;      // ticks spent searching this round (Liu)
+  // Labella
+  double P = 0.033;
+  int successes = 0, failures = 0;  // consecutive
+  // Liu
+  double Ts_s = 800.0;
+  int resources_delivered = 0;
+  RoundRecord last_round;
+};
+
+// A fresh robot at the start of a run, in the nest with a battery at E^U.
+ControllerState initial_controller_state(const ControllerParams& params, int robot);
+// The battery a robot starts with (= E^U initially, 1 for the baseline).
+Energy initial_battery(const ControllerParams& params);
+
+// One control step. Pure: reads params and readings, updates state, draws from rng.
+Action control_step(const ControllerParams& params, const Readings& readings,
+                    ControllerState& state, Rng& rng);
+
+// Whether the method's own endgame stop rule holds for this swarm (paper Table 1), given every
+// robot's state and whether it is on the nest.
+bool endgame_stop(const ControllerParams& params, const ControllerState* states,
+                  const bool* on_nest, int count);
+
+}  // namespace battswarm

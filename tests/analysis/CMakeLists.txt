@@ -1,0 +1,1 @@
+battswarm_test_dir(analysis_tests battswarm_analysis)

@@ -1,0 +1,1 @@
+battswarm_test_dir(app_tests battswarm_app NEEDS_BINARY)

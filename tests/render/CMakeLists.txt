@@ -1,0 +1,1 @@
+battswarm_test_dir(render_tests battswarm_render)

@@ -1,0 +1,1 @@
+battswarm_test_dir(sim_tests battswarm_sim)
