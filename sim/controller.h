@@ -38,10 +38,17 @@ struct Action {
   double v_right = 0.0;  // m/s, right treel linear speed
   bool pickup = false;   // grab the resource in reach; the result shows in next tick's carrying
   bool drop = false;     // deposit the carried resource (counts as collected when on the nest)
-  bool charge = false;   // set the battery to charge_to; the world counts the energy put in
+  // raise the battery to charge_to and count charge_to - battery as energy put in; the world
+  // never removes energy: a charge_to below the current battery leaves the battery as it is
+  bool charge = false;
   Energy charge_to = 0;
   bool round_ended = false;  // state.last_round holds a finished round to record
 };
+// The world applies an Action in this order: wheels; pickup (a free resource within reach is
+// attached, lowest robot index wins, pickup_cost charged once); drop (on the nest and carrying:
+// one resource collected); charge; round_ended (append state.last_round to rounds.csv). After
+// physics it subtracts tick_cost(params, state.state) for the state this step left, clamped
+// at 0; a battery at 0 outside the nest makes the robot Lost (wheels 0, kept as an obstacle).
 
 // The method a run uses, parsed once from RunConfig::method.
 enum class Method : uint8_t {
@@ -57,6 +64,12 @@ enum class Method : uint8_t {
 };
 Method parse_method(const std::string& name);  // throws std::invalid_argument on unknown
 const char* method_name(Method m);
+// Uses the paper's adaptive thresholds with an endgame (well, ill, null, labella+null, liu+null).
+bool method_adaptive(Method m);
+// Rests in the nest after charging and leaves with Labella's probability P (labella, labella+null).
+bool method_labella(Method m);
+// Retreats when Liu's searching-time limit T_s is exceeded (liu, liu+null).
+bool method_liu(Method m);
 
 // Derived, read-only controller parameters in ticks and energy units (built once per run).
 struct ControllerParams {
@@ -67,6 +80,13 @@ struct ControllerParams {
   double heading_noise = 0.1;      // rad per tick
   double proximity_range = 0.15;   // m
   double avoid_gain = 1.0;
+  double max_wheel_speed = 0.3;    // m/s, treel limit
+  int64_t nest_delay_ticks = 100;  // ticks, base nest delay (energy.nest_delay_s)
+  int64_t tau_ticks = 50;          // ticks, endgame nest-delay growth per round (adaptive.tau_s)
+  int64_t collect_ticks = 5;       // ticks, time Collecting takes (adaptive.collect_s)
+  Energy alpha_s_tick = 250000;    // energy per tick while Searching
+  Energy alpha_r_tick = 200000;    // energy per tick while Retreating
+  Energy pickup_energy = 5000000;  // energy per successful pick-up (p)
   RunConfig config;                // the source values, for anything not derived above
 };
 ControllerParams make_controller_params(const RunConfig& config);
@@ -88,11 +108,13 @@ struct RoundRecord {
 
 // Everything a robot's controller remembers between ticks.
 struct ControllerState {
+  int robot = 0;                 // robot index, copied into every RoundRecord
   RobotState state = RobotState::Searching;
   // adaptive thresholds, battery fractions
   double EL = 0.3, C = 0.5, EU = 0.8;
   bool eee = false;              // entered the Energy Efficiency Endgame
   int64_t timer = 0;             // ticks left in the current timed phase (collecting, nest delay)
+  bool pickup_pending = false;   // Collecting: asked for a pick-up, its result is in next readings
   int64_t nest_delay = 0;        // ticks, current nest delay (grows in the endgame)
   // the current round
   int round = 0;
@@ -114,6 +136,12 @@ struct ControllerState {
 ControllerState initial_controller_state(const ControllerParams& params, int robot);
 // The battery a robot starts with (= E^U initially, 1 for the baseline).
 Energy initial_battery(const ControllerParams& params);
+
+// Energy the world subtracts after a tick that ended in state s: alpha_s / control_hz while
+// Searching, alpha_r / control_hz while Retreating, 0 otherwise and always 0 for RandomWalk.
+Energy tick_cost(const ControllerParams& params, RobotState s);
+// Energy the world subtracts once for a successful pick-up (p; 0 for RandomWalk).
+Energy pickup_cost(const ControllerParams& params);
 
 // One control step. Pure: reads params and readings, updates state, draws from rng.
 Action control_step(const ControllerParams& params, const Readings& readings,
