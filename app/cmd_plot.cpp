@@ -1,6 +1,68 @@
-// Placeholder until the analysis commands land (owned by the analysis work).
+// battswarm plot: figures of a batch or run folder, drawn by analysis/ from the recorded CSVs.
 #include <cstdio>
+#include <sstream>
+
+#include "analysis/csv.h"
+#include "analysis/figures.h"
 #include "app/commands.h"
+
 namespace battswarm {
-int cmd_plot(const Args&) { std::fprintf(stderr, "battswarm plot: not built yet\n"); return 1; }
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: battswarm plot DIR [--figure NAME|all] [--format png,svg,pdf]  "
+    "(batch: fig1 fig2 eta collected; run: resources energy thresholds states)";
+
+int bad(const std::string& msg) {
+  std::fprintf(stderr, "battswarm plot: %s\n%s\n", msg.c_str(), kUsage);
+  return 2;
+}
+
+}  // namespace
+
+int cmd_plot(const Args& args) {
+  std::string dir, figure = "all";
+  std::vector<std::string> formats = analysis::figure_formats();
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const std::string& flag, std::string& out) {
+      if (a == flag) {
+        if (i + 1 >= args.size()) return false;
+        out = args[++i];
+      } else {
+        out = a.substr(flag.size() + 1);
+      }
+      return !out.empty();
+    };
+    std::string v;
+    if (a == "--figure" || a.rfind("--figure=", 0) == 0) {
+      if (!value("--figure", figure)) return bad("--figure needs a name");
+    } else if (a == "--format" || a.rfind("--format=", 0) == 0) {
+      if (!value("--format", v)) return bad("--format needs a list, e.g. png,svg");
+      formats.clear();
+      std::stringstream ss(v);
+      for (std::string f; std::getline(ss, f, ',');) formats.push_back(f);
+    } else if (a == "-h" || a == "--help") {
+      std::printf("%s\n", kUsage);
+      return 0;
+    } else if (!a.empty() && a[0] == '-') {
+      return bad("unknown option '" + a + "'");
+    } else if (dir.empty()) {
+      dir = a;
+    } else {
+      return bad("one folder only (got '" + dir + "' and '" + a + "')");
+    }
+  }
+  if (dir.empty()) return bad("no folder given");
+  try {
+    const analysis::PlotResult res = analysis::plot_dir(dir, figure, formats);
+    for (const auto& n : res.notes) std::printf("note: %s\n", n.c_str());
+    for (const auto& w : res.written) std::printf("wrote %s\n", w.c_str());
+    return 0;
+  } catch (const analysis::InputError& e) {
+    return bad(e.what());
+  }
+}
+
 }  // namespace battswarm

@@ -1,0 +1,68 @@
+// A small strict CSV reader and writer for the recorded files (docs/formats.md).
+// Every error names the file, the line and, where there is one, the column.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace battswarm::analysis {
+
+// Bad input (missing file, malformed CSV, wrong schema): the commands exit 2 on it.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A parsed CSV file: a header and rows of text cells, all rows as wide as the header.
+class CsvTable {
+ public:
+  // Reads and checks `path`; throws InputError on a missing file, an empty file, a blank or
+  // duplicated header name, a row with the wrong number of cells, an unterminated quote or a
+  // last line without its newline (a truncated file).
+  // `allow_duplicate_names` is for runs.csv, where a swept key (e.g. `method`) may repeat a
+  // summary column's name; such files are read by position.
+  static CsvTable read(const std::string& path, bool allow_duplicate_names = false);
+  // Parses `text` as if read from `path` (for tests and in-memory data).
+  static CsvTable parse(const std::string& text, const std::string& path,
+                        bool allow_duplicate_names = false);
+
+  const std::string& path() const { return path_; }
+  const std::vector<std::string>& header() const { return header_; }
+  size_t rows() const { return cells_.size(); }
+  // Line number (1-based) of row `r` in the file, for messages.
+  int line(size_t r) const { return lines_[r]; }
+
+  bool has(const std::string& name) const;
+  // Index of the first column `name`; throws InputError naming the file if it is absent.
+  size_t col(const std::string& name) const;
+  // Throws InputError listing every name of `names` that the header lacks.
+  void require(const std::vector<std::string>& names) const;
+
+  const std::string& str(size_t r, size_t c) const { return cells_[r][c]; }
+  // A number; throws InputError "file:line: column 'x': ..." on an empty or malformed cell.
+  double num(size_t r, size_t c) const;
+  // A number, or nullopt for an empty cell ("not applicable"); malformed cells throw.
+  std::optional<double> num_opt(size_t r, size_t c) const;
+  // An integer (e.g. counts, swarm sizes); throws on an empty, malformed or fractional cell.
+  long long integer(size_t r, size_t c) const;
+  // "file:line: column 'name'" for row r, column c: the prefix of every cell error.
+  std::string where(size_t r, size_t c) const;
+
+ private:
+  std::string path_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> cells_;
+  std::vector<int> lines_;
+};
+
+// Writes rows of cells as CSV, quoting cells that need it; throws std::runtime_error on I/O failure.
+void write_csv(const std::string& path, const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows);
+
+// Formats a number for CSV and tables: %.6g, empty for NaN.
+std::string fmt_num(double v);
+
+}  // namespace battswarm::analysis

@@ -1,0 +1,213 @@
+// Batch loading: runs.csv is read by position, since a swept key may share a summary column's name.
+#include "analysis/data.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+namespace battswarm::analysis {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& summary_columns() {
+  static const std::vector<std::string> cols = {
+      "method",  "swarm_size", "seed",          "ticks",       "sim_seconds",
+      "stop_reason", "resources_collected", "energy_used", "energy_left", "energy_in",
+      "eta",     "eta_prime",  "robots_lost",   "robots_retired", "rounds"};
+  return cols;
+}
+
+const std::vector<std::string>& measure_names() {
+  static const std::vector<std::string> m = {"eta_prime", "eta", "resources_collected"};
+  return m;
+}
+
+int method_rank(const std::string& method) {
+  static const std::vector<std::string> order = {"baseline", "well",         "ill",
+                                                 "null",     "labella",      "liu",
+                                                 "labella+null", "liu+null", "random_walk"};
+  const auto it = std::find(order.begin(), order.end(), method);
+  return it == order.end() ? int(order.size()) : int(it - order.begin());
+}
+
+bool GroupKey::operator<(const GroupKey& o) const {
+  const int a = method_rank(method), b = method_rank(o.method);
+  if (a != b) return a < b;
+  if (method != o.method) return method < o.method;
+  if (swarm_size != o.swarm_size) return swarm_size < o.swarm_size;
+  return extra < o.extra;
+}
+
+std::string extras_label(const std::vector<std::string>& keys, const std::vector<std::string>& values) {
+  std::string s;
+  for (size_t i = 0; i < keys.size() && i < values.size(); ++i)
+    s += (i ? ", " : "") + keys[i] + "=" + values[i];
+  return s;
+}
+
+namespace {
+
+bool is_method_key(const std::string& k) { return k == "method"; }
+bool is_size_key(const std::string& k) { return k == "swarm.size" || k == "swarm_size"; }
+bool is_seed_key(const std::string& k) { return k == "seed"; }
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + v[i];
+  return s;
+}
+
+// size from a swept cell of a failed or missing run: "" or not an integer gives 0 (unknown)
+long long size_or_zero(const std::string& s) {
+  if (s.empty()) return 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  return end == s.c_str() + s.size() ? v : 0;
+}
+
+}  // namespace
+
+BatchData load_batch(const std::string& dir) {
+  BatchData b;
+  b.dir = dir;
+  const std::string runs_path = (fs::path(dir) / "runs.csv").string();
+  if (!fs::is_directory(dir)) throw InputError(dir + ": no such folder");
+  if (!fs::exists(runs_path)) throw InputError(runs_path + ": no such file (not a batch folder)");
+  const CsvTable t = CsvTable::read(runs_path, /*allow_duplicate_names=*/true);
+  const auto& h = t.header();
+  const auto& sc = summary_columns();
+  // header: run_id,status,<swept keys>,<summary columns in formats.md order>
+  const bool ok_head = h.size() >= 2 + sc.size() && h[0] == "run_id" && h[1] == "status" &&
+                       std::equal(sc.begin(), sc.end(), h.end() - long(sc.size()));
+  if (!ok_head)
+    throw InputError(runs_path + ":1: header is not run_id,status,<swept keys>," + join(sc) +
+                     " (got " + join(h) + ")");
+  b.header = h;
+  const size_t first_summary = h.size() - sc.size();
+  b.swept_keys.assign(h.begin() + 2, h.begin() + long(first_summary));
+  std::set<std::string> swept_set;
+  for (const auto& k : b.swept_keys)
+    if (!swept_set.insert(k).second) throw InputError(runs_path + ":1: swept key '" + k + "' appears twice");
+  std::vector<size_t> extra_cols;
+  long method_col = -1, size_col = -1;
+  for (size_t i = 0; i < b.swept_keys.size(); ++i) {
+    const std::string& k = b.swept_keys[i];
+    if (is_method_key(k)) method_col = long(2 + i);
+    else if (is_size_key(k)) size_col = long(2 + i);
+    else if (!is_seed_key(k)) {
+      b.extra_keys.push_back(k);
+      extra_cols.push_back(2 + i);
+    }
+  }
+  auto summary_col = [&](const std::string& name) {
+    return first_summary + size_t(std::find(sc.begin(), sc.end(), name) - sc.begin());
+  };
+  std::set<std::string> ids;
+  for (size_t r = 0; r < t.rows(); ++r) {
+    RunRow row;
+    row.run_id = t.str(r, 0);
+    row.status = t.str(r, 1);
+    if (row.run_id.empty()) throw InputError(t.where(r, 0) + ": empty run_id");
+    if (!ids.insert(row.run_id).second)
+      throw InputError(t.where(r, 0) + ": run_id '" + row.run_id + "' appears twice");
+    for (size_t c : extra_cols) row.extra.push_back(t.str(r, c));
+    if (row.status == "ok") {
+      row.method = t.str(r, summary_col("method"));
+      if (row.method.empty()) throw InputError(t.where(r, summary_col("method")) + ": empty method");
+      row.swarm_size = t.integer(r, summary_col("swarm_size"));
+      if (row.swarm_size <= 0)
+        throw InputError(t.where(r, summary_col("swarm_size")) + ": swarm size must be positive");
+      // every numeric summary cell of an ok run must parse, so corrupt rows are caught here
+      for (const auto& name : sc) {
+        if (name == "method" || name == "stop_reason") continue;
+        const double v = t.num(r, summary_col(name));
+        if (std::find(measure_names().begin(), measure_names().end(), name) != measure_names().end())
+          row.values[name] = v;
+      }
+    } else if (row.status == "failed") {
+      row.method = method_col >= 0 ? t.str(r, size_t(method_col)) : t.str(r, summary_col("method"));
+      row.swarm_size = size_or_zero(size_col >= 0 ? t.str(r, size_t(size_col))
+                                                  : t.str(r, summary_col("swarm_size")));
+    } else {
+      throw InputError(t.where(r, 1) + ": status must be ok or failed, got \"" + row.status + "\"");
+    }
+    b.runs.push_back(std::move(row));
+  }
+
+  // runs in the manifest but absent from runs.csv are missing: counted, never filled
+  const std::string man_path = (fs::path(dir) / "manifest.csv").string();
+  if (fs::exists(man_path)) {
+    const CsvTable m = CsvTable::read(man_path);
+    if (m.header().empty() || m.header()[0] != "run_id")
+      throw InputError(man_path + ":1: header must start with run_id");
+    std::set<std::string> a, c;
+    for (const auto& k : b.swept_keys)
+      if (!is_seed_key(k)) a.insert(k);
+    for (size_t i = 1; i < m.header().size(); ++i)
+      if (!is_seed_key(m.header()[i])) c.insert(m.header()[i]);
+    if (a != c)
+      throw InputError(man_path + ":1: swept keys (" + join({c.begin(), c.end()}) + ") differ from " +
+                       runs_path + "'s (" + join({a.begin(), a.end()}) + ")");
+    b.manifest_runs = int(m.rows());
+    for (size_t r = 0; r < m.rows(); ++r) {
+      const std::string& id = m.str(r, 0);
+      if (ids.count(id)) continue;
+      RunRow row;
+      row.run_id = id;
+      row.status = "missing";
+      if (m.has("method")) row.method = m.str(r, m.col("method"));
+      if (m.has("swarm.size")) row.swarm_size = size_or_zero(m.str(r, m.col("swarm.size")));
+      if (m.has("swarm_size")) row.swarm_size = size_or_zero(m.str(r, m.col("swarm_size")));
+      for (const auto& k : b.extra_keys) row.extra.push_back(m.str(r, m.col(k)));
+      b.runs.push_back(std::move(row));
+    }
+  }
+  return b;
+}
+
+BatchData merge_batches(const std::vector<BatchData>& parts) {
+  if (parts.empty()) throw InputError("merge: no batches given");
+  BatchData out = parts[0];
+  std::set<std::string> ids;
+  for (const auto& r : out.runs) ids.insert(r.run_id);
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const BatchData& p = parts[i];
+    if (p.header != out.header)
+      throw InputError("refusing to merge: " + (fs::path(p.dir) / "runs.csv").string() + " has columns " +
+                       join(p.header) + " but " + (fs::path(out.dir) / "runs.csv").string() + " has " +
+                       join(out.header));
+    for (const auto& r : p.runs) {
+      if (!ids.insert(r.run_id).second)
+        throw InputError("refusing to merge: run_id '" + r.run_id + "' is in both " + out.dir + " and " + p.dir);
+      out.runs.push_back(r);
+    }
+    out.manifest_runs = (out.manifest_runs < 0 || p.manifest_runs < 0) ? -1 : out.manifest_runs + p.manifest_runs;
+  }
+  return out;
+}
+
+std::vector<Group> aggregate(const BatchData& batch) {
+  std::map<GroupKey, Group> groups;
+  std::map<GroupKey, std::map<std::string, std::vector<double>>> samples;
+  for (const RunRow& r : batch.runs) {
+    const GroupKey key{r.method, r.swarm_size, r.extra};
+    Group& g = groups[key];
+    g.key = key;
+    if (r.status == "ok") {
+      ++g.n_ok;
+      for (const auto& [name, v] : r.values) samples[key][name].push_back(v);
+    } else if (r.status == "failed") {
+      ++g.n_failed;
+    } else {
+      ++g.n_missing;
+    }
+  }
+  std::vector<Group> out;
+  for (auto& [key, g] : groups) {
+    for (const auto& m : measure_names()) g.stats[m] = describe(samples[key][m]);
+    out.push_back(std::move(g));
+  }
+  return out;  // std::map already orders by GroupKey::operator<
+}
+
+}  // namespace battswarm::analysis

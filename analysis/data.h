@@ -1,0 +1,70 @@
+// Loading a batch's runs.csv (and manifest.csv) and grouping its runs into per-point statistics.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/csv.h"
+#include "analysis/stats.h"
+
+namespace battswarm::analysis {
+
+// summary.csv's columns, in the order docs/formats.md gives them.
+const std::vector<std::string>& summary_columns();
+// The measures aggregated per point.
+const std::vector<std::string>& measure_names();  // eta_prime, eta, resources_collected
+// Methods in the paper's order (for sorting tables and legends); unknown methods sort after.
+int method_rank(const std::string& method);
+
+// One run of a batch as runs.csv (or, for a missing run, manifest.csv) records it.
+struct RunRow {
+  std::string run_id;
+  std::string status;              // ok | failed | missing (in manifest.csv, not in runs.csv)
+  std::string method;              // from the summary; for failed/missing runs from a swept key
+  long long swarm_size = 0;        // robots; 0 when a failed run's size is unknown
+  std::vector<std::string> extra;  // values of BatchData::extra_keys
+  std::map<std::string, double> values;  // measure_names() -> value, ok runs only
+};
+
+struct BatchData {
+  std::string dir;
+  std::vector<std::string> header;      // runs.csv's header, for schema checks
+  std::vector<std::string> swept_keys;  // runs.csv columns between status and the summary
+  std::vector<std::string> extra_keys;  // swept keys that group points besides method and size
+  std::vector<RunRow> runs;             // runs.csv rows, then missing manifest runs
+  int manifest_runs = -1;               // rows of manifest.csv, -1 without one
+};
+
+// Reads DIR/runs.csv (and DIR/manifest.csv when present). Throws InputError on a malformed file,
+// a header that is not `run_id,status,<swept keys>,<summary columns>`, an unknown status, a
+// duplicated run_id, or a manifest whose swept keys differ from runs.csv's.
+BatchData load_batch(const std::string& dir);
+
+// Concatenates batches (e.g. shards read separately); throws InputError naming both files when
+// their runs.csv headers differ, and on a run_id present in both.
+BatchData merge_batches(const std::vector<BatchData>& parts);
+
+struct GroupKey {
+  std::string method;
+  long long swarm_size = 0;
+  std::vector<std::string> extra;
+  bool operator<(const GroupKey& o) const;
+  bool operator==(const GroupKey& o) const = default;
+};
+
+// One point of the sweep: its ok runs' statistics and the runs that are not there.
+struct Group {
+  GroupKey key;
+  int n_ok = 0, n_failed = 0, n_missing = 0;
+  std::map<std::string, Stats> stats;  // measure_names() -> statistics over the ok runs
+};
+
+// Groups the runs by (method, swarm size, extra keys), sorted by method rank, size, extras.
+// Failed and missing runs are counted in their group and never enter the statistics.
+std::vector<Group> aggregate(const BatchData& batch);
+
+// "w3=0.01, tau=20" for a key's extras, "" when there are none.
+std::string extras_label(const std::vector<std::string>& keys, const std::vector<std::string>& values);
+
+}  // namespace battswarm::analysis

@@ -1,0 +1,385 @@
+// Figures from recorded files: batch figures from runs.csv's per-point statistics, run figures
+// from timeseries.csv and rounds.csv. Every figure's data is written beside it as CSV.
+#include "analysis/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "analysis/csv.h"
+#include "analysis/data.h"
+
+namespace battswarm::analysis {
+
+namespace fs = std::filesystem;
+namespace oi = okabe_ito;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kMaxThresholdRobots = 16;  // more robots make the thresholds figure unreadable
+constexpr double kTotalResources = 125;  // 100 respawned + 25 left on the field (spec)
+
+struct Figure {
+  Chart chart;
+  std::vector<std::string> csv_header;
+  std::vector<std::vector<std::string>> csv_rows;
+};
+
+void emit(const Figure& fig, const std::string& dir, const std::string& name,
+          const std::vector<std::string>& formats, PlotResult& res) {
+  const fs::path out = fs::path(dir) / "figures";
+  fs::create_directories(out);
+  const std::string base = (out / name).string();
+  const LegendPlace lp = render_chart(fig.chart, base, formats);
+  for (const auto& f : formats) res.written.push_back(base + "." + f);
+  write_csv(base + ".csv", fig.csv_header, fig.csv_rows);
+  res.written.push_back(base + ".csv");
+  int legend = 0;
+  for (const auto& s : fig.chart.series) legend += !s.label.empty();
+  res.series_drawn += int(fig.chart.series.size());
+  res.legend_entries += legend;
+  res.notes.push_back(name + ": " + std::to_string(fig.chart.series.size()) + " series, legend " +
+                      legend_place_name(lp));
+}
+
+// ---- batch figures ----
+
+struct BatchFigureSpec {
+  std::string name;
+  std::vector<std::string> methods;  // empty: every method in the data
+  std::string measure;
+  double scale = 1;                  // divides the measure (r / 125)
+  std::string ylabel;
+};
+
+const std::vector<BatchFigureSpec>& batch_specs() {
+  static const std::vector<BatchFigureSpec> specs = {
+      {"fig1", {"well", "ill", "null", "baseline"}, "eta_prime", 1, "η′ (resources / battery)"},
+      {"fig2", {"labella", "labella+null", "liu", "liu+null"}, "eta_prime", 1, "η′ (resources / battery)"},
+      {"eta", {}, "eta", 1, "η (resources / s)"},
+      {"collected", {}, "resources_collected", kTotalResources, "resources collected (of 125)"},
+  };
+  return specs;
+}
+
+std::optional<Figure> batch_figure(const BatchFigureSpec& spec, const BatchData& batch,
+                                   const std::vector<Group>& groups, std::vector<std::string>& notes) {
+  std::set<std::string> present;
+  for (const auto& g : groups)
+    if (g.n_ok > 0) present.insert(g.key.method);
+  std::vector<std::string> methods = spec.methods;
+  if (methods.empty()) {
+    methods.assign(present.begin(), present.end());
+    std::sort(methods.begin(), methods.end(), [](const std::string& a, const std::string& b) {
+      return method_rank(a) != method_rank(b) ? method_rank(a) < method_rank(b) : a < b;
+    });
+  }
+  std::vector<std::string> absent, used;
+  for (const auto& m : methods) (present.count(m) ? used : absent).push_back(m);
+  if (used.empty()) {
+    std::string list;
+    for (const auto& m : methods) list += (list.empty() ? "" : ", ") + m;
+    notes.push_back(spec.name + ": skipped, none of its methods (" + list + ") has ok runs in the data");
+    return std::nullopt;
+  }
+  if (!absent.empty()) {
+    std::string list;
+    for (const auto& m : absent) list += (list.empty() ? "" : ", ") + m;
+    notes.push_back(spec.name + ": methods absent from the data: " + list);
+  }
+  Figure fig;
+  fig.chart.xlabel = "swarm size (robots)";
+  fig.chart.ylabel = spec.ylabel;
+  fig.chart.log2x = true;
+  fig.csv_header = {"method"};
+  for (const auto& k : batch.extra_keys) fig.csv_header.push_back(k);
+  for (const char* h : {"swarm_size", "n", "n_failed", "n_missing", "mean", "ci95_low", "ci95_high",
+                        "std", "median", "q1", "q3"})
+    fig.csv_header.push_back(h);
+  // one series per (method, extra-key values), in method order
+  std::vector<std::pair<std::string, std::vector<std::string>>> keys;
+  for (const auto& m : used)
+    for (const auto& g : groups)
+      if (g.key.method == m && std::find(keys.begin(), keys.end(), std::make_pair(m, g.key.extra)) == keys.end())
+        keys.push_back({m, g.key.extra});
+  const int k = int(keys.size());
+  std::map<std::string, int> nth_of_method;
+  for (int i = 0; i < k; ++i) {
+    const auto& [m, extra] = keys[size_t(i)];
+    Series s;
+    s.label = method_label(m);
+    const std::string ex = extras_label(batch.extra_keys, extra);
+    if (!ex.empty()) s.label += " (" + ex + ")";
+    s.color = method_color(m);
+    s.dashed = method_dashed(m);
+    s.markers = true;
+    s.width = 1.1;
+    // repeated methods (other swept keys) fade so that they stay apart
+    s.alpha = std::max(0.35, 1.0 - 0.3 * nth_of_method[m]++);
+    s.x_dodge = k > 1 ? 0.06 * (i - (k - 1) / 2.0) : 0;
+    for (const auto& g : groups) {
+      if (g.key.method != m || g.key.extra != extra) continue;
+      const Stats& st = g.stats.at(spec.measure);
+      const double sc = spec.scale;
+      s.x.push_back(double(g.key.swarm_size));
+      s.y.push_back(g.n_ok ? st.mean / sc : kNaN);
+      s.lo.push_back(st.ci_low / sc);
+      s.hi.push_back(st.ci_high / sc);
+      std::vector<std::string> row = {m};
+      for (const auto& e : extra) row.push_back(e);
+      for (double v : {double(g.key.swarm_size), double(g.n_ok), double(g.n_failed), double(g.n_missing),
+                       st.mean / sc, st.ci_low / sc, st.ci_high / sc, st.std / sc, st.median / sc,
+                       st.q1 / sc, st.q3 / sc})
+        row.push_back(fmt_num(v));
+      fig.csv_rows.push_back(std::move(row));
+    }
+    fig.chart.series.push_back(std::move(s));
+  }
+  return fig;
+}
+
+// ---- run figures ----
+
+Figure resources_figure(const CsvTable& ts) {
+  Figure fig;
+  fig.chart.xlabel = "time (s)";
+  fig.chart.ylabel = "resources collected";
+  Series s;
+  s.label = "collected";
+  s.color = oi::kBlue;
+  s.width = 1.2;
+  const size_t t = ts.col("time_s"), r = ts.col("resources_collected");
+  fig.csv_header = {"time_s", "resources_collected"};
+  for (size_t i = 0; i < ts.rows(); ++i) {
+    s.x.push_back(ts.num(i, t));
+    s.y.push_back(ts.num(i, r));
+    fig.csv_rows.push_back({ts.str(i, t), ts.str(i, r)});
+  }
+  fig.chart.series.push_back(std::move(s));
+  return fig;
+}
+
+Figure energy_figure(const CsvTable& ts) {
+  Figure fig;
+  fig.chart.xlabel = "time (s)";
+  fig.chart.ylabel = "swarm energy (batteries)";
+  const std::vector<std::pair<std::string, std::pair<std::string, Rgb>>> cols = {
+      {"energy_in", {"put in", oi::kBlue}},
+      {"energy_used", {"used", oi::kVermillion}},
+      {"energy_left", {"left", oi::kGreen}}};
+  fig.csv_header = {"time_s"};
+  const size_t t = ts.col("time_s");
+  std::vector<size_t> idx;
+  for (const auto& [col, style] : cols) {
+    idx.push_back(ts.col(col));
+    fig.csv_header.push_back(col);
+    Series s;
+    s.label = style.first;
+    s.color = style.second;
+    s.width = 1.2;
+    fig.chart.series.push_back(s);
+  }
+  for (size_t i = 0; i < ts.rows(); ++i) {
+    std::vector<std::string> row = {ts.str(i, t)};
+    for (size_t k = 0; k < idx.size(); ++k) {
+      fig.chart.series[k].x.push_back(ts.num(i, t));
+      fig.chart.series[k].y.push_back(ts.num(i, idx[k]));
+      row.push_back(ts.str(i, idx[k]));
+    }
+    fig.csv_rows.push_back(std::move(row));
+  }
+  return fig;
+}
+
+std::optional<Figure> thresholds_figure(const CsvTable& rd, std::vector<std::string>& notes) {
+  if (rd.rows() == 0) {
+    notes.push_back("thresholds: skipped, " + rd.path() + " has no rounds");
+    return std::nullopt;
+  }
+  const size_t c_robot = rd.col("robot"), c_round = rd.col("round"), c_leave = rd.col("t_leave_s"),
+               c_ret = rd.col("t_return_s"), c_elb = rd.col("EL_before"), c_cb = rd.col("C_before"),
+               c_ela = rd.col("EL_after"), c_eua = rd.col("EU_after");
+  // rounds per robot, in round order; the first kMaxThresholdRobots robot ids are shown
+  std::map<long long, std::vector<size_t>> by_robot;
+  for (size_t i = 0; i < rd.rows(); ++i) by_robot[rd.integer(i, c_robot)].push_back(i);
+  if (int(by_robot.size()) > kMaxThresholdRobots)
+    notes.push_back("thresholds: showing the first " + std::to_string(kMaxThresholdRobots) + " of " +
+                    std::to_string(by_robot.size()) + " robots");
+  Figure fig;
+  fig.chart.xlabel = "time (s)";
+  fig.chart.ylabel = "threshold (battery)";
+  fig.csv_header = {"robot", "round", "t_return_s", "EL_after", "EU_after"};
+  std::vector<Series> lows, ups;
+  int shown = 0;
+  for (auto& [robot, rows] : by_robot) {
+    if (shown++ >= kMaxThresholdRobots) break;
+    std::sort(rows.begin(), rows.end(), [&](size_t a, size_t b) { return rd.integer(a, c_round) < rd.integer(b, c_round); });
+    Series lo, up;
+    lo.color = oi::kBlue;
+    up.color = oi::kVermillion;
+    up.dashed = true;
+    lo.step = up.step = true;
+    lo.width = up.width = 0.8;
+    lo.alpha = up.alpha = 0.8;
+    // start from the thresholds the robot left with in its first round
+    const size_t first = rows.front();
+    const double el0 = rd.num(first, c_elb);
+    lo.x.push_back(rd.num(first, c_leave));
+    lo.y.push_back(el0);
+    up.x.push_back(rd.num(first, c_leave));
+    up.y.push_back(el0 + rd.num(first, c_cb));
+    for (size_t r : rows) {
+      lo.x.push_back(rd.num(r, c_ret));
+      lo.y.push_back(rd.num(r, c_ela));
+      up.x.push_back(rd.num(r, c_ret));
+      up.y.push_back(rd.num(r, c_eua));
+      fig.csv_rows.push_back({rd.str(r, c_robot), rd.str(r, c_round), rd.str(r, c_ret), rd.str(r, c_ela), rd.str(r, c_eua)});
+    }
+    lows.push_back(std::move(lo));
+    ups.push_back(std::move(up));
+  }
+  lows.front().label = "E^L (retreat)";
+  ups.front().label = "E^U (charge to)";
+  for (auto& s : lows) fig.chart.series.push_back(std::move(s));
+  for (auto& s : ups) fig.chart.series.push_back(std::move(s));
+  return fig;
+}
+
+std::optional<Figure> states_figure(const CsvTable& ts, std::vector<std::string>& notes) {
+  const std::vector<std::pair<std::string, Rgb>> states = {
+      {"searching", oi::kSkyBlue}, {"collecting", oi::kYellow}, {"retreating", oi::kVermillion},
+      {"charging", oi::kOrange},   {"resting", oi::kGreen},     {"retired", oi::kPurple},
+      {"lost", oi::kBlack}};
+  Figure fig;
+  fig.chart.xlabel = "time (s)";
+  fig.chart.ylabel = "robots";
+  fig.chart.stacked = true;
+  const size_t t = ts.col("time_s");
+  fig.csv_header = {"time_s"};
+  std::vector<size_t> idx;
+  for (const auto& [name, color] : states) {
+    const size_t c = ts.col(name);
+    idx.push_back(c);
+    fig.csv_header.push_back(name);
+    double any = 0;
+    for (size_t i = 0; i < ts.rows(); ++i) any = std::max(any, ts.num(i, c));
+    if (any <= 0) continue;  // a state no robot ever took would only add a legend entry
+    Series s;
+    s.label = name;
+    s.color = color;
+    s.width = 0.5;
+    for (size_t i = 0; i < ts.rows(); ++i) {
+      s.x.push_back(ts.num(i, t));
+      s.y.push_back(ts.num(i, c));
+    }
+    fig.chart.series.push_back(std::move(s));
+  }
+  for (size_t i = 0; i < ts.rows(); ++i) {
+    std::vector<std::string> row = {ts.str(i, t)};
+    for (size_t c : idx) row.push_back(ts.str(i, c));
+    fig.csv_rows.push_back(std::move(row));
+  }
+  if (fig.chart.series.empty()) {
+    notes.push_back("states: skipped, " + ts.path() + " has no robots in any state");
+    return std::nullopt;
+  }
+  return fig;
+}
+
+std::string join_names(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+}  // namespace
+
+std::string method_label(const std::string& m) {
+  static const std::map<std::string, std::string> names = {
+      {"baseline", "baseline"},     {"well", "Well-informed"},       {"ill", "Ill-informed"},
+      {"null", "Null-informed"},    {"labella", "Labella"},          {"liu", "Liu"},
+      {"labella+null", "Labella + Null"}, {"liu+null", "Liu + Null"}, {"random_walk", "random walk"}};
+  const auto it = names.find(m);
+  return it == names.end() ? m : it->second;
+}
+
+Rgb method_color(const std::string& m) {
+  static const std::map<std::string, Rgb> colors = {
+      {"baseline", oi::kBlack},    {"well", oi::kOrange},        {"ill", oi::kSkyBlue},
+      {"null", oi::kGreen},        {"labella", oi::kBlue},       {"labella+null", oi::kBlue},
+      {"liu", oi::kVermillion},    {"liu+null", oi::kVermillion}, {"random_walk", oi::kPurple}};
+  const auto it = colors.find(m);
+  return it == colors.end() ? oi::kGrey : it->second;
+}
+
+bool method_dashed(const std::string& m) { return m == "labella" || m == "liu"; }
+
+DirKind detect_dir(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir + ": no such folder");
+  if (fs::exists(fs::path(dir) / "runs.csv")) return DirKind::Batch;
+  if (fs::exists(fs::path(dir) / "summary.csv")) return DirKind::Run;
+  throw InputError(dir + ": neither a batch folder (runs.csv) nor a run folder (summary.csv)");
+}
+
+const std::vector<std::string>& figure_names(DirKind kind) {
+  static const std::vector<std::string> batch = {"fig1", "fig2", "eta", "collected"};
+  static const std::vector<std::string> run = {"resources", "energy", "thresholds", "states"};
+  return kind == DirKind::Batch ? batch : run;
+}
+
+const std::vector<std::string>& figure_formats() {
+  static const std::vector<std::string> f = {"png", "svg", "pdf"};
+  return f;
+}
+
+PlotResult plot_dir(const std::string& dir, const std::string& figure, const std::vector<std::string>& formats) {
+  const DirKind kind = detect_dir(dir);
+  const auto& names = figure_names(kind);
+  const char* kind_name = kind == DirKind::Batch ? "a batch folder" : "a run folder";
+  if (figure != "all" && std::find(names.begin(), names.end(), figure) == names.end())
+    throw InputError("unknown figure '" + figure + "' for " + kind_name + " (" + dir + "); choose from " +
+                     join_names(names) + ", all");
+  if (formats.empty()) throw InputError("no figure format given; choose from " + join_names(figure_formats()));
+  for (const auto& f : formats)
+    if (std::find(figure_formats().begin(), figure_formats().end(), f) == figure_formats().end())
+      throw InputError("unknown figure format '" + f + "'; choose from " + join_names(figure_formats()));
+  auto wanted = [&](const std::string& n) { return figure == "all" || figure == n; };
+  PlotResult res;
+  if (kind == DirKind::Batch) {
+    const BatchData batch = load_batch(dir);
+    const std::vector<Group> groups = aggregate(batch);
+    for (const auto& spec : batch_specs()) {
+      if (!wanted(spec.name)) continue;
+      if (auto fig = batch_figure(spec, batch, groups, res.notes)) emit(*fig, dir, spec.name, formats, res);
+    }
+    return res;
+  }
+  const std::string ts_path = (fs::path(dir) / "timeseries.csv").string();
+  const std::string rd_path = (fs::path(dir) / "rounds.csv").string();
+  std::optional<CsvTable> ts;
+  auto timeseries = [&]() -> const CsvTable& {
+    if (!ts) {
+      ts = CsvTable::read(ts_path);
+      ts->require({"tick", "time_s", "searching", "collecting", "retreating", "charging", "resting", "retired",
+                   "lost", "resources_collected", "energy_in", "energy_used", "energy_left"});
+    }
+    return *ts;
+  };
+  if (wanted("resources")) emit(resources_figure(timeseries()), dir, "resources", formats, res);
+  if (wanted("energy")) emit(energy_figure(timeseries()), dir, "energy", formats, res);
+  if (wanted("thresholds")) {
+    const CsvTable rd = CsvTable::read(rd_path);
+    rd.require({"robot", "round", "t_leave_s", "t_return_s", "EL_before", "C_before", "EL_after", "EU_after"});
+    if (auto fig = thresholds_figure(rd, res.notes)) emit(*fig, dir, "thresholds", formats, res);
+  }
+  if (wanted("states"))
+    if (auto fig = states_figure(timeseries(), res.notes)) emit(*fig, dir, "states", formats, res);
+  return res;
+}
+
+}  // namespace battswarm::analysis
