@@ -367,10 +367,11 @@ Layout layout(const Chart& c, cairo_t* measure) {
   if (!std::isfinite(ylo)) ylo = 0, yhi = 1;
   if (c.y_from_zero && ylo >= 0) ylo = 0;
   if (yhi - ylo <= 0) yhi = ylo + (ylo == 0 ? 1 : std::fabs(ylo) * 0.1);
-  const double ystep = nice_step((yhi - ylo) * 1.05, 4);
-  f.ymin = c.y_from_zero && ylo >= 0 ? 0 : std::floor(ylo / ystep) * ystep;
-  f.ymax = std::ceil(yhi * (1 + 1e-9) / ystep) * ystep;
-  if (f.ymax < yhi + 0.03 * (yhi - ylo)) f.ymax += ystep;  // room above the highest point
+  // 5% headroom above the data (and below it, when the axis does not start at 0)
+  const double yrange = yhi - ylo;
+  f.ymin = c.y_from_zero && ylo >= 0 ? 0 : ylo - 0.05 * yrange;
+  f.ymax = yhi + 0.05 * yrange;
+  const double ystep = nice_step(f.ymax - f.ymin, 4);
   L.yt = linear_ticks(f.ymin, f.ymax, ystep);
   // margins from the text they hold
   double ytw = 0;

@@ -1,0 +1,143 @@
+// Batch loading and aggregation: hand-computed statistics, failed and missing runs counted but
+// never filled, and schema mismatches refused.
+#include "analysis/data.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/analysis/synth.h"
+
+namespace battswarm::analysis {
+namespace {
+
+using testing::kSummaryHeader;
+using testing::summary_row;
+using testing::temp_dir;
+using testing::write_file;
+
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kHead = std::string("run_id,status,method,swarm.size,seed,") + kSummaryHeader + "\n";
+
+std::string row(const std::string& id, const std::string& m, int size, int seed, double ep, double r) {
+  return id + ",ok," + m + "," + std::to_string(size) + "," + std::to_string(seed) + "," +
+         summary_row(m, size, seed, ep, r) + "\n";
+}
+
+const Group& group(const std::vector<Group>& gs, const std::string& m, long long size) {
+  for (const auto& g : gs)
+    if (g.key.method == m && g.key.swarm_size == size) return g;
+  throw std::runtime_error("no group " + m);
+}
+
+TEST(Aggregate, HandComputedStatistics) {
+  const std::string dir = temp_dir("b");
+  // null at 4 robots: eta' 1, 2, 3, 4 and a failed run; baseline at 4: one run
+  write_file(dir + "/runs.csv", kHead + row("a", "null", 4, 1, 1, 100) + row("b", "null", 4, 2, 2, 110) +
+                                    row("c", "null", 4, 3, 3, 120) + row("d", "null", 4, 4, 4, 125) +
+                                    "e,failed,null,4,5,,,,,,,,,,,,,,,\n" + row("f", "baseline", 4, 1, 0.5, 50));
+  write_file(dir + "/manifest.csv", "run_id,method,swarm.size,seed\na,null,4,1\nb,null,4,2\nc,null,4,3\n"
+                                    "d,null,4,4\ne,null,4,5\nf,baseline,4,1\ng,baseline,4,2\n");
+  const BatchData b = load_batch(dir);
+  EXPECT_EQ(b.manifest_runs, 7);
+  EXPECT_TRUE(b.extra_keys.empty());
+  const auto gs = aggregate(b);
+  ASSERT_EQ(gs.size(), 2u);
+  EXPECT_EQ(gs[0].key.method, "baseline");  // paper order: baseline first
+  const Group& n = group(gs, "null", 4);
+  EXPECT_EQ(n.n_ok, 4);
+  EXPECT_EQ(n.n_failed, 1);
+  EXPECT_EQ(n.n_missing, 0);
+  const Stats& e = n.stats.at("eta_prime");
+  EXPECT_EQ(e.n, 4);
+  EXPECT_NEAR(e.mean, 2.5, 1e-12);
+  EXPECT_NEAR(e.std, std::sqrt(5.0 / 3.0), 1e-12);  // squares 2.25+0.25+0.25+2.25 = 5, over 3
+  EXPECT_NEAR(e.median, 2.5, 1e-12);
+  EXPECT_NEAR(e.q1, 1.75, 1e-12);
+  EXPECT_NEAR(e.q3, 3.25, 1e-12);
+  const double half = 3.18244631 * std::sqrt(5.0 / 3.0) / 2;  // t(0.975, 3) std / sqrt(4)
+  EXPECT_NEAR(e.ci_low, 2.5 - half, 1e-7);
+  EXPECT_NEAR(e.ci_high, 2.5 + half, 1e-7);
+  EXPECT_NEAR(n.stats.at("resources_collected").mean, 113.75, 1e-12);
+  const Group& base = group(gs, "baseline", 4);
+  EXPECT_EQ(base.n_ok, 1);
+  EXPECT_EQ(base.n_missing, 1);  // g is in the manifest only
+  EXPECT_TRUE(std::isnan(base.stats.at("eta_prime").ci_low));
+}
+
+TEST(Aggregate, OtherSweptKeysGroupPoints) {
+  const std::string dir = temp_dir("x");
+  const std::string head = std::string("run_id,status,method,swarm.size,energy.w3,seed,") + kSummaryHeader + "\n";
+  auto r = [](const std::string& id, const std::string& w3, double ep) {
+    return id + ",ok,null,8," + w3 + ",1," + summary_row("null", 8, 1, ep, 90) + "\n";
+  };
+  write_file(dir + "/runs.csv", head + r("a", "0.005", 1) + r("b", "0.005", 3) + r("c", "0.01", 10));
+  const BatchData b = load_batch(dir);
+  ASSERT_EQ(b.extra_keys, std::vector<std::string>{"energy.w3"});
+  const auto gs = aggregate(b);
+  ASSERT_EQ(gs.size(), 2u);
+  EXPECT_EQ(gs[0].key.extra, std::vector<std::string>{"0.005"});
+  EXPECT_NEAR(gs[0].stats.at("eta_prime").mean, 2, 1e-12);
+  EXPECT_NEAR(gs[1].stats.at("eta_prime").mean, 10, 1e-12);
+  EXPECT_EQ(extras_label(b.extra_keys, gs[1].key.extra), "energy.w3=0.01");
+}
+
+TEST(LoadBatch, RefusesBadFiles) {
+  const std::string dir = temp_dir("bad");
+  EXPECT_NE(error_of([&] { load_batch(dir); }).find(dir + "/runs.csv: no such file"), std::string::npos);
+  write_file(dir + "/runs.csv", "run_id,status,method\nx,ok,null\n");
+  EXPECT_NE(error_of([&] { load_batch(dir); }).find(dir + "/runs.csv:1: header is not"), std::string::npos);
+  // a malformed number in an ok row names the file, its line and the column
+  std::string bad = row("a", "null", 4, 1, 1, 100) + row("b", "null", 4, 2, 2, 110);
+  bad.replace(bad.rfind(",0,1,12\n"), 8, ",zz,1,12\n");  // robots_lost of run b
+  write_file(dir + "/runs.csv", kHead + bad);
+  const std::string e = error_of([&] { load_batch(dir); });
+  EXPECT_NE(e.find(dir + "/runs.csv:3: column 'robots_lost'"), std::string::npos) << e;
+  // a truncated last row
+  std::string trunc = kHead + row("a", "null", 4, 1, 1, 100) + row("b", "null", 4, 2, 2, 110);
+  trunc.resize(trunc.size() - 12);
+  write_file(dir + "/runs.csv", trunc);
+  const std::string t = error_of([&] { load_batch(dir); });
+  EXPECT_NE(t.find(dir + "/runs.csv:3:"), std::string::npos) << t;
+  write_file(dir + "/runs.csv", kHead + row("a", "null", 4, 1, 1, 100) + "b,weird,null,4,2,,,,,,,,,,,,,,,\n");
+  EXPECT_NE(error_of([&] { load_batch(dir); }).find("runs.csv:3: column 'status'"), std::string::npos);
+  write_file(dir + "/runs.csv", kHead + row("a", "null", 4, 1, 1, 100) + row("a", "null", 4, 2, 2, 100));
+  EXPECT_NE(error_of([&] { load_batch(dir); }).find("run_id 'a' appears twice"), std::string::npos);
+  // an ok run with an empty summary cell is not filled in
+  std::string hole = row("a", "null", 4, 1, 1, 100);
+  hole.replace(hole.find(",100,"), 5, ",,");
+  write_file(dir + "/runs.csv", kHead + hole);
+  EXPECT_NE(error_of([&] { load_batch(dir); }).find("column 'resources_collected': empty cell"), std::string::npos);
+}
+
+TEST(LoadBatch, RefusesDifferingSchemas) {
+  const std::string a = temp_dir("a"), b = temp_dir("b");
+  write_file(a + "/runs.csv", kHead + row("a1", "null", 4, 1, 1, 100));
+  write_file(b + "/runs.csv", std::string("run_id,status,method,swarm.size,energy.w3,seed,") + kSummaryHeader + "\n" +
+                                  "b1,ok,null,4,0.01,1," + summary_row("null", 4, 1, 2, 100) + "\n");
+  const std::string e = error_of([&] { merge_batches({load_batch(a), load_batch(b)}); });
+  EXPECT_NE(e.find("refusing to merge"), std::string::npos) << e;
+  EXPECT_NE(e.find(b + "/runs.csv"), std::string::npos) << e;
+  EXPECT_NE(e.find(a + "/runs.csv"), std::string::npos) << e;
+  // same schema merges; a run in both is refused
+  write_file(b + "/runs.csv", kHead + row("b1", "null", 4, 2, 3, 100));
+  const BatchData m = merge_batches({load_batch(a), load_batch(b)});
+  EXPECT_NEAR(aggregate(m)[0].stats.at("eta_prime").mean, 2, 1e-12);
+  EXPECT_NE(error_of([&] { merge_batches({load_batch(a), load_batch(a)}); }).find("run_id 'a1' is in both"),
+            std::string::npos);
+  // a manifest that sweeps other keys than runs.csv
+  write_file(a + "/manifest.csv", "run_id,method,seed\na1,null,1\n");
+  EXPECT_NE(error_of([&] { load_batch(a); }).find("manifest.csv:1: swept keys"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace battswarm::analysis

@@ -1,0 +1,232 @@
+// Figures from synthetic recorded files: right size, not blank, and the expected number of
+// series and legend entries, counted in the SVG by the miter-limit signature of analysis/plot.h.
+#include "analysis/figures.h"
+
+#include <cairo.h>
+
+#include <filesystem>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "analysis/csv.h"
+#include "tests/analysis/synth.h"
+
+namespace battswarm::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_file;
+
+int count(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
+  return n;
+}
+int svg_series(const std::string& svg) { return count(svg, "stroke-miterlimit:7;"); }
+int svg_legend(const std::string& svg) { return count(svg, "stroke-miterlimit:6;"); }
+
+struct PngInfo {
+  int width = 0, height = 0;
+  double inked = 0;  // fraction of pixels that are not white
+  int colored = 0;   // pixels close to a given colour
+};
+
+PngInfo png_info(const std::string& path, Rgb probe = {-1, -1, -1}) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << path;
+  PngInfo info;
+  info.width = cairo_image_surface_get_width(s);
+  info.height = cairo_image_surface_get_height(s);
+  const unsigned char* d = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  long inked = 0;
+  for (int y = 0; y < info.height; ++y)
+    for (int x = 0; x < info.width; ++x) {
+      const uint32_t px = *reinterpret_cast<const uint32_t*>(d + y * stride + 4 * x);
+      const int r = (px >> 16) & 0xFF, g = (px >> 8) & 0xFF, b = px & 0xFF;
+      if (r < 250 || g < 250 || b < 250) ++inked;
+      if (probe.r >= 0 && std::abs(r - int(probe.r * 255)) < 12 && std::abs(g - int(probe.g * 255)) < 12 &&
+          std::abs(b - int(probe.b * 255)) < 12)
+        ++info.colored;
+    }
+  info.inked = double(inked) / (double(info.width) * info.height);
+  cairo_surface_destroy(s);
+  return info;
+}
+
+// the 300 dpi promise: a pHYs chunk of 11811 pixels per metre
+bool png_says_300dpi(const std::string& path) {
+  const std::string bytes = read_file(path);
+  const size_t p = bytes.find("pHYs");
+  if (p == std::string::npos) return false;
+  auto be = [&](size_t at) {
+    return (uint32_t(uint8_t(bytes[at])) << 24) | (uint32_t(uint8_t(bytes[at + 1])) << 16) |
+           (uint32_t(uint8_t(bytes[at + 2])) << 8) | uint32_t(uint8_t(bytes[at + 3]));
+  };
+  return be(p + 4) == 11811 && be(p + 8) == 11811 && bytes[p + 12] == 1;
+}
+
+TEST(BatchFigures, AllFiguresWithExpectedSeries) {
+  const std::string dir = testing::temp_dir("batch");
+  testing::BatchSpec spec;
+  spec.methods = testing::kAllMethods;
+  spec.sizes = testing::kPaperSizes;
+  spec.eta_prime = testing::paper_like;
+  spec.failed = {3, 17};
+  write_batch(dir, spec);
+  const PlotResult res = plot_dir(dir, "all", figure_formats());
+  EXPECT_EQ(res.written.size(), 4u * 4u);  // 4 figures x (png, svg, pdf, csv)
+  const std::map<std::string, int> series = {{"fig1", 4}, {"fig2", 4}, {"eta", 8}, {"collected", 8}};
+  for (const auto& [name, n] : series) {
+    const std::string base = dir + "/figures/" + name;
+    const PngInfo png = png_info(base + ".png");
+    EXPECT_EQ(png.width, 1050) << name;  // 3.5 in at 300 dpi
+    EXPECT_EQ(png.height, 780) << name;  // 2.6 in at 300 dpi
+    EXPECT_GT(png.inked, 0.01) << name;
+    EXPECT_LT(png.inked, 0.5) << name;
+    EXPECT_TRUE(png_says_300dpi(base + ".png")) << name;
+    const std::string svg = read_file(base + ".svg");
+    EXPECT_EQ(svg_series(svg), n) << name;
+    EXPECT_EQ(svg_legend(svg), n) << name;
+    EXPECT_EQ(svg.find("width=\"252pt\""), svg.find("width=\"252pt\"")) << name;
+    EXPECT_NE(svg.find("width=\"252pt\""), std::string::npos) << name;
+    EXPECT_EQ(read_file(base + ".pdf").rfind("%PDF", 0), 0u) << name;
+    // the data behind the figure: one row per (method, size)
+    const CsvTable csv = CsvTable::read(base + ".csv");
+    EXPECT_EQ(csv.rows(), size_t(n) * spec.sizes.size()) << name;
+  }
+  // fig2 draws Labella and Liu dashed, their +null variants solid: two dashed series paths
+  const std::string fig2 = read_file(dir + "/figures/fig2.svg");
+  const std::regex dashed_series("stroke-dasharray:[^;]*;stroke-miterlimit:7;");
+  EXPECT_EQ(std::distance(std::sregex_iterator(fig2.begin(), fig2.end(), dashed_series), std::sregex_iterator()), 2);
+  // fig1's n column excludes the two failed runs (indexes 3 and 17: baseline at 2 and 8 robots)
+  const CsvTable fig1 = CsvTable::read(dir + "/figures/fig1.csv");
+  int failed = 0, n_total = 0;
+  for (size_t r = 0; r < fig1.rows(); ++r) {
+    failed += int(fig1.integer(r, fig1.col("n_failed")));
+    n_total += int(fig1.integer(r, fig1.col("n")));
+  }
+  EXPECT_EQ(failed, 2);
+  EXPECT_EQ(n_total, 4 * 8 * 5 - 2);
+  // the Null-informed green is on the PNG (markers, line, bars)
+  EXPECT_GT(png_info(dir + "/figures/fig1.png", okabe_ito::kGreen).colored, 500);
+}
+
+TEST(BatchFigures, AbsentMethodsSkipWithNote) {
+  const std::string dir = testing::temp_dir("some");
+  testing::BatchSpec spec;
+  spec.methods = {"baseline", "null"};
+  spec.sizes = {4, 16, 64};
+  spec.eta_prime = testing::paper_like;
+  write_batch(dir, spec);
+  const PlotResult res = plot_dir(dir, "all", {"svg"});
+  EXPECT_FALSE(fs::exists(dir + "/figures/fig2.svg"));
+  bool noted = false, absent = false;
+  for (const auto& n : res.notes) {
+    noted |= n.rfind("fig2: skipped", 0) == 0;
+    absent |= n.find("fig1: methods absent from the data: well, ill") == 0;
+  }
+  EXPECT_TRUE(noted);
+  EXPECT_TRUE(absent);
+  EXPECT_EQ(svg_series(read_file(dir + "/figures/fig1.svg")), 2);
+  EXPECT_EQ(svg_legend(read_file(dir + "/figures/eta.svg")), 2);
+  // asking for the skipped figure alone is not an error either
+  EXPECT_NO_THROW(plot_dir(dir, "fig2", {"png"}));
+  EXPECT_FALSE(fs::exists(dir + "/figures/fig2.png"));
+}
+
+TEST(Figures, BadRequestsAreInputErrors) {
+  const std::string dir = testing::temp_dir("req");
+  testing::BatchSpec spec;
+  spec.methods = {"null"};
+  spec.sizes = {4};
+  spec.eta_prime = testing::paper_like;
+  write_batch(dir, spec);
+  EXPECT_THROW(plot_dir(dir, "states", {"png"}), InputError);  // a run figure asked of a batch
+  EXPECT_THROW(plot_dir(dir, "fig9", {"png"}), InputError);
+  EXPECT_THROW(plot_dir(dir, "all", {"jpg"}), InputError);
+  EXPECT_THROW(plot_dir(dir + "/nowhere", "all", {"png"}), InputError);
+  const std::string empty = testing::temp_dir("empty");
+  try {
+    plot_dir(empty, "all", {"png"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("neither a batch folder"), std::string::npos);
+  }
+}
+
+TEST(RunFigures, AllFiguresWithExpectedSeries) {
+  const std::string dir = testing::temp_dir("run");
+  testing::write_run(dir, 20, 4);
+  const PlotResult res = plot_dir(dir, "all", figure_formats());
+  // resources 1, energy 3, thresholds E^L and E^U for 16 of 20 robots, states: 4 of 7 ever occupied
+  const std::map<std::string, std::pair<int, int>> expect = {
+      {"resources", {1, 1}}, {"energy", {3, 3}}, {"thresholds", {32, 2}}, {"states", {4, 4}}};
+  for (const auto& [name, n] : expect) {
+    const std::string base = dir + "/figures/" + name;
+    const PngInfo png = png_info(base + ".png");
+    EXPECT_EQ(png.width, 1050) << name;
+    EXPECT_GT(png.inked, 0.01) << name;
+    const std::string svg = read_file(base + ".svg");
+    EXPECT_EQ(svg_series(svg), n.first) << name;
+    EXPECT_EQ(svg_legend(svg), n.second) << name;
+    EXPECT_TRUE(fs::exists(base + ".pdf")) << name;
+  }
+  EXPECT_EQ(CsvTable::read(dir + "/figures/resources.csv").rows(), 601u);
+  EXPECT_EQ(CsvTable::read(dir + "/figures/thresholds.csv").rows(), 16u * 4u);
+  // stacked states fill most of the plot area
+  EXPECT_GT(png_info(dir + "/figures/states.png").inked, 0.3);
+  bool capped = false;
+  for (const auto& n : res.notes) capped |= n.find("showing the first 16 of 20 robots") != std::string::npos;
+  EXPECT_TRUE(capped);
+}
+
+TEST(RunFigures, MalformedTimeseriesNamesFileAndLine) {
+  const std::string dir = testing::temp_dir("badrun");
+  testing::write_run(dir, 4, 2, 10);
+  std::string ts = read_file(dir + "/timeseries.csv");
+  ts.resize(ts.size() - 9);  // cut the last row short, as a killed run would
+  testing::write_file(dir + "/timeseries.csv", ts);
+  try {
+    plot_dir(dir, "energy", {"png"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + "/timeseries.csv:12:"), std::string::npos) << e.what();
+  }
+  // the rounds figure does not need timeseries.csv
+  EXPECT_NO_THROW(plot_dir(dir, "thresholds", {"png"}));
+}
+
+TEST(Legend, AvoidsData) {
+  const std::string dir = testing::temp_dir("legend");
+  // a zigzag spanning the full y range over one half of x leaves only the other half empty
+  auto zigzag = [](double x0, double x1) {
+    Series s;
+    s.label = "zigzag";
+    for (int i = 0; i <= 40; ++i) {
+      s.x.push_back(x0 + (x1 - x0) * i / 40.0);
+      s.y.push_back(i % 2 ? 11.9 : 0);  // y axis ends at 12.5: little headroom
+    }
+    return s;
+  };
+  Chart c;
+  c.xlabel = "x (s)";
+  c.ylabel = "y (1)";
+  c.y_from_zero = false;
+  Series right_end;  // no visible points: only widens the x axis to [0, 10]
+  right_end.x = {0, 10};
+  right_end.y = {NAN, NAN};
+  c.series = {zigzag(0, 5), right_end};
+  EXPECT_EQ(render_chart(c, dir + "/left", {"png"}), LegendPlace::TopRight);
+  c.series = {zigzag(5, 10), right_end};
+  EXPECT_EQ(render_chart(c, dir + "/right", {"png"}), LegendPlace::TopLeft);
+  c.series = {zigzag(0, 10)};
+  EXPECT_EQ(render_chart(c, dir + "/full", {"png"}), LegendPlace::Above);
+  // the legend's entries are still all drawn when it moves above
+  render_chart(c, dir + "/full", {"svg"});
+  EXPECT_EQ(svg_legend(read_file(dir + "/full.svg")), 1);
+}
+
+}  // namespace
+}  // namespace battswarm::analysis
