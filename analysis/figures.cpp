@@ -138,6 +138,10 @@ std::optional<Figure> batch_figure(const BatchFigureSpec& spec, const BatchData&
         row.push_back(fmt_num(v));
       fig.csv_rows.push_back(std::move(row));
     }
+    if (std::none_of(s.y.begin(), s.y.end(), [](double v) { return std::isfinite(v); })) {
+      notes.push_back(spec.name + ": no ok runs for " + s.label + ", not drawn");
+      continue;
+    }
     fig.chart.series.push_back(std::move(s));
   }
   return fig;

@@ -234,7 +234,6 @@ void draw_data(cairo_t* cr, const Chart& c, const Frame& f) {
       }
       prev_y = s.y[i];
     }
-    if (!pen && s.x.empty()) cairo_move_to(cr, f.x0, f.y0);  // keep one path per series
     set_series_stroke(cr, s, kSeriesMiter);
     cairo_stroke(cr);
     reset_stroke(cr, kBarWidth);

@@ -314,7 +314,7 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
   md << "### η = r / t (resources / s): figure eta\n\n";
   stats_table(md, batch, groups, "eta", 1, false);
   md << "### resources collected r: figure collected shows r / 125\n\n";
-  stats_table(md, batch, groups, "resources_collected", 1, false);
+  stats_table(md, batch, groups, "resources_collected", 1, true);
 
   md << "## The paper's claims\n\n";
   md << "Judged on mean η′ per point (cells: mean η′ [95% CI], r mean (r/125)). A claim is "

@@ -158,3 +158,11 @@ inline void write_run(const std::string& dir, int robots, int rounds, int second
 }
 
 }  // namespace battswarm::analysis::testing
+
+namespace battswarm::analysis::testing {
+inline int count_of(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
+  return n;
+}
+}  // namespace battswarm::analysis::testing

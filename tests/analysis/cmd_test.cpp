@@ -1,0 +1,68 @@
+// `battswarm plot` and `battswarm report`: exit 0 on success, 2 with a usage line on bad input.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "app/commands.h"
+#include "tests/analysis/synth.h"
+
+namespace battswarm {
+namespace {
+
+namespace fs = std::filesystem;
+
+// runs a verb, returning its exit code and what it printed to stderr
+std::pair<int, std::string> run(int (*verb)(const Args&), const Args& args) {
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const int rc = verb(args);
+  ::testing::internal::GetCapturedStdout();
+  return {rc, ::testing::internal::GetCapturedStderr()};
+}
+
+std::string batch_dir() {
+  const std::string dir = analysis::testing::temp_dir("cmd");
+  analysis::testing::BatchSpec spec;
+  spec.methods = {"baseline", "null"};
+  spec.sizes = {2, 8};
+  spec.eta_prime = analysis::testing::paper_like;
+  write_batch(dir, spec);
+  return dir;
+}
+
+TEST(CmdPlot, ExitCodes) {
+  const std::string dir = batch_dir();
+  EXPECT_EQ(run(cmd_plot, {dir, "--figure", "fig1", "--format", "png,svg"}).first, 0);
+  EXPECT_TRUE(fs::exists(dir + "/figures/fig1.png"));
+  EXPECT_TRUE(fs::exists(dir + "/figures/fig1.svg"));
+  EXPECT_FALSE(fs::exists(dir + "/figures/fig1.pdf"));
+  EXPECT_EQ(run(cmd_plot, {dir, "--figure=fig2"}).first, 0);  // absent methods: a note, not an error
+  for (const Args& bad : std::vector<Args>{{}, {dir, "--figure", "states"}, {dir, "--figure", "nope"},
+                                           {dir, "--format", "gif"}, {dir, "--figure"}, {dir, "--bogus"},
+                                           {dir + "/missing"}, {dir, dir}}) {
+    const auto [rc, err] = run(cmd_plot, bad);
+    EXPECT_EQ(rc, 2) << (bad.empty() ? "" : bad.back());
+    EXPECT_NE(err.find("usage: battswarm plot DIR"), std::string::npos) << err;
+  }
+  const auto [rc, err] = run(cmd_plot, {dir, "--figure", "states"});
+  EXPECT_NE(err.find("unknown figure 'states' for a batch folder"), std::string::npos) << err;
+}
+
+TEST(CmdReport, ExitCodes) {
+  const std::string dir = batch_dir();
+  EXPECT_EQ(run(cmd_report, {dir}).first, 0);
+  EXPECT_TRUE(fs::exists(dir + "/report.md"));
+  EXPECT_EQ(run(cmd_report, {}).first, 2);
+  EXPECT_EQ(run(cmd_report, {dir, dir}).first, 2);
+  // a truncated runs.csv: exit 2 and the message names the file and line
+  std::string runs = analysis::testing::read_file(dir + "/runs.csv");
+  runs.resize(runs.size() - 5);
+  analysis::testing::write_file(dir + "/runs.csv", runs);
+  const auto [rc, err] = run(cmd_report, {dir});
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(err.find(dir + "/runs.csv:21:"), std::string::npos) << err;
+  EXPECT_NE(err.find("usage: battswarm report DIR"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace battswarm
