@@ -1,0 +1,182 @@
+// Batch folder files: CSV, atomic writes, runs.csv from the manifest and each run's summary.csv.
+#include "app/batch_files.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace battswarm {
+
+namespace fs = std::filesystem;
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string csv_row(const std::vector<std::string>& cells) {
+  std::string out;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i) out += ',';
+    out += csv_cell(cells[i]);
+  }
+  out += '\n';
+  return out;
+}
+
+std::vector<std::string> csv_split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cur;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  cells.push_back(cur);
+  return cells;
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + file.string() + ": " + std::strerror(errno));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool read_text_if_exists(const fs::path& file, std::string& out) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return false;
+  out = read_text(file);
+  return true;
+}
+
+void write_text_atomic(const fs::path& file, const std::string& text, bool sync) {
+  // write a sibling, fsync, rename: a reader never sees half a file, even after kill -9
+  const fs::path tmp = file.string() + ".tmp-" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(err));
+    }
+    done += static_cast<size_t>(n);
+  }
+  const bool synced = !sync || ::fsync(fd) == 0;
+  const bool closed = ::close(fd) == 0;
+  if (!synced || !closed || std::rename(tmp.c_str(), file.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(err));
+  }
+}
+
+const std::vector<std::string>& summary_columns() {
+  static const std::vector<std::string> cols = {
+      "method",         "swarm_size",  "seed",        "ticks",        "sim_seconds",
+      "stop_reason",    "resources_collected", "energy_used", "energy_left", "energy_in",
+      "eta",            "eta_prime",   "robots_lost", "robots_retired", "rounds"};
+  return cols;
+}
+
+namespace {
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line))
+    if (!line.empty() && line != "\r") lines.push_back(line);
+  return lines;
+}
+}  // namespace
+
+Manifest parse_manifest(const std::string& csv_text) {
+  Manifest m;
+  const std::vector<std::string> lines = split_lines(csv_text);
+  if (lines.empty()) throw std::runtime_error("manifest.csv is empty");
+  m.header = csv_split(lines[0]);
+  if (m.header.size() < 2 || m.header.front() != "run_id" || m.header.back() != "seed")
+    throw std::runtime_error("manifest.csv: header must be run_id,...,seed");
+  for (size_t i = 1; i < lines.size(); ++i) {
+    m.rows.push_back(csv_split(lines[i]));
+    if (m.rows.back().size() != m.header.size())
+      throw std::runtime_error("manifest.csv: line " + std::to_string(i + 1) + " has " +
+                               std::to_string(m.rows.back().size()) + " cells, expected " +
+                               std::to_string(m.header.size()));
+  }
+  return m;
+}
+
+RunsTable runs_csv(const fs::path& dir, const Manifest& manifest,
+                   const std::function<bool(int)>& include) {
+  RunsTable t;
+  const std::vector<std::string>& cols = summary_columns();
+  std::vector<std::string> header = {"run_id", "status"};
+  header.insert(header.end(), manifest.header.begin() + 1, manifest.header.end() - 1);
+  header.insert(header.end(), cols.begin(), cols.end());
+  t.csv = csv_row(header);
+  for (size_t i = 0; i < manifest.rows.size(); ++i) {
+    if (!include(static_cast<int>(i))) continue;
+    const std::vector<std::string>& m = manifest.rows[i];
+    const std::string& id = m[0];
+    std::vector<std::string> row = {id, "missing"};
+    row.insert(row.end(), m.begin() + 1, m.end() - 1);
+    std::vector<std::string> summary(cols.size());
+    std::string text;
+    std::error_code ec;
+    if (fs::is_directory(dir / "runs" / id, ec) &&
+        read_text_if_exists(dir / "runs" / id / "summary.csv", text)) {
+      const std::vector<std::string> lines = split_lines(text);
+      if (lines.size() < 2) throw std::runtime_error((dir / "runs" / id / "summary.csv").string() + ": no data row");
+      const std::vector<std::string> names = csv_split(lines[0]), cells = csv_split(lines[1]);
+      std::map<std::string, std::string> by_name;
+      for (size_t c = 0; c < names.size() && c < cells.size(); ++c) by_name[names[c]] = cells[c];
+      for (size_t c = 0; c < cols.size(); ++c) summary[c] = by_name.count(cols[c]) ? by_name[cols[c]] : "";
+      row[1] = "ok";
+      ++t.ok;
+    } else if (fs::exists(dir / "runs" / (id + ".failed"), ec)) {
+      row[1] = "failed";
+      ++t.failed;
+    } else {
+      ++t.missing;
+    }
+    row.insert(row.end(), summary.begin(), summary.end());
+    t.csv += csv_row(row);
+  }
+  return t;
+}
+
+}  // namespace battswarm

@@ -1,0 +1,41 @@
+// Files of a batch folder: CSV helpers, atomic writes and runs.csv assembly (shared by
+// `batch` and `merge`, so a merged folder's runs.csv matches an unsharded batch's byte for byte).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace battswarm {
+
+std::string csv_cell(const std::string& s);  // quoted only when needed
+std::string csv_row(const std::vector<std::string>& cells);
+std::vector<std::string> csv_split(const std::string& line);  // one line, RFC 4180 quotes
+
+// Whole-file helpers; throw std::runtime_error naming the file and the OS reason.
+std::string read_text(const std::filesystem::path& file);
+bool read_text_if_exists(const std::filesystem::path& file, std::string& out);
+// Writes a sibling then renames it over `file`; sync=true also fsyncs (survives power loss).
+void write_text_atomic(const std::filesystem::path& file, const std::string& text, bool sync = true);
+
+// The summary columns of docs/formats.md, in order.
+const std::vector<std::string>& summary_columns();
+
+// A parsed manifest.csv: header (run_id, swept keys..., seed) and one row per run.
+struct Manifest {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+Manifest parse_manifest(const std::string& csv_text);
+
+// runs.csv over the manifest rows for which include(index) holds: run_id,status,swept keys,
+// summary columns; status ok (runs/<id>/summary.csv), failed (runs/<id>.failed) or missing.
+struct RunsTable {
+  std::string csv;
+  int ok = 0, failed = 0, missing = 0;
+};
+RunsTable runs_csv(const std::filesystem::path& batch_dir, const Manifest& manifest,
+                   const std::function<bool(int)>& include);
+
+}  // namespace battswarm

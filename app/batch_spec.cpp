@@ -1,0 +1,332 @@
+// Batch loading: base + inline run config, then the sweep grid x seeds, each run validated.
+#include "app/batch_spec.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "app/batch_files.h"
+#include "sim/config_yaml.h"
+
+namespace battswarm {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One grid dimension: a single swept key, or a zip group of keys varying together.
+struct Dim {
+  std::vector<std::string> keys;
+  std::vector<SourcePos> key_pos;
+  std::vector<std::vector<YAML::Node>> nodes;   // [key][level]
+  std::vector<std::vector<std::string>> texts;  // [key][level], dump form
+  size_t levels() const { return nodes.empty() ? 0 : nodes[0].size(); }
+};
+
+const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos"};
+
+std::string join_list(const std::vector<std::string>& v) {
+  std::string out;
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+  return out;
+}
+
+// Reads a swept list for one key: each value checked by setting it on a copy of the base.
+void read_sweep_list(const YamlDoc& doc, const ConfigBuilder& base, const YamlEntry& e,
+                     const std::string& where, Dim& dim) {
+  if (e.key == "seed")
+    config_fail(doc.pos(e.key_node), where + "seed", "seeds are swept by `seeds:` (expected another key)");
+  if (!is_config_key(e.key)) {
+    ConfigBuilder probe = base;  // reuse the run loader's "unknown key" message
+    probe.set(e.key, doc, e.value, doc.pos(e.key_node));
+  }
+  if (!e.value.IsSequence() || e.value.size() == 0)
+    config_fail(doc.pos(e.value), where + e.key,
+                "expected a non-empty list of values (got " +
+                    (e.value.IsSequence() ? std::string("an empty list") : describe_node(doc, e.value)) + ")");
+  std::vector<YAML::Node> nodes;
+  std::vector<std::string> texts;
+  for (size_t i = 0; i < e.value.size(); ++i) {
+    const YAML::Node v = e.value[i];
+    ConfigBuilder probe = base;
+    probe.set(e.key, doc, v, doc.pos(e.key_node));
+    const std::string text = dump_value(probe.config, e.key);
+    if (std::find(texts.begin(), texts.end(), text) != texts.end())
+      config_fail(doc.pos(v), where + e.key, "duplicate value in the sweep (got " + text + " twice)");
+    nodes.push_back(v);
+    texts.push_back(text);
+  }
+  dim.keys.push_back(e.key);
+  dim.key_pos.push_back(doc.pos(e.key_node));
+  dim.nodes.push_back(nodes);
+  dim.texts.push_back(texts);
+}
+
+Dim read_zip_group(const YamlDoc& doc, const ConfigBuilder& base, const YAML::Node& group) {
+  if (!group.IsMap())
+    config_fail(doc.pos(group), "sweep.zip",
+                "expected a mapping of key paths to equal-length lists (got " + describe_node(doc, group) + ")");
+  Dim dim;
+  std::string first_key;
+  for (const YamlEntry& e : mapping_entries(doc, group, "sweep.zip")) {
+    read_sweep_list(doc, base, e, "sweep.zip.", dim);
+    if (dim.keys.size() == 1) first_key = e.key;
+    else if (dim.nodes.back().size() != dim.nodes.front().size())
+      config_fail(doc.pos(e.value), "sweep.zip." + e.key,
+                  "zipped lists differ in length (got " + std::to_string(dim.nodes.back().size()) +
+                      ", expected " + std::to_string(dim.nodes.front().size()) + " like " + first_key + ")");
+  }
+  if (dim.keys.empty())
+    config_fail(doc.pos(group), "sweep.zip", "empty zip group (expected at least one key)");
+  return dim;
+}
+
+std::vector<uint64_t> read_seeds(const YamlDoc& doc, const YAML::Node& n) {
+  static const std::regex digits("[0-9]+");
+  std::vector<uint64_t> seeds;
+  const auto as_u64 = [&](const YAML::Node& v, const std::string& key, uint64_t max) {
+    if (!v.IsScalar() || v.Tag() == "!" || !std::regex_match(v.Scalar(), digits) ||
+        v.Scalar().size() > 19 || std::stoull(v.Scalar()) > max)
+      config_fail(doc.pos(v), key,
+                  "expected a count or a list of non-negative integers (got " + describe_node(doc, v) + ")");
+    return std::stoull(v.Scalar());
+  };
+  if (n.IsSequence()) {
+    if (n.size() == 0) config_fail(doc.pos(n), "seeds", "expected at least one seed (got an empty list)");
+    for (size_t i = 0; i < n.size(); ++i) {
+      const uint64_t s = as_u64(n[i], "seeds[" + std::to_string(i) + "]", UINT64_MAX / 2);
+      if (std::find(seeds.begin(), seeds.end(), s) != seeds.end())
+        config_fail(doc.pos(n[i]), "seeds[" + std::to_string(i) + "]",
+                    "duplicate seed (got " + std::to_string(s) + " twice)");
+      seeds.push_back(s);
+    }
+    return seeds;
+  }
+  const uint64_t count = as_u64(n, "seeds", 1000000);
+  if (count == 0) config_fail(doc.pos(n), "seeds", "expected at least one seed (got 0)");
+  for (uint64_t s = 0; s < count; ++s) seeds.push_back(s);
+  return seeds;
+}
+
+// A video selector: key path -> value in dump form; "seed" allowed.
+struct Selector {
+  SourcePos pos;
+  std::vector<std::pair<std::string, std::string>> match;
+  bool used = false;
+};
+
+std::vector<Selector> read_videos(const YamlDoc& doc, const ConfigBuilder& base, const YAML::Node& n) {
+  if (!n.IsSequence())
+    config_fail(doc.pos(n), "videos", "expected a list of selectors like {method: null, seed: 0} (got " +
+                                          describe_node(doc, n) + ")");
+  std::vector<Selector> out;
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string where = "videos[" + std::to_string(i) + "]";
+    if (!n[i].IsMap() || n[i].size() == 0)
+      config_fail(doc.pos(n[i]), where, "expected a non-empty mapping of key paths to values (got " +
+                                            describe_node(doc, n[i]) + ")");
+    Selector sel{doc.pos(n[i]), {}, false};
+    for (const YamlEntry& e : mapping_entries(doc, n[i], where)) {
+      ConfigBuilder probe = base;
+      probe.set(e.key, doc, e.value, doc.pos(e.key_node));
+      sel.match.push_back({e.key, dump_value(probe.config, e.key)});
+    }
+    out.push_back(sel);
+  }
+  return out;
+}
+
+std::string sanitize(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    const bool safe = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' ||
+                      c == '+' || c == '-' || c == '=' || c == ',';
+    out += safe ? c : '_';
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string make_run_id(const std::vector<std::string>& keys,
+                        const std::vector<std::string>& values, uint64_t seed) {
+  std::string id;
+  for (size_t i = 0; i < keys.size(); ++i) id += keys[i] + "=" + values[i] + ",";
+  id = sanitize(id + "seed=" + std::to_string(seed));
+  if (id.size() > 200) {
+    // folder names stop at 255 bytes: keep a readable prefix and a hash of the whole id
+    uint64_t h = 1469598103934665603ull;
+    for (char c : id) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    id = id.substr(0, 180) + "-" + hex;
+  }
+  return id;
+}
+
+bool is_batch_file(const std::string& path) {
+  const YamlDoc doc = YamlDoc::from_file(path);
+  if (!doc.root().IsMap()) return false;
+  for (auto it = doc.root().begin(); it != doc.root().end(); ++it) {
+    const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
+    if (k == "base" || k == "run" || k == "sweep" || k == "seeds") return true;
+  }
+  return false;
+}
+
+BatchSpec load_batch(const std::string& path) {
+  const YamlDoc doc = YamlDoc::from_file(path);
+  if (!doc.root().IsMap())
+    config_fail(doc.pos(doc.root()), "", "expected a batch mapping with base/run, sweep, seeds (got " +
+                                             describe_node(doc, doc.root()) + ")");
+  std::map<std::string, YamlEntry> top;
+  for (const YamlEntry& e : mapping_entries(doc, doc.root(), "")) {
+    if (std::find(kBatchKeys.begin(), kBatchKeys.end(), e.key) == kBatchKeys.end())
+      config_fail(doc.pos(e.key_node), e.key, "unknown batch key (expected one of " + join_list(kBatchKeys) + ")");
+    top[e.key] = e;
+  }
+  BatchSpec spec;
+  spec.path = path;
+  spec.name = fs::path(path).stem().string();
+  if (top.count("name")) {
+    const YAML::Node& n = top["name"].value;
+    if (!n.IsScalar() || n.Scalar().empty())
+      config_fail(doc.pos(n), "name", "expected a non-empty string (got " + describe_node(doc, n) + ")");
+    spec.name = n.Scalar();
+  }
+
+  // the base config: a file relative to the batch file, then the inline run config on top
+  ConfigBuilder base;
+  base.first_source = path;
+  if (top.count("base")) {
+    const YAML::Node& n = top["base"].value;
+    if (!n.IsScalar() || n.Scalar().empty())
+      config_fail(doc.pos(n), "base", "expected a run config file name (got " + describe_node(doc, n) + ")");
+    const fs::path base_path = fs::path(path).parent_path() / n.Scalar();
+    std::error_code ec;
+    if (!fs::is_regular_file(base_path, ec))
+      config_fail(doc.pos(n), "base", "no such run config file (got \"" + n.Scalar() +
+                                          "\", expected a file next to the batch: " + base_path.string() + ")");
+    base.apply(YamlDoc::from_file(base_path.string()));
+    base.first_source = base_path.string();
+  }
+  if (top.count("run")) {
+    const YAML::Node& n = top["run"].value;
+    if (!n.IsMap())
+      config_fail(doc.pos(n), "run", "expected a mapping of run config keys (got " + describe_node(doc, n) + ")");
+    base.apply_mapping(doc, n, "");
+  }
+
+  std::vector<Dim> dims;
+  if (top.count("sweep")) {
+    const YAML::Node& n = top["sweep"].value;
+    if (!n.IsMap())
+      config_fail(doc.pos(n), "sweep", "expected a mapping of key paths to lists (got " + describe_node(doc, n) + ")");
+    for (const YamlEntry& e : mapping_entries(doc, n, "sweep")) {
+      if (e.key == "zip") {
+        if (e.value.IsSequence()) {
+          for (size_t i = 0; i < e.value.size(); ++i) dims.push_back(read_zip_group(doc, base, e.value[i]));
+        } else {
+          dims.push_back(read_zip_group(doc, base, e.value));
+        }
+        continue;
+      }
+      Dim d;
+      read_sweep_list(doc, base, e, "sweep.", d);
+      dims.push_back(d);
+    }
+  }
+  for (const Dim& d : dims)
+    for (size_t k = 0; k < d.keys.size(); ++k) {
+      if (std::find(spec.swept_keys.begin(), spec.swept_keys.end(), d.keys[k]) != spec.swept_keys.end())
+        config_fail(d.key_pos[k], "sweep." + d.keys[k], "key swept twice (expected each key once)");
+      spec.swept_keys.push_back(d.keys[k]);
+    }
+
+  std::vector<uint64_t> seeds = {base.config.seed};
+  SourcePos seeds_pos = base.where("seed");
+  if (top.count("seeds")) {
+    seeds = read_seeds(doc, top["seeds"].value);
+    seeds_pos = doc.pos(top["seeds"].value);
+  }
+  std::vector<Selector> videos;
+  if (top.count("videos")) videos = read_videos(doc, base, top["videos"].value);
+
+  // the grid: first swept key outermost, seeds innermost
+  size_t total = seeds.size();
+  for (const Dim& d : dims) total *= d.levels();
+  if (total > 10000000) config_fail(doc.pos(top["sweep"].value), "sweep", "too many runs (got " + std::to_string(total) + ", expected at most 10^7)");
+  std::vector<size_t> level(dims.size(), 0);
+  std::set<std::string> ids;
+  for (size_t r = 0; r < total; ++r) {
+    size_t rest = r / seeds.size();
+    for (size_t d = dims.size(); d-- > 0;) {
+      level[d] = rest % dims[d].levels();
+      rest /= dims[d].levels();
+    }
+    BatchRun run;
+    run.index = static_cast<int>(r);
+    run.seed = seeds[r % seeds.size()];
+    ConfigBuilder b = base;
+    for (size_t d = 0; d < dims.size(); ++d)
+      for (size_t k = 0; k < dims[d].keys.size(); ++k) {
+        b.set(dims[d].keys[k], doc, dims[d].nodes[k][level[d]], dims[d].key_pos[k]);
+        run.values.push_back(dims[d].texts[k][level[d]]);
+      }
+    b.config.seed = run.seed;
+    b.set_at["seed"] = seeds_pos;
+    for (Selector& sel : videos) {
+      const bool match = std::all_of(sel.match.begin(), sel.match.end(), [&](const auto& kv) {
+        return dump_value(b.config, kv.first) == kv.second;
+      });
+      if (!match) continue;
+      sel.used = true;
+      b.config.render.video = true;
+      b.set_at["render.video"] = sel.pos;
+    }
+    run.id = make_run_id(spec.swept_keys, run.values, run.seed);
+    try {
+      b.validate();
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string(e.what()) + " [in run " + run.id + "]");
+    }
+    if (!ids.insert(run.id).second)
+      config_fail(doc.pos(top["sweep"].value), "sweep",
+                  "two runs get the same id (got " + run.id + ", expected values that differ after sanitizing)");
+    run.config = b.config;
+    spec.runs.push_back(std::move(run));
+  }
+  for (const Selector& sel : videos)
+    if (!sel.used) config_fail(sel.pos, "videos", "selector matches no run of the batch (expected swept values)");
+  return spec;
+}
+
+std::string manifest_csv(const BatchSpec& spec) {
+  std::vector<std::string> header = {"run_id"};
+  header.insert(header.end(), spec.swept_keys.begin(), spec.swept_keys.end());
+  header.push_back("seed");
+  std::string out = csv_row(header);
+  for (const BatchRun& r : spec.runs) {
+    std::vector<std::string> row = {r.id};
+    row.insert(row.end(), r.values.begin(), r.values.end());
+    row.push_back(std::to_string(r.seed));
+    out += csv_row(row);
+  }
+  return out;
+}
+
+Shard parse_shard(const std::string& text) {
+  static const std::regex re("([0-9]{1,9})/([0-9]{1,9})");
+  std::smatch m;
+  Shard s;
+  if (std::regex_match(text, m, re)) {
+    s.k = std::stoi(m[1]);
+    s.n = std::stoi(m[2]);
+    if (s.n >= 1 && s.k < s.n) return s;
+  }
+  config_fail({"command line", 1, 1}, "--shard",
+              "bad shard (got \"" + text + "\", expected K/N with 0 <= K < N)");
+}
+
+}  // namespace battswarm

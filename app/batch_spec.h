@@ -1,0 +1,49 @@
+// A batch: a base run config, a sweep grid (with zipped groups), seeds and video selectors,
+// expanded into runs with stable ids. Loading is strict like run configs (sim/config_yaml.h).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/config.h"
+
+namespace battswarm {
+
+struct BatchRun {
+  int index = 0;                    // position in the manifest (grid order, seeds innermost)
+  std::string id;                   // "method=null,swarm.size=16,seed=3", filesystem-safe
+  std::vector<std::string> values;  // swept values as dumped, one per BatchSpec::swept_keys
+  uint64_t seed = 0;
+  RunConfig config;                 // resolved and validated
+};
+
+struct BatchSpec {
+  std::string path;                     // the batch file as given
+  std::string name;                     // `name:` or the file stem
+  std::vector<std::string> swept_keys;  // in sweep order, zip groups in place
+  std::vector<BatchRun> runs;           // manifest order
+};
+
+// Loads, expands and validates every run; throws ConfigError (FILE:LINE:COL: key: ...).
+BatchSpec load_batch(const std::string& path);
+
+// True when a parsed YAML file is a batch (has a top-level base, run, sweep or seeds key).
+bool is_batch_file(const std::string& path);
+
+// The id of one run: "key=value" per swept key then "seed=N", unsafe characters as '_'.
+std::string make_run_id(const std::vector<std::string>& keys,
+                        const std::vector<std::string>& values, uint64_t seed);
+
+// manifest.csv: run_id, one column per swept key, then seed.
+std::string manifest_csv(const BatchSpec& spec);
+
+// --shard K/N: run i belongs to shard K when i % N == K.
+struct Shard {
+  int k = 0;
+  int n = 1;
+  bool contains(int index) const { return index % n == k; }
+};
+Shard parse_shard(const std::string& text);  // throws ConfigError naming "--shard"
+
+}  // namespace battswarm

@@ -1,0 +1,138 @@
+// battswarm merge -o OUT DIR...: combines shard folders of one batch into OUT, refusing
+// folders of different batches, and writes runs.csv over the union.
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "app/batch_files.h"
+#include "app/commands.h"
+#include "app/provenance.h"
+
+namespace battswarm {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MergeRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+bool same_folder(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+}
+
+// Copies a run folder under a temporary name, then renames it: OUT never holds half a run.
+void copy_run(const fs::path& from, const fs::path& to) {
+  const fs::path tmp = to.string() + ".tmp-merge";
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::copy(from, tmp, fs::copy_options::recursive);
+  fs::rename(tmp, to);
+}
+
+}  // namespace
+
+int cmd_merge(const Args& args) {
+  fs::path out;
+  std::vector<fs::path> dirs;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "-o" || args[i] == "--out") {
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "battswarm merge: -o: expected a folder after it\n");
+        return 2;
+      }
+      out = args[++i];
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      std::fprintf(stderr, "battswarm merge: unknown option '%s'\n", args[i].c_str());
+      return 2;
+    } else {
+      dirs.push_back(args[i]);
+    }
+  }
+  if (out.empty() || dirs.empty()) {
+    std::fprintf(stderr, "usage: battswarm merge -o OUT DIR...\n");
+    return 2;
+  }
+  try {
+    // every folder must come from the same batch: same batch.yaml and manifest.csv
+    std::string batch, manifest;
+    for (const fs::path& d : dirs) {
+      std::string b, m;
+      if (!read_text_if_exists(d / "batch.yaml", b) || !read_text_if_exists(d / "manifest.csv", m))
+        throw MergeRefused(d.string() + ": not a batch folder (expected batch.yaml and manifest.csv)");
+      if (batch.empty()) {
+        batch = b;
+        manifest = m;
+      } else if (b != batch) {
+        throw MergeRefused(d.string() + "/batch.yaml differs from " + dirs[0].string() +
+                           "/batch.yaml (expected shards of one batch)");
+      } else if (m != manifest) {
+        throw MergeRefused(d.string() + "/manifest.csv differs from " + dirs[0].string() + "/manifest.csv");
+      }
+    }
+    std::string old;
+    if (read_text_if_exists(out / "batch.yaml", old) && old != batch)
+      throw MergeRefused((out / "batch.yaml").string() + " differs from the merged folders' batch.yaml");
+    fs::create_directories(out / "runs");
+    fs::create_directories(out / "configs");
+    write_text_atomic(out / "batch.yaml", batch);
+    write_text_atomic(out / "manifest.csv", manifest);
+    const Manifest parsed = parse_manifest(manifest);
+    std::set<std::string> ids;
+    for (const auto& row : parsed.rows) ids.insert(row[0]);
+
+    int copied = 0;
+    for (const fs::path& d : dirs) {
+      if (same_folder(d, out)) continue;
+      if (fs::is_directory(d / "configs"))
+        for (const auto& e : fs::directory_iterator(d / "configs")) {
+          const fs::path to = out / "configs" / e.path().filename();
+          if (!fs::exists(to)) fs::copy_file(e.path(), to);
+        }
+      if (!fs::is_directory(d / "runs")) continue;
+      for (const auto& e : fs::directory_iterator(d / "runs")) {
+        const std::string name = e.path().filename().string();
+        if (e.is_directory() && ids.count(name)) {
+          if (fs::is_directory(out / "runs" / name)) continue;
+          copy_run(e.path(), out / "runs" / name);
+          fs::remove(out / "runs" / (name + ".failed"));
+          ++copied;
+        } else if (name.ends_with(".failed") && ids.count(name.substr(0, name.size() - 7))) {
+          // a failure counts only while no shard has the run finished
+          const std::string id = name.substr(0, name.size() - 7);
+          if (!fs::is_directory(out / "runs" / id) && !fs::exists(out / "runs" / name))
+            fs::copy_file(e.path(), out / "runs" / name);
+        }
+      }
+    }
+    Provenance prov;
+    prov.kind = "batch";
+    prov.command = {"battswarm", "merge"};
+    prov.command.insert(prov.command.end(), args.begin(), args.end());
+    prov.started_at = utc_now();
+    const RunsTable table = runs_csv(out, parsed, [](int) { return true; });
+    write_text_atomic(out / "runs.csv", table.csv);
+    for (const fs::path& d : dirs)
+      if (!same_folder(d, out)) {
+        const std::string line = utc_now() + " merged " + d.string() + "\n";
+        std::string log;
+        read_text_if_exists(out / "jobs.log", log);
+        write_text_atomic(out / "jobs.log", log + line, false);
+      }
+    prov.ended_at = utc_now();
+    write_provenance(prov, out);
+    std::fprintf(stderr, "merged %zu folders into %s: %d runs copied; %d ok, %d failed, %d missing -> %s\n",
+                 dirs.size(), out.c_str(), copied, table.ok, table.failed, table.missing,
+                 (out / "runs.csv").c_str());
+    return table.failed + table.missing > 0 ? 1 : 0;
+  } catch (const MergeRefused& e) {
+    std::fprintf(stderr, "battswarm merge: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm merge: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace battswarm

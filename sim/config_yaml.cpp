@@ -1,0 +1,772 @@
+// Strict config loading by visitors over visit_fields(): a reader (YAML node -> field), a
+// dumper (field -> YAML text), a path finder (one key path) and a range checker.
+#include "sim/config_yaml.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <type_traits>
+
+namespace battswarm {
+namespace {
+
+std::string join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+std::string join_list(const std::vector<std::string>& items) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  return out;
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> segs;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = path.find('.', start);
+    segs.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return segs;
+}
+
+// YAML words that a plain scalar would not read back as a string.
+bool yaml_reserved(const std::string& s) {
+  static const std::set<std::string> words = {"null", "Null", "NULL", "~",     "true", "True",
+                                              "TRUE", "false", "False", "FALSE", "yes",  "Yes",
+                                              "YES",  "no",    "No",    "NO",    "on",   "On",
+                                              "ON",   "off",   "Off",   "OFF",   "y",    "Y",
+                                              "n",    "N"};
+  return words.count(s) > 0;
+}
+
+std::string yaml_quote(const std::string& s) {
+  bool plain = !s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_' ||
+                              s[0] == '/' || s[0] == '.') &&
+               !yaml_reserved(s);
+  for (char ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && !std::strchr("_+./-", ch)) plain = false;
+  if (plain) return s;
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+// Field values as YAML text, one overload per field type.
+std::string value_text(int v) { return std::to_string(v); }
+std::string value_text(uint64_t v) { return std::to_string(v); }
+std::string value_text(double v) { return format_double(v); }
+std::string value_text(bool v) { return v ? "true" : "false"; }
+std::string value_text(const std::string& v) { return yaml_quote(v); }
+std::string value_text(const Vec2& v) {
+  return "{x: " + format_double(v.x) + ", y: " + format_double(v.y) + "}";
+}
+std::string value_text(const std::vector<double>& v) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format_double(v[i]);
+  return out + "]";
+}
+
+template <class T> std::string type_text() {
+  if constexpr (std::is_same_v<T, int>) return "integer";
+  if constexpr (std::is_same_v<T, uint64_t>) return "non-negative integer";
+  if constexpr (std::is_same_v<T, double>) return "number";
+  if constexpr (std::is_same_v<T, bool>) return "bool";
+  if constexpr (std::is_same_v<T, std::string>) return "string";
+  if constexpr (std::is_same_v<T, Vec2>) return "x/y mapping";
+  if constexpr (std::is_same_v<T, std::vector<double>>) return "list of numbers";
+  return "?";
+}
+
+std::string range_text(const Range& r) {
+  const bool lo = std::isfinite(r.min), hi = std::isfinite(r.max);
+  if (!lo && !hi) return "";
+  if (!hi) return r.min == kPositive.min ? "> 0" : ">= " + format_double(r.min);
+  if (!lo) return "<= " + format_double(r.max);
+  return "[" + format_double(r.min) + ", " + format_double(r.max) + "]";
+}
+
+bool in_range(double v, const Range& r) { return v >= r.min && v <= r.max; }
+
+std::string expected_in(const Range& r) {
+  const std::string t = range_text(r);
+  return t.empty() ? "any value" : (t[0] == '[' ? "a value in " + t : "a value " + t);
+}
+
+// The key names a struct's visit_fields() lists, for "unknown key (expected one of ...)".
+struct NameVisitor {
+  std::vector<std::string> names;
+  template <class T> void operator()(const char* key, T&, Range = kAny) { names.push_back(key); }
+  template <class S> void section(const char* key, S&) { names.push_back(key); }
+};
+template <class S> std::vector<std::string> names_of() {
+  S tmp{};
+  NameVisitor nv;
+  visit_fields(nv, tmp);
+  return nv.names;
+}
+
+// Reads one YAML node into one field, strictly, and records where it was set.
+struct Reader {
+  ConfigBuilder& b;
+  const YamlDoc& doc;
+
+  [[noreturn]] void bad(const YAML::Node& n, const std::string& path, const std::string& expected) {
+    config_fail(doc.pos(n), path, "expected " + expected + " (got " + describe_node(doc, n) + ")");
+  }
+  std::string plain_scalar(const YAML::Node& n, const std::string& path,
+                           const std::string& expected) {
+    // a quoted "16" is a string on purpose; numbers and bools must be plain
+    if (!n.IsScalar() || n.Tag() == "!") bad(n, path, expected);
+    return n.Scalar();
+  }
+  void check_range(const YAML::Node& n, const std::string& path, double v, const Range& r) {
+    if (!in_range(v, r))
+      config_fail(doc.pos(n), path,
+                  "out of range (got " + n.Scalar() + ", expected " + expected_in(r) + ")");
+  }
+  void mark(const YAML::Node& n, const std::string& path) { b.set_at[path] = doc.pos(n); }
+
+  void read(const YAML::Node& n, const std::string& path, int& v, const Range& r) {
+    const std::string s = plain_scalar(n, path, "an integer");
+    static const std::regex re("[-+]?[0-9]+");
+    if (!std::regex_match(s, re)) bad(n, path, "an integer");
+    long long x = 0;
+    const char* first = s.data() + (s[0] == '+' ? 1 : 0);
+    const auto res = std::from_chars(first, s.data() + s.size(), x);
+    if (res.ec != std::errc() || x < std::numeric_limits<int>::min() ||
+        x > std::numeric_limits<int>::max())
+      config_fail(doc.pos(n), path, "out of range (got " + s + ", expected " + expected_in(r) + ")");
+    check_range(n, path, static_cast<double>(x), r);
+    v = static_cast<int>(x);
+    mark(n, path);
+  }
+  void read(const YAML::Node& n, const std::string& path, uint64_t& v, const Range& r) {
+    const std::string s = plain_scalar(n, path, "a non-negative integer");
+    static const std::regex re("[+]?[0-9]+");
+    if (!std::regex_match(s, re)) bad(n, path, "a non-negative integer");
+    unsigned long long x = 0;
+    const char* first = s.data() + (s[0] == '+' ? 1 : 0);
+    const auto res = std::from_chars(first, s.data() + s.size(), x);
+    if (res.ec != std::errc())
+      config_fail(doc.pos(n), path, "out of range (got " + s + ", expected at most 2^64-1)");
+    check_range(n, path, static_cast<double>(x), r);
+    v = x;
+    mark(n, path);
+  }
+  double number(const YAML::Node& n, const std::string& path, const Range& r) {
+    const std::string s = plain_scalar(n, path, "a number");
+    errno = 0;
+    char* end = nullptr;
+    const double x = std::strtod(s.c_str(), &end);
+    const bool hex = s.find_first_of("xX") != std::string::npos;
+    if (s.empty() || end != s.c_str() + s.size() || hex) bad(n, path, "a number");
+    if (!std::isfinite(x) || errno == ERANGE) bad(n, path, "a finite number");
+    check_range(n, path, x, r);
+    return x;
+  }
+  void read(const YAML::Node& n, const std::string& path, double& v, const Range& r) {
+    v = number(n, path, r);
+    mark(n, path);
+  }
+  void read(const YAML::Node& n, const std::string& path, bool& v, const Range&) {
+    const std::string s = plain_scalar(n, path, "true or false");
+    if (s == "true" || s == "True" || s == "TRUE") v = true;
+    else if (s == "false" || s == "False" || s == "FALSE") v = false;
+    else bad(n, path, "true or false");
+    mark(n, path);
+  }
+  void read(const YAML::Node& n, const std::string& path, std::string& v, const Range&) {
+    if (!n.IsScalar() && !n.IsNull()) bad(n, path, "a string");
+    v = doc.scalar_text(n);
+    mark(n, path);
+  }
+  void read(const YAML::Node& n, const std::string& path, Vec2& v, const Range&) {
+    if (!n.IsMap()) bad(n, path, "a mapping {x: .., y: ..}");
+    read_section(n, path, v);
+    mark(n, path);
+  }
+  void read(const YAML::Node& n, const std::string& path, std::vector<double>& v, const Range& r) {
+    if (!n.IsSequence()) bad(n, path, "a list of numbers");
+    std::vector<double> out;
+    for (size_t i = 0; i < n.size(); ++i)
+      out.push_back(number(n[i], path + "[" + std::to_string(i) + "]", r));
+    v = out;
+    mark(n, path);
+  }
+  template <class S> void read_section(const YAML::Node& n, const std::string& path, S& s);
+};
+
+// Applies the entries of one mapping to the fields of one struct.
+struct LoadVisitor {
+  Reader& rd;
+  std::string prefix;
+  std::map<std::string, YAML::Node> values;
+  template <class T> void operator()(const char* key, T& v, Range r = kAny) {
+    const auto it = values.find(key);
+    if (it != values.end()) rd.read(it->second, join(prefix, key), v, r);
+  }
+  template <class S> void section(const char* key, S& s) {
+    const auto it = values.find(key);
+    if (it != values.end()) rd.read_section(it->second, join(prefix, key), s);
+  }
+};
+
+template <class S> void Reader::read_section(const YAML::Node& n, const std::string& path, S& s) {
+  if (n.IsNull() && doc.scalar_text(n).empty()) return;  // `arena:` with nothing under it
+  if (!n.IsMap()) bad(n, path, "a mapping");
+  const std::vector<std::string> names = names_of<S>();
+  LoadVisitor lv{*this, path, {}};
+  for (const YamlEntry& e : mapping_entries(doc, n, path)) {
+    if (std::find(names.begin(), names.end(), e.key) == names.end())
+      config_fail(doc.pos(e.key_node), join(path, e.key),
+                  "unknown key (expected one of " + join_list(names) + ")");
+    lv.values[e.key] = e.value;
+  }
+  visit_fields(lv, s);
+}
+
+// Finds one key path and hands the field to F (leaf or section).
+template <class F> struct PathVisitor {
+  const std::vector<std::string>& segs;
+  size_t depth;
+  F& f;
+  std::string prefix;
+  bool found = false;
+  template <class T> void operator()(const char* key, T& v, Range r = kAny) {
+    if (found || segs[depth] != key) return;
+    const std::string path = join(prefix, key);
+    if (depth + 1 == segs.size()) {
+      found = true;
+      f.leaf(path, v, r);
+    } else if constexpr (std::is_same_v<T, Vec2>) {
+      PathVisitor sub{segs, depth + 1, f, path};
+      visit_fields(sub, v);
+      found = sub.found;
+    }
+  }
+  template <class S> void section(const char* key, S& s) {
+    if (found || segs[depth] != key) return;
+    const std::string path = join(prefix, key);
+    if (depth + 1 == segs.size()) {
+      found = true;
+      f.section(path, s);
+      return;
+    }
+    PathVisitor sub{segs, depth + 1, f, path};
+    visit_fields(sub, s);
+    found = sub.found;
+  }
+};
+
+template <class F> bool visit_path(RunConfig& c, const std::string& path, F& f) {
+  const std::vector<std::string> segs = split_path(path);
+  PathVisitor<F> pv{segs, 0, f, ""};
+  visit_fields(pv, c);
+  return pv.found;
+}
+
+struct SetAction {
+  Reader& rd;
+  const YAML::Node& node;
+  template <class T> void leaf(const std::string& path, T& v, const Range& r) {
+    rd.read(node, path, v, r);
+  }
+  template <class S> void section(const std::string& path, S& s) { rd.read_section(node, path, s); }
+};
+
+// Dumps in block style for files, flow style for single values.
+struct DumpVisitor {
+  std::string out;
+  int indent = 0;
+  template <class T> void operator()(const char* key, T& v, Range = kAny) {
+    out += std::string(indent, ' ') + key + ": " + value_text(v) + "\n";
+  }
+  template <class S> void section(const char* key, S& s) {
+    out += std::string(indent, ' ') + key + ":\n";
+    indent += 2;
+    visit_fields(*this, s);
+    indent -= 2;
+  }
+};
+struct FlowVisitor {
+  std::string out;
+  template <class T> void operator()(const char* key, T& v, Range = kAny) {
+    out += (out.empty() ? "" : ", ") + std::string(key) + ": " + value_text(v);
+  }
+  template <class S> void section(const char* key, S& s) {
+    FlowVisitor sub;
+    visit_fields(sub, s);
+    out += (out.empty() ? "" : ", ") + std::string(key) + ": {" + sub.out + "}";
+  }
+};
+struct ValueTextAction {
+  std::string text;
+  template <class T> void leaf(const std::string&, T& v, const Range&) { text = value_text(v); }
+  template <class S> void section(const std::string&, S& s) {
+    FlowVisitor fv;
+    visit_fields(fv, s);
+    text = "{" + fv.out + "}";
+  }
+};
+
+struct KeysVisitor {
+  std::vector<ConfigKey> keys;
+  std::string prefix;
+  template <class T> void operator()(const char* key, T& v, Range r = kAny) {
+    const std::string path = join(prefix, key);
+    keys.push_back({path, type_text<T>(), value_text(v), range_text(r), false});
+    if constexpr (std::is_same_v<T, Vec2>) {
+      keys.push_back({path + ".x", "number", format_double(v.x), "", false});
+      keys.push_back({path + ".y", "number", format_double(v.y), "", false});
+    }
+  }
+  template <class S> void section(const char* key, S& s) {
+    const std::string path = join(prefix, key);
+    keys.push_back({path, "section", "", "", true});
+    const std::string saved = prefix;
+    prefix = path;
+    visit_fields(*this, s);
+    prefix = saved;
+  }
+};
+
+// Re-checks every range on a complete config (configs built in code never went through Reader).
+struct RangeVisitor {
+  const ConfigBuilder& b;
+  std::string prefix;
+  void check(const std::string& path, double v, const Range& r) {
+    if (!in_range(v, r))
+      config_fail(b.where(path), path,
+                  "out of range (got " + format_double(v) + ", expected " + expected_in(r) + ")");
+  }
+  template <class T> void operator()(const char* key, T& v, Range r = kAny) {
+    const std::string path = join(prefix, key);
+    if constexpr (std::is_same_v<T, int> || std::is_same_v<T, double> ||
+                  std::is_same_v<T, uint64_t>) {
+      check(path, static_cast<double>(v), r);
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      for (size_t i = 0; i < v.size(); ++i) check(path + "[" + std::to_string(i) + "]", v[i], r);
+    } else if constexpr (std::is_same_v<T, Vec2>) {
+      check(path + ".x", v.x, Range{-1e9, 1e9});
+      check(path + ".y", v.y, Range{-1e9, 1e9});
+    }
+  }
+  template <class S> void section(const char* key, S& s) {
+    RangeVisitor sub{b, join(prefix, key)};
+    visit_fields(sub, s);
+  }
+};
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::string cur;
+  for (char ch : text) {
+    if (ch == '\n') {
+      lines.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  lines.push_back(cur);
+  return lines;
+}
+
+bool looks_numeric(const std::string& s) {
+  static const std::regex re("[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?");
+  return std::regex_match(s, re);
+}
+
+}  // namespace
+
+void config_fail(const SourcePos& pos, const std::string& key, const std::string& what) {
+  std::string msg = pos.file + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.col) + ": ";
+  if (!key.empty()) msg += key + ": ";
+  throw ConfigError(msg + what);
+}
+
+std::string format_double(double value) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, res.ptr);
+}
+
+// ---- YamlDoc ----
+
+YamlDoc YamlDoc::from_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) config_fail({path, 1, 1}, "", std::string("cannot open the file (") + std::strerror(errno) + ")");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) config_fail({path, 1, 1}, "", "cannot read the file");
+  YamlDoc doc = from_text(ss.str(), path);
+  if (doc.root_.IsNull() && doc.scalar_text(doc.root_).empty())
+    config_fail({path, 1, 1}, "", "the file is empty (expected a mapping of config keys)");
+  return doc;
+}
+
+YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, int line,
+                           int col_offset) {
+  YamlDoc doc;
+  doc.source_ = source;
+  doc.lines_ = split_lines(text);
+  doc.line_ = line;
+  doc.col_offset_ = col_offset;
+  try {
+    doc.root_ = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    config_fail(doc.pos(e.mark), "", "YAML syntax error: " + e.msg);
+  }
+  return doc;
+}
+
+SourcePos YamlDoc::pos(const YAML::Mark& m) const {
+  if (m.is_null() || m.line < 0) return {source_, line_ > 0 ? line_ : 1, col_offset_ + 1};
+  if (line_ > 0) return {source_, line_, (m.line == 0 ? col_offset_ : 0) + m.column + 1};
+  return {source_, m.line + 1, m.column + 1};
+}
+
+std::string YamlDoc::scalar_text(const YAML::Node& n) const {
+  if (n.IsScalar()) return n.Scalar();
+  if (!n.IsNull()) return "";
+  // yaml-cpp forgets how a null was spelled: read the token at its mark
+  const YAML::Mark m = n.Mark();
+  if (m.is_null() || m.line < 0 || static_cast<size_t>(m.line) >= lines_.size()) return "";
+  const std::string& l = lines_[static_cast<size_t>(m.line)];
+  size_t end = static_cast<size_t>(m.column);
+  while (end < l.size() && !std::isspace(static_cast<unsigned char>(l[end])) &&
+         !std::strchr(",]}#", l[end]))
+    ++end;
+  const std::string tok = m.column <= static_cast<int>(l.size()) ? l.substr(static_cast<size_t>(m.column), end - static_cast<size_t>(m.column)) : "";
+  return (tok == "null" || tok == "Null" || tok == "NULL" || tok == "~") ? tok : "";
+}
+
+std::string describe_node(const YamlDoc& doc, const YAML::Node& n) {
+  if (n.IsMap()) return "a mapping";
+  if (n.IsSequence()) return "a list";
+  if (n.IsNull()) {
+    const std::string t = doc.scalar_text(n);
+    return t.empty() ? "an empty value" : t;
+  }
+  if (!n.IsScalar()) return "nothing";
+  const std::string s = n.Scalar();
+  if (n.Tag() != "!" && (looks_numeric(s) || s == "true" || s == "false")) return s;
+  return "\"" + s + "\"";
+}
+
+std::vector<YamlEntry> mapping_entries(const YamlDoc& doc, const YAML::Node& mapping,
+                                       const std::string& path) {
+  std::vector<YamlEntry> out;
+  std::set<std::string> seen;
+  for (auto it = mapping.begin(); it != mapping.end(); ++it) {
+    const YAML::Node k = it->first;
+    if (!k.IsScalar())
+      config_fail(doc.pos(k), path, "expected a key name (got " + describe_node(doc, k) + ")");
+    const std::string key = k.Scalar();
+    if (!seen.insert(key).second)
+      config_fail(doc.pos(k), join(path, key), "duplicate key (expected each key once)");
+    out.push_back({key, k, it->second});
+  }
+  return out;
+}
+
+// ---- keys ----
+
+const std::vector<ConfigKey>& config_keys() {
+  static const std::vector<ConfigKey> keys = [] {
+    RunConfig c;
+    KeysVisitor kv;
+    visit_fields(kv, c);
+    return kv.keys;
+  }();
+  return keys;
+}
+
+bool is_config_key(const std::string& path) {
+  for (const ConfigKey& k : config_keys())
+    if (k.path == path) return true;
+  return false;
+}
+
+std::string dump_value(const RunConfig& config, const std::string& key_path) {
+  RunConfig c = config;
+  ValueTextAction a;
+  if (!visit_path(c, key_path, a)) throw std::logic_error("dump_value: no key " + key_path);
+  return a.text;
+}
+
+// ---- ConfigBuilder ----
+
+void ConfigBuilder::apply(const YamlDoc& doc) {
+  if (first_source == "<defaults>") first_source = doc.source();
+  const YAML::Node& root = doc.root();
+  if (!root.IsMap())
+    config_fail(doc.pos(root), "",
+                "expected a mapping of config keys (got " + describe_node(doc, root) + ")");
+  apply_mapping(doc, root, "");
+}
+
+void ConfigBuilder::apply_mapping(const YamlDoc& doc, const YAML::Node& mapping,
+                                  const std::string& prefix) {
+  Reader rd{*this, doc};
+  if (prefix.empty()) {
+    if (!mapping.IsMap()) rd.bad(mapping, "", "a mapping of config keys");
+    const std::vector<std::string> names = names_of<RunConfig>();
+    LoadVisitor lv{rd, "", {}};
+    for (const YamlEntry& e : mapping_entries(doc, mapping, "")) {
+      if (std::find(names.begin(), names.end(), e.key) == names.end())
+        config_fail(doc.pos(e.key_node), e.key,
+                    "unknown key (expected one of " + join_list(names) + ")");
+      lv.values[e.key] = e.value;
+    }
+    visit_fields(lv, config);
+    return;
+  }
+  set(prefix, doc, mapping, doc.pos(mapping));
+}
+
+void ConfigBuilder::set(const std::string& key_path, const YamlDoc& doc, const YAML::Node& value,
+                        const SourcePos& key_pos) {
+  if (!is_config_key(key_path)) {
+    // name the keys one level up, so a typo shows its neighbours
+    std::string parent = key_path.substr(0, key_path.rfind('.') == std::string::npos ? 0 : key_path.rfind('.'));
+    while (!parent.empty() && !is_config_key(parent))
+      parent = parent.substr(0, parent.rfind('.') == std::string::npos ? 0 : parent.rfind('.'));
+    std::vector<std::string> near;
+    for (const ConfigKey& k : config_keys()) {
+      const std::string rest = parent.empty() ? k.path : (k.path.rfind(parent + ".", 0) == 0 ? k.path.substr(parent.size() + 1) : "");
+      if (!rest.empty() && rest.find('.') == std::string::npos) near.push_back(rest);
+    }
+    config_fail(key_pos, key_path, "unknown key (expected one of " + join_list(near) +
+                                       (parent.empty() ? "" : " under " + parent) + ")");
+  }
+  Reader rd{*this, doc};
+  SetAction a{rd, value};
+  visit_path(config, key_path, a);
+}
+
+void ConfigBuilder::apply_override(const std::string& text, int index) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    config_fail({"<override>", index, 1}, "",
+                "expected key.path=value (got \"" + text + "\")");
+  const std::string key = text.substr(0, eq);
+  const YamlDoc doc =
+      YamlDoc::from_text(text.substr(eq + 1), "<override>", index, static_cast<int>(eq) + 1);
+  set(key, doc, doc.root(), {"<override>", index, 1});
+}
+
+SourcePos ConfigBuilder::where(const std::string& key_path) const {
+  const auto it = set_at.find(key_path);
+  if (it != set_at.end()) return it->second;
+  return {first_source, 1, 1};
+}
+
+namespace {
+
+// The first of several keys that was set explicitly, so a cross-field error points at it.
+std::pair<std::string, SourcePos> where_any(const ConfigBuilder& b,
+                                            const std::vector<std::string>& keys) {
+  for (auto it = keys.rbegin(); it != keys.rend(); ++it)
+    if (b.set_at.count(*it)) return {*it, b.set_at.at(*it)};
+  return {keys.front(), b.where(keys.front())};
+}
+
+void check_name(const ConfigBuilder& b, const std::string& key, const std::string& value,
+                const std::vector<std::string>& allowed) {
+  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end())
+    config_fail(b.where(key), key,
+                "unknown name (got \"" + value + "\", expected one of " + join_list(allowed) + ")");
+}
+
+std::string f(double v) { return format_double(v); }
+
+}  // namespace
+
+// Margin (m) added to the robot radius in the packing rule: room to move between robots.
+constexpr double kPackingMargin = 0.05;
+
+void ConfigBuilder::validate() const {
+  const RunConfig& c = config;
+  RunConfig copy = c;
+  RangeVisitor rv{*this, ""};
+  visit_fields(rv, copy);
+
+  check_name(*this, "method", c.method, method_names());
+  check_name(*this, "resources.distribution", c.resources.distribution,
+             {"single_source", "uniform", "clusters", "powerlaw"});
+  check_name(*this, "swarm.placement", c.swarm.placement, {"nest", "scatter"});
+  check_name(*this, "swarm.fidelity", c.swarm.fidelity, {"planar", "full"});
+  check_name(*this, "render.camera", c.render.camera, {"top", "overview", "follow"});
+
+  // fail(keys, what): the error points at the last-set of the involved keys
+  auto fail = [&](const std::vector<std::string>& keys, const std::string& what) {
+    const auto [key, pos] = where_any(*this, keys);
+    config_fail(pos, key, what);
+  };
+  const AdaptiveConfig& a = c.adaptive;
+  if (a.EL_init + a.C_init > 1.0)
+    fail({"adaptive.EL_init", "adaptive.C_init"},
+         "EL_init + C_init exceeds a full battery (got " + f(a.EL_init) + " + " + f(a.C_init) +
+             " = " + f(a.EL_init + a.C_init) + ", expected <= 1)");
+  if (a.EL_min + a.C_min > 1.0)
+    fail({"adaptive.EL_min", "adaptive.C_min"},
+         "EL_min + C_min exceeds a full battery (got " + f(a.EL_min) + " + " + f(a.C_min) +
+             ", expected <= 1)");
+  if (a.EL_init < a.EL_min)
+    fail({"adaptive.EL_min", "adaptive.EL_init"},
+         "EL_init is below EL_min (got " + f(a.EL_init) + " < " + f(a.EL_min) + ", expected EL_min <= EL_init)");
+  if (a.C_init < a.C_min)
+    fail({"adaptive.C_min", "adaptive.C_init"},
+         "C_init is below C_min (got " + f(a.C_init) + " < " + f(a.C_min) + ", expected C_min <= C_init)");
+
+  const ArenaConfig& ar = c.arena;
+  const double nx0 = ar.nest_center.x - ar.nest_size.x / 2, nx1 = ar.nest_center.x + ar.nest_size.x / 2;
+  const double ny0 = ar.nest_center.y - ar.nest_size.y / 2, ny1 = ar.nest_center.y + ar.nest_size.y / 2;
+  if (ar.nest_size.x <= 0 || ar.nest_size.y <= 0)
+    fail({"arena.nest_size"}, "nest size must be positive (got " + value_text(ar.nest_size) +
+                                  ", expected x > 0 and y > 0)");
+  if (nx0 < 0 || ny0 < 0 || nx1 > ar.size_x || ny1 > ar.size_y)
+    fail({"arena.size_x", "arena.size_y", "arena.nest_size", "arena.nest_center"},
+         "the nest is not inside the arena (got nest x in [" + f(nx0) + ", " + f(nx1) + "], y in [" +
+             f(ny0) + ", " + f(ny1) + "], expected within [0, " + f(ar.size_x) + "] x [0, " +
+             f(ar.size_y) + "])");
+
+  const ResourcesConfig& rs = c.resources;
+  if (2 * rs.wall_margin >= std::min(ar.size_x, ar.size_y))
+    fail({"resources.wall_margin"}, "wall margin leaves no floor (got " + f(rs.wall_margin) +
+                                        ", expected < half the arena's smaller side)");
+  if (rs.distribution == "single_source") {
+    if (rs.band_x_min > rs.band_x_max)
+      fail({"resources.band_x_min", "resources.band_x_max"},
+           "empty resource band (got band_x_min " + f(rs.band_x_min) + " > band_x_max " +
+               f(rs.band_x_max) + ", expected min <= max)");
+    if (rs.band_x_min < rs.wall_margin || rs.band_x_max > ar.size_x - rs.wall_margin)
+      fail({"arena.size_x", "resources.wall_margin", "resources.band_x_min", "resources.band_x_max"},
+           "resource band outside the arena (got [" + f(rs.band_x_min) + ", " + f(rs.band_x_max) +
+               "], expected within [" + f(rs.wall_margin) + ", " + f(ar.size_x - rs.wall_margin) +
+               "], the arena less the wall margin)");
+    if (rs.band_x_min >= nx0 && rs.band_x_max <= nx1 && ny0 <= rs.wall_margin &&
+        ny1 >= ar.size_y - rs.wall_margin)
+      fail({"resources.band_x_min", "resources.band_x_max"},
+           "the resource band lies inside the nest (got [" + f(rs.band_x_min) + ", " +
+               f(rs.band_x_max) + "], expected some floor outside the nest)");
+  }
+
+  const SwarmConfig& sw = c.swarm;
+  double free_area = ar.size_x * ar.size_y;
+  if (sw.placement == "scatter") {
+    const Vec2 lo = sw.scatter_min, hi = sw.scatter_max;
+    if (lo.x >= hi.x || lo.y >= hi.y)
+      fail({"swarm.scatter_min", "swarm.scatter_max"},
+           "empty scatter box (got min " + value_text(lo) + ", max " + value_text(hi) +
+               ", expected min < max in x and y)");
+    if (lo.x < 0 || lo.y < 0 || hi.x > ar.size_x || hi.y > ar.size_y)
+      fail({"arena.size_x", "arena.size_y", "swarm.scatter_min", "swarm.scatter_max"},
+           "scatter box outside the arena (got " + value_text(lo) + " to " + value_text(hi) +
+               ", expected within [0, " + f(ar.size_x) + "] x [0, " + f(ar.size_y) + "])");
+    free_area = (hi.x - lo.x) * (hi.y - lo.y);
+  }
+  const double per_robot = std::numbers::pi * std::pow(c.robot.radius + kPackingMargin, 2);
+  const int max_robots = static_cast<int>(std::floor(0.5 * free_area / per_robot));
+  if (sw.size > max_robots)
+    fail({"robot.radius", "arena.size_x", "arena.size_y", "swarm.size"},
+         "more robots than fit in the arena (got " + std::to_string(sw.size) +
+             ", expected at most " + std::to_string(max_robots) +
+             ": N*pi*(radius+0.05 m)^2 <= half of the " + f(free_area) + " m^2 placement area)");
+
+  if (c.robot.speed > c.robot.max_wheel_speed)
+    fail({"robot.max_wheel_speed", "robot.speed"},
+         "cruise speed above the wheel speed limit (got " + f(c.robot.speed) + " > " +
+             f(c.robot.max_wheel_speed) + ", expected speed <= max_wheel_speed)");
+
+  const LabellaConfig& lb = c.labella;
+  if (!(lb.P_min <= lb.P_init && lb.P_init <= lb.P_max))
+    fail({"labella.P_min", "labella.P_max", "labella.P_init"},
+         "P_init outside [P_min, P_max] (got " + f(lb.P_min) + " <= " + f(lb.P_init) + " <= " +
+             f(lb.P_max) + " false, expected P_min <= P_init <= P_max)");
+  const LiuConfig& lu = c.liu;
+  if (!(lu.Ts_min_s <= lu.Ts_init_s && lu.Ts_init_s <= lu.Ts_max_s))
+    fail({"liu.Ts_min_s", "liu.Ts_max_s", "liu.Ts_init_s"},
+         "Ts_init_s outside [Ts_min_s, Ts_max_s] (got " + f(lu.Ts_min_s) + " <= " +
+             f(lu.Ts_init_s) + " <= " + f(lu.Ts_max_s) +
+             " false, expected Ts_min_s <= Ts_init_s <= Ts_max_s)");
+
+  if (c.stop.time_limit_s * c.physics.control_hz < 1.0)
+    fail({"physics.control_hz", "stop.time_limit_s"},
+         "the run would have no tick (got " + f(c.stop.time_limit_s) + " s at " +
+             f(c.physics.control_hz) + " Hz, expected time_limit_s * control_hz >= 1)");
+
+  const RenderConfig& rn = c.render;
+  if (rn.camera == "follow" && rn.follow_robot >= sw.size)
+    fail({"swarm.size", "render.follow_robot"},
+         "no such robot to follow (got " + std::to_string(rn.follow_robot) + ", expected < swarm.size " +
+             std::to_string(sw.size) + ")");
+  for (size_t i = 0; i < rn.frames_at_s.size(); ++i)
+    if (rn.frames_at_s[i] > c.stop.time_limit_s)
+      fail({"stop.time_limit_s", "render.frames_at_s"},
+           "a still after the end of the run (got render.frames_at_s[" + std::to_string(i) +
+               "] = " + f(rn.frames_at_s[i]) + ", expected <= stop.time_limit_s " +
+               f(c.stop.time_limit_s) + ")");
+  if (rn.video && (rn.width % 2 || rn.height % 2))
+    fail({"render.width", "render.height"},
+         "H.264 video needs an even frame size (got " + std::to_string(rn.width) + "x" +
+             std::to_string(rn.height) + ", expected even width and height)");
+}
+
+// ---- the original entry points ----
+
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigBuilder b;
+  b.apply(YamlDoc::from_file(path));
+  for (size_t i = 0; i < overrides.size(); ++i) b.apply_override(overrides[i], static_cast<int>(i) + 1);
+  b.validate();
+  return b.config;
+}
+
+RunConfig parse_run_config(const std::string& yaml_text, const std::string& source,
+                           const std::vector<std::string>& overrides) {
+  ConfigBuilder b;
+  const YamlDoc doc = YamlDoc::from_text(yaml_text, source);
+  if (!(doc.root().IsNull() && doc.scalar_text(doc.root()).empty())) b.apply(doc);
+  b.first_source = source;
+  for (size_t i = 0; i < overrides.size(); ++i) b.apply_override(overrides[i], static_cast<int>(i) + 1);
+  b.validate();
+  return b.config;
+}
+
+void apply_override(RunConfig& config, const std::string& override_text) {
+  ConfigBuilder b;
+  b.config = config;
+  b.apply_override(override_text, 1);
+  config = b.config;
+}
+
+void validate_run_config(const RunConfig& config, const std::string& source) {
+  ConfigBuilder b;
+  b.config = config;
+  b.first_source = source;
+  b.validate();
+}
+
+std::string dump_run_config(const RunConfig& config) {
+  RunConfig c = config;
+  DumpVisitor dv;
+  visit_fields(dv, c);
+  return dv.out;
+}
+
+}  // namespace battswarm
