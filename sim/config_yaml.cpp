@@ -399,8 +399,12 @@ void config_fail(const SourcePos& pos, const std::string& key, const std::string
 }
 
 std::string format_double(double value) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  char buf[400];
+  // plain decimals where they are short enough to read, shortest round-trip digits always
+  const double mag = std::fabs(value);
+  const bool fixed = value == 0.0 || (mag >= 1e-4 && mag < 1e15);
+  const auto res = fixed ? std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed)
+                         : std::to_chars(buf, buf + sizeof buf, value);
   return std::string(buf, res.ptr);
 }
 
