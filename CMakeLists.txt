@@ -38,6 +38,22 @@ if(BATTSWARM_SANITIZE)
 endif()
 target_include_directories(battswarm_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 
+# Library versions for provenance, read once at configure time.
+set(BATTSWARM_LIB_VERSIONS "")
+foreach(_m ode osmesa opencv4 eigen3 yaml-cpp cairo benchmark)
+  execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --modversion ${_m} OUTPUT_VARIABLE _v
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  string(APPEND BATTSWARM_LIB_VERSIONS "{\"${_m}\", \"${_v}\"}, ")
+endforeach()
+execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6
+                OUTPUT_VARIABLE MESA_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+execute_process(COMMAND dpkg-query -W -f=\${Version} libgtest-dev
+                OUTPUT_VARIABLE GTEST_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+string(APPEND BATTSWARM_LIB_VERSIONS "{\"mesa\", \"${MESA_VERSION}\"}, {\"gtest\", \"${GTEST_VERSION}\"}")
+file(WRITE ${PROJECT_BINARY_DIR}/generated/battswarm_libs.h.in
+     "#pragma once\n#define BATTSWARM_LIB_VERSIONS ${BATTSWARM_LIB_VERSIONS}\n#define BATTSWARM_COMPILER \"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"\n")
+configure_file(${PROJECT_BINARY_DIR}/generated/battswarm_libs.h.in ${PROJECT_BINARY_DIR}/generated/battswarm_libs.h COPYONLY)
+
 # Version and git commit baked in for provenance (re-read at every build).
 add_custom_target(battswarm_version ALL
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/battswarm_version.h

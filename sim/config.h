@@ -125,7 +125,8 @@ struct StopConfig {
 
 struct PhysicsConfig {
   double control_hz = 5.0;  // control ticks per simulated second
-  int substeps = 4;         // physics steps per control tick
+  int substeps = 2;         // physics steps per control tick, planar fidelity
+  int full_substeps = 10;   // physics steps per control tick, full 3D s-bot fidelity
   double friction = 0.8;    // Coulomb friction (full fidelity, robot-floor)
   int quickstep_iterations = 10;
 };
@@ -264,6 +265,7 @@ template <class V> void visit_fields(V& v, StopConfig& c) {
 template <class V> void visit_fields(V& v, PhysicsConfig& c) {
   v("control_hz", c.control_hz, Range{0.1, 1000});
   v("substeps", c.substeps, Range{1, 100});
+  v("full_substeps", c.full_substeps, Range{1, 1000});
   v("friction", c.friction, kNonNegative);
   v("quickstep_iterations", c.quickstep_iterations, Range{1, 1000});
 }

@@ -1,0 +1,27 @@
+// How an output folder was made: version, git commit (and whether the tree was dirty), seed,
+// library versions, host, command line and times. Written as provenance.json.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace battswarm {
+
+struct Provenance {
+  std::string kind;                  // "run" | "batch"
+  std::vector<std::string> command;  // argv as given
+  bool has_seed = false;
+  uint64_t seed = 0;
+  std::string started_at;            // UTC, ISO 8601
+  std::string ended_at;              // empty while running
+};
+
+std::string utc_now();  // "2026-12-14T04:05:06Z"
+std::string host_name();
+std::string provenance_json(const Provenance& p);
+// Writes provenance.json in dir (throws std::runtime_error naming the file on failure).
+void write_provenance(const Provenance& p, const std::filesystem::path& dir);
+
+}  // namespace battswarm

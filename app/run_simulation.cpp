@@ -1,0 +1,76 @@
+#include "app/run_simulation.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "app/provenance.h"
+#include "sim/config_yaml.h"
+#include "sim/model.h"
+#include "sim/trajectory.h"
+#include "sim/world.h"
+
+namespace battswarm {
+namespace {
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  if (!f) throw std::runtime_error(file.string() + ": cannot open for writing");
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(file.string() + ": write failed (disk full?)");
+}
+
+}  // namespace
+
+RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& dir,
+                          const RunOptions& options) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir.string() + ": cannot create folder (" + ec.message() + ")");
+  Provenance prov;
+  prov.kind = "run";
+  prov.command = options.command;
+  prov.has_seed = true;
+  prov.seed = config.seed;
+  prov.started_at = utc_now();
+  write_text(dir / "config.yaml", dump_run_config(config));
+  write_provenance(prov, dir);
+
+  const Model model = make_model(config);
+  World world = make_world(model);
+  Recorder recorder(model, dir);
+  std::optional<TrajectoryWriter> trajectory;
+  if (config.output.trajectory) trajectory.emplace(dir / "trajectory.bin", config);
+
+  const bool progress = options.progress && isatty(STDERR_FILENO);
+  auto last = std::chrono::steady_clock::now();
+  auto sample = [&] {
+    const double t = double(world.tick) * model.dt;
+    if (trajectory && trajectory->due(t)) trajectory->add(snapshot(model, world));
+  };
+  sample();
+  while (world.stop == StopReason::None) {
+    step(model, world);
+    recorder.after_tick(world);
+    sample();
+    if (progress && (world.tick & 255) == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last > std::chrono::milliseconds(250)) {
+        last = now;
+        std::fprintf(stderr, "\r  t = %.0f / %.0f s, %d / %d resources   ", world.tick * model.dt,
+                     config.stop.time_limit_s, world.collected, model.total_resources);
+      }
+    }
+  }
+  if (progress) std::fprintf(stderr, "\r%60s\r", "");
+  if (trajectory) trajectory->close();
+  const RunSummary summary = recorder.finish(world);
+  prov.ended_at = utc_now();
+  write_provenance(prov, dir);
+  return summary;
+}
+
+}  // namespace battswarm
