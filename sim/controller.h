@@ -91,7 +91,9 @@ struct ControllerParams {
 };
 ControllerParams make_controller_params(const RunConfig& config);
 
-// One finished round, as written to rounds.csv.
+// One finished round, as written to rounds.csv. round counts from 0; v is the count the update
+// used (after adaptive.v_cap); for baseline, labella and liu EL/C/EU hold the fixed handling
+// (EL = baseline.retreat_below, C = 1 - EL, EU = 1); P and Ts_s are 0 unless the method has them.
 struct RoundRecord {
   int robot = 0;
   int round = 0;
@@ -144,11 +146,19 @@ Energy tick_cost(const ControllerParams& params, RobotState s);
 Energy pickup_cost(const ControllerParams& params);
 
 // One control step. Pure: reads params and readings, updates state, draws from rng.
+// Timing: Collecting lasts collect_ticks ticks, the pick-up is asked on the last of them and the
+// next step reads carrying (Retreating) or not (Searching); Charging lasts nest_delay ticks from
+// the arrival tick, and the step after them ends the round (adapt, charge, record) and, in the
+// same tick, leaves (Searching), rests (Labella) or retires (not recharged). Liu: Searching
+// ends once liu_limit_ticks(T_s) ticks were spent searching this round.
 Action control_step(const ControllerParams& params, const Readings& readings,
                     ControllerState& state, Rng& rng);
 
 // Whether the method's own endgame stop rule holds for this swarm (paper Table 1), given every
-// robot's state and whether it is on the nest.
+// robot's state and whether it is on the nest. Well/Ill: every live (non-Lost) robot is in EEE,
+// on the nest and not out on a round (Charging, Resting or Retired); Null, labella+null,
+// liu+null: every live robot is in EEE. False with no live robot (that stop is all_lost) and
+// always false for baseline, labella, liu and random_walk.
 bool endgame_stop(const ControllerParams& params, const ControllerState* states,
                   const bool* on_nest, int count);
 
