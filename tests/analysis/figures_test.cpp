@@ -5,12 +5,14 @@
 #include <cairo.h>
 
 #include <filesystem>
-#include <regex>
 
 #include <gtest/gtest.h>
 
 #include "analysis/csv.h"
 #include "tests/analysis/synth.h"
+
+// fontconfig keeps its font cache until exit by design; LeakSanitizer builds must not flag it
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
 
 namespace battswarm::analysis {
 namespace {
@@ -98,8 +100,13 @@ TEST(BatchFigures, AllFiguresWithExpectedSeries) {
   }
   // fig2 draws Labella and Liu dashed, their +null variants solid: two dashed series paths
   const std::string fig2 = read_file(dir + "/figures/fig2.svg");
-  const std::regex dashed_series("stroke-dasharray:[^;]*;stroke-miterlimit:7;");
-  EXPECT_EQ(std::distance(std::sregex_iterator(fig2.begin(), fig2.end(), dashed_series), std::sregex_iterator()), 2);
+  int dashed = 0;
+  for (size_t p = fig2.find("<path"); p != std::string::npos; p = fig2.find("<path", p + 1)) {
+    const std::string element = fig2.substr(p, fig2.find('>', p) - p);
+    dashed += element.find("stroke-miterlimit:7;") != std::string::npos &&
+              element.find("stroke-dasharray") != std::string::npos;
+  }
+  EXPECT_EQ(dashed, 2);
   // fig1's n column excludes the two failed runs (indexes 3 and 17: baseline at 2 and 8 robots)
   const CsvTable fig1 = CsvTable::read(dir + "/figures/fig1.csv");
   int failed = 0, n_total = 0;
