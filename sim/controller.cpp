@@ -118,12 +118,14 @@ void end_round(const ControllerParams& p, const Readings& r, ControllerState& s,
 
   if (retire) {  // stays in the nest, not recharged
     s.state = RobotState::Retired;
+    set_wheels(a, nest_wander(p, r, rng));
     return;
   }
   a.charge = true;
   a.charge_to = charge_to;
   if (method_labella(p.method)) {
     s.state = RobotState::Resting;
+    set_wheels(a, nest_wander(p, r, rng));
     return;
   }
   // the world never lowers a battery, so the robot leaves with the larger of the two
@@ -142,7 +144,7 @@ void arrive(const ControllerParams& p, const Readings& r, ControllerState& s, Rn
   s.return_tick = r.tick;
   s.battery_at_return = r.battery;
   s.state = RobotState::Charging;
-  set_wheels(a, {});
+  set_wheels(a, nest_wander(p, r, rng));
   // this tick is the first of nest_delay ticks in Charging
   s.timer = s.nest_delay - 1;
   if (s.nest_delay <= 0) end_round(p, r, s, rng, a);
@@ -302,7 +304,7 @@ Action control_step(const ControllerParams& params, const Readings& readings,
     set_wheels(a, random_walk(params, readings, rng));
     return a;
   }
-  if (state.state == RobotState::Lost || state.state == RobotState::Retired) return a;
+  if (state.state == RobotState::Lost) return a;
   if (out_on_a_round(state.state)) {
     state.v += readings.encounters;  // the world counts only outside the nest
     if (readings.battery <= 0 && !readings.on_nest) {
@@ -323,6 +325,7 @@ Action control_step(const ControllerParams& params, const Readings& readings,
     case RobotState::Charging:
       if (state.timer > 0) {
         --state.timer;
+        set_wheels(a, nest_wander(params, readings, rng));
       } else {
         end_round(params, readings, state, rng, a);
       }
@@ -332,9 +335,11 @@ Action control_step(const ControllerParams& params, const Readings& readings,
       if (rng.bernoulli(state.P)) {
         start_round(state, readings.tick, readings.battery);
         search_move(params, readings, state, rng, a);
+      } else {
+        set_wheels(a, nest_wander(params, readings, rng));
       }
       break;
-    case RobotState::Retired:
+    case RobotState::Retired: set_wheels(a, nest_wander(params, readings, rng)); break;
     case RobotState::Lost: break;
   }
   return a;

@@ -83,4 +83,9 @@ Wheels steer_towards(const ControllerParams& params, const Readings& readings, d
   return wheels_for(params, forward, turn);
 }
 
+Wheels nest_wander(const ControllerParams& params, const Readings& readings, Rng& rng) {
+  if (readings.on_nest) return random_walk(params, readings, rng);
+  return phototaxis(params, readings);
+}
+
 }  // namespace battswarm

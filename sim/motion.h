@@ -49,4 +49,9 @@ inline Wheels approach_resource(const ControllerParams& params, const Readings& 
   return steer_towards(params, readings, readings.resource_bearing);
 }
 
+// Waiting in the nest (Charging, Resting, Retired): the random walk while on the nest floor,
+// phototaxis back when it drifts off. Ours: robots that stopped where they arrived walled off
+// the nest's edge, and robots retreating behind them ran flat there (23 of 64 lost, Null).
+Wheels nest_wander(const ControllerParams& params, const Readings& readings, Rng& rng);
+
 }  // namespace battswarm

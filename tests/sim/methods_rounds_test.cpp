@@ -95,8 +95,8 @@ TEST(MethodsRounds, IllAdaptsELInEndgameThenRetires) {
   const Energy left = w.battery;
   for (int i = 0; i < 100; ++i) {
     const Action a = w.step();
-    EXPECT_EQ(a.v_left, 0.0);
-    EXPECT_FALSE(a.charge || a.round_ended);
+    EXPECT_FALSE(a.charge || a.round_ended || a.pickup);
+    EXPECT_GT(a.v_left + a.v_right, 0.0);  // wanders on the nest floor, off the doorway
   }
   EXPECT_EQ(w.battery, left);
   EXPECT_EQ(w.state.state, RobotState::Retired);

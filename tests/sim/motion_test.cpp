@@ -107,5 +107,23 @@ TEST(Motion, RandomWalkWithoutNoiseGoesStraight) {
   EXPECT_NEAR(w.right, 0.15, kTol);
 }
 
+// Waiting robots wander on the nest floor and turn back to the light when they leave it.
+TEST(Motion, NestWanderStaysOnTheNest) {
+  RunConfig c;
+  c.robot.heading_noise = 0.0;
+  const ControllerParams p = make_controller_params(c);
+  Rng rng(1, 0);
+  Readings r = clear(p);
+  r.light_bearing = std::numbers::pi / 2;
+  r.on_nest = true;  // on the floor: the random walk, blind to the light
+  Wheels w = nest_wander(p, r, rng);
+  EXPECT_NEAR(w.left, 0.15, kTol);
+  EXPECT_NEAR(w.right, 0.15, kTol);
+  r.on_nest = false;  // drifted off: turn in place towards the light at pi/2
+  w = nest_wander(p, r, rng);
+  EXPECT_NEAR(w.left, -0.15, kTol);
+  EXPECT_NEAR(w.right, 0.15, kTol);
+}
+
 }  // namespace
 }  // namespace battswarm
