@@ -124,12 +124,13 @@ BatchData load_batch(const std::string& dir) {
         if (std::find(measure_names().begin(), measure_names().end(), name) != measure_names().end())
           row.values[name] = v;
       }
-    } else if (row.status == "failed") {
+    } else if (row.status == "failed" || row.status == "missing") {
+      // `battswarm batch` lists runs that never finished as missing; neither has a summary
       row.method = method_col >= 0 ? t.str(r, size_t(method_col)) : t.str(r, summary_col("method"));
       row.swarm_size = size_or_zero(size_col >= 0 ? t.str(r, size_t(size_col))
                                                   : t.str(r, summary_col("swarm_size")));
     } else {
-      throw InputError(t.where(r, 1) + ": status must be ok or failed, got \"" + row.status + "\"");
+      throw InputError(t.where(r, 1) + ": status must be ok, failed or missing, got \"" + row.status + "\"");
     }
     b.runs.push_back(std::move(row));
   }

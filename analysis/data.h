@@ -20,7 +20,7 @@ int method_rank(const std::string& method);
 // One run of a batch as runs.csv (or, for a missing run, manifest.csv) records it.
 struct RunRow {
   std::string run_id;
-  std::string status;              // ok | failed | missing (in manifest.csv, not in runs.csv)
+  std::string status;              // ok | failed | missing (so in runs.csv, or in manifest.csv only)
   std::string method;              // from the summary; for failed/missing runs from a swept key
   long long swarm_size = 0;        // robots; 0 when a failed run's size is unknown
   std::vector<std::string> extra;  // values of BatchData::extra_keys
@@ -37,7 +37,8 @@ struct BatchData {
 };
 
 // Reads DIR/runs.csv (and DIR/manifest.csv when present). Throws InputError on a malformed file,
-// a header that is not `run_id,status,<swept keys>,<summary columns>`, an unknown status, a
+// a header that is not `run_id,status,<swept keys>,<summary columns>`, a status other than
+// ok/failed/missing, a
 // duplicated run_id, or a manifest whose swept keys differ from runs.csv's.
 BatchData load_batch(const std::string& dir);
 

@@ -293,11 +293,12 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
   }
   md << "# battswarm report: " << batch.dir << "\n\n";
   md << "## Runs\n\n";
-  md << "- runs.csv rows: " << ok + failed << " (" << ok << " ok, " << failed << " failed)\n";
+  md << "- runs: " << ok + failed + missing << " (" << ok << " ok, " << failed << " failed, " << missing
+     << " missing: listed as missing in runs.csv or only in manifest.csv)\n";
   if (batch.manifest_runs >= 0)
-    md << "- manifest.csv runs: " << batch.manifest_runs << "; missing from runs.csv: " << missing << "\n";
+    md << "- manifest.csv runs: " << batch.manifest_runs << "\n";
   else
-    md << "- no manifest.csv: runs that never finished cannot be counted\n";
+    md << "- no manifest.csv: runs that runs.csv does not list cannot be counted\n";
   md << "- failed and missing runs are counted per point below and never enter the statistics\n";
   if (!batch.extra_keys.empty()) {
     md << "- other swept keys (points are grouped by them too): ";

@@ -44,11 +44,12 @@ TEST(Aggregate, HandComputedStatistics) {
   // null at 4 robots: eta' 1, 2, 3, 4 and a failed run; baseline at 4: one run
   write_file(dir + "/runs.csv", kHead + row("a", "null", 4, 1, 1, 100) + row("b", "null", 4, 2, 2, 110) +
                                     row("c", "null", 4, 3, 3, 120) + row("d", "null", 4, 4, 4, 125) +
-                                    "e,failed,null,4,5,,,,,,,,,,,,,,,\n" + row("f", "baseline", 4, 1, 0.5, 50));
+                                    "e,failed,null,4,5,,,,,,,,,,,,,,,\n" + row("f", "baseline", 4, 1, 0.5, 50) +
+                                    "h,missing,baseline,4,3,,,,,,,,,,,,,,,\n");
   write_file(dir + "/manifest.csv", "run_id,method,swarm.size,seed\na,null,4,1\nb,null,4,2\nc,null,4,3\n"
-                                    "d,null,4,4\ne,null,4,5\nf,baseline,4,1\ng,baseline,4,2\n");
+                                    "d,null,4,4\ne,null,4,5\nf,baseline,4,1\ng,baseline,4,2\nh,baseline,4,3\n");
   const BatchData b = load_batch(dir);
-  EXPECT_EQ(b.manifest_runs, 7);
+  EXPECT_EQ(b.manifest_runs, 8);
   EXPECT_TRUE(b.extra_keys.empty());
   const auto gs = aggregate(b);
   ASSERT_EQ(gs.size(), 2u);
@@ -70,7 +71,7 @@ TEST(Aggregate, HandComputedStatistics) {
   EXPECT_NEAR(n.stats.at("resources_collected").mean, 113.75, 1e-12);
   const Group& base = group(gs, "baseline", 4);
   EXPECT_EQ(base.n_ok, 1);
-  EXPECT_EQ(base.n_missing, 1);  // g is in the manifest only
+  EXPECT_EQ(base.n_missing, 2);  // g is in the manifest only, h is listed as missing
   EXPECT_TRUE(std::isnan(base.stats.at("eta_prime").ci_low));
 }
 

@@ -97,8 +97,9 @@ TEST(Report, BatchReportCarriesNumbersAndCounts) {
   const std::string path = write_report(dir);
   EXPECT_EQ(path, dir + "/report.md");
   const std::string md = testing::read_file(path);
-  EXPECT_NE(md.find("(" + std::to_string(8 * 8 * 6 - 3) + " ok, 2 failed)"), std::string::npos);
-  EXPECT_NE(md.find("manifest.csv runs: 384; missing from runs.csv: 1"), std::string::npos);
+  EXPECT_NE(md.find("- runs: 384 (" + std::to_string(8 * 8 * 6 - 3) + " ok, 2 failed, 1 missing"), std::string::npos)
+      << md.substr(0, 400);
+  EXPECT_NE(md.find("manifest.csv runs: 384"), std::string::npos);
   // the baseline at 2 robots: 6 seeds, 2 failed, 4 ok; baseline at 4: 1 missing
   EXPECT_NE(md.find("| baseline | 2 | 4 | 2 | 0 |"), std::string::npos);
   EXPECT_NE(md.find("| baseline | 4 | 5 | 0 | 1 |"), std::string::npos);
