@@ -58,7 +58,8 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  const std::filesystem::path dir = out.empty() ? default_out_dir(config_path, config.seed) : out;
+  const std::filesystem::path dir =
+      out.empty() ? default_out_dir(config_path, config.seed) : std::filesystem::path(out);
   RunOptions options;
   options.progress = !quiet;
   options.command = {"battswarm", "run"};

@@ -1,5 +1,8 @@
 #include "sim/scenarios.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace battswarm {
 
 RunConfig scenario_arena(int robots, Fidelity fidelity, uint64_t seed) {
@@ -16,6 +19,19 @@ RunConfig scenario_foraging(const std::string& method, int robots, Fidelity fide
   RunConfig c = scenario_arena(robots, fidelity, seed);
   c.method = method;
   c.stop.time_limit_s = time_limit_s;
+  return c;
+}
+
+RunConfig scenario_constant_density(int robots, Fidelity fidelity, uint64_t seed) {
+  RunConfig c = scenario_arena(robots, fidelity, seed);
+  const double scale = std::sqrt(std::max(1.0, robots / 64.0));
+  c.arena.size_x *= scale;
+  c.arena.size_y *= scale;
+  c.arena.nest_center = {c.arena.nest_center.x * scale, c.arena.nest_center.y * scale};
+  c.arena.nest_size = {c.arena.nest_size.x * scale, c.arena.nest_size.y * scale};
+  c.swarm.placement = "scatter";
+  c.swarm.scatter_min = {0.0, 0.0};
+  c.swarm.scatter_max = {c.arena.size_x, c.arena.size_y};
   return c;
 }
 

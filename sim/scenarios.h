@@ -16,4 +16,8 @@ RunConfig scenario_arena(int robots, Fidelity fidelity, uint64_t seed);
 RunConfig scenario_foraging(const std::string& method, int robots, Fidelity fidelity,
                             uint64_t seed, double time_limit_s);
 
+// Random walkers in an arena grown with the swarm so that the density stays that of 64 robots
+// in the paper's 12 m x 6 m arena (the nest scales with it): for cost-versus-N benchmarks.
+RunConfig scenario_constant_density(int robots, Fidelity fidelity, uint64_t seed);
+
 }  // namespace battswarm

@@ -71,7 +71,7 @@ void resolve_events(const Model& model, World& w) {
         w.resources[best].carrier = i;
         w.carrying[i] = best;
         w.events.pickups.push_back({i, best});
-        if (drain(w, i, p)) lose(model, w, i);
+        if (drain(w, i, p) && !w.on_nest[i]) lose(model, w, i);
       }
     }
     if (a.drop && w.carrying[i] >= 0 && w.readings[i].on_nest) {
@@ -100,7 +100,8 @@ void resolve_events(const Model& model, World& w) {
 void account_energy(const Model& model, World& w) {
   for (int i = 0; i < model.robots; ++i) {
     if (w.lost[i]) continue;
-    if (drain(w, i, tick_cost(model.controller, w.ctrl[i].state))) lose(model, w, i);
+    // flat on the nest floor is not lost: the robot is at the charger (controller contract)
+    if (drain(w, i, tick_cost(model.controller, w.ctrl[i].state)) && !w.on_nest[i]) lose(model, w, i);
   }
 }
 

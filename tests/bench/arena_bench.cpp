@@ -1,0 +1,56 @@
+// Arena speed: control ticks per second and robot-ticks per second for both fidelities, and
+// how cost grows with the swarm at constant density. Run through scripts/bench.sh, which writes
+// the JSON under bench-results/. Compare counters within one run: the machine is shared.
+#include <benchmark/benchmark.h>
+
+#include "sim/scenarios.h"
+#include "sim/world.h"
+
+namespace battswarm {
+namespace {
+
+// Times `step` on a world that has already run `warmup` ticks (so the swarm has spread out).
+void time_ticks(benchmark::State& state, const RunConfig& config, int warmup) {
+  const Model model = make_model(config);
+  World world = make_world(model);
+  for (int t = 0; t < warmup; ++t) step(model, world);
+  for (auto _ : state) step(model, world);
+  state.counters["robots"] = model.robots;
+  state.counters["ticks_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["robot_ticks_per_s"] =
+      benchmark::Counter(double(state.iterations()) * model.robots, benchmark::Counter::kIsRate);
+}
+
+// The paper's foraging task (baseline method), as the batches run it.
+void BM_ForagingPlanar(benchmark::State& state) {
+  time_ticks(state, scenario_foraging("baseline", int(state.range(0)), Fidelity::Planar, 1, 1e9), 250);
+}
+BENCHMARK(BM_ForagingPlanar)->Arg(16)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMicrosecond);
+
+void BM_ForagingFull(benchmark::State& state) {
+  time_ticks(state, scenario_foraging("baseline", int(state.range(0)), Fidelity::Full, 1, 1e9), 50);
+}
+BENCHMARK(BM_ForagingFull)->Arg(16)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// Arena only (random walk): physics and sensing without the foragers' nest crowding.
+void BM_ArenaPlanar(benchmark::State& state) {
+  time_ticks(state, scenario_arena(int(state.range(0)), Fidelity::Planar, 1), 100);
+}
+BENCHMARK(BM_ArenaPlanar)->Arg(16)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMicrosecond);
+
+void BM_ArenaFull(benchmark::State& state) {
+  time_ticks(state, scenario_arena(int(state.range(0)), Fidelity::Full, 1), 20);
+}
+BENCHMARK(BM_ArenaFull)->Arg(16)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// Cost against N at constant density: linear cost shows as a flat robot_ticks_per_s.
+void BM_ScalingPlanar(benchmark::State& state) {
+  time_ticks(state, scenario_constant_density(int(state.range(0)), Fidelity::Planar, 1), 20);
+}
+BENCHMARK(BM_ScalingPlanar)->Arg(64)->Arg(256)->Arg(1024)->Arg(4096)->Arg(10000)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace battswarm
