@@ -1,0 +1,427 @@
+// OSMesa GL backend: fixed-function lighting, unit shapes in display lists, multisample FBO.
+#define GL_GLEXT_PROTOTYPES 1
+#include "render/gl_osmesa.h"
+
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace battswarm {
+namespace {
+
+// Level of detail: segments around cylinders, discs and spheres, picked per primitive from its
+// radius on screen (px); a robot 10 px across needs few, a close-up in the follow view many.
+constexpr int kLods = 3;
+constexpr int kLodSegments[kLods] = {8, 16, 32};
+constexpr double kLodMaxPx[kLods - 1] = {8.0, 24.0};
+
+// A unit shape: positions, normals, a per-vertex alpha factor (soft disc rim) and triangles.
+struct Mesh {
+  std::vector<Eigen::Vector3f> p, n;
+  std::vector<float> a;
+  std::vector<uint32_t> idx;
+  uint32_t vertex(const Eigen::Vector3f& pos, const Eigen::Vector3f& nrm, float alpha = 1.0f) {
+    p.push_back(pos);
+    n.push_back(nrm);
+    a.push_back(alpha);
+    return uint32_t(p.size() - 1);
+  }
+  // Adds a triangle wound counter-clockwise as seen from the side its normals point to, so
+  // back-face culling works whatever order the builder below lists the corners in.
+  void tri(uint32_t i, uint32_t j, uint32_t k) {
+    const Eigen::Vector3f f = (p[j] - p[i]).cross(p[k] - p[i]);
+    if (f.dot(n[i] + n[j] + n[k]) < 0) std::swap(j, k);
+    idx.insert(idx.end(), {i, j, k});
+  }
+};
+
+float ring_c(int i, int n) { return float(std::cos(2.0 * std::numbers::pi * i / n)); }
+float ring_s(int i, int n) { return float(std::sin(2.0 * std::numbers::pi * i / n)); }
+
+Mesh unit_box() {
+  Mesh m;
+  for (int axis = 0; axis < 3; ++axis)
+    for (float sign : {-1.0f, 1.0f}) {
+      Eigen::Vector3f n = Eigen::Vector3f::Zero(), u = n, v = n;
+      n[axis] = sign;
+      u[(axis + 1) % 3] = 1;
+      v[(axis + 2) % 3] = 1;
+      uint32_t c[4];
+      const float k[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (int q = 0; q < 4; ++q) c[q] = m.vertex(0.5f * (n + k[q][0] * u + k[q][1] * v), n);
+      m.tri(c[0], c[1], c[2]);
+      m.tri(c[0], c[2], c[3]);
+    }
+  return m;
+}
+
+// Side and top cap; no bottom cap: every cylinder in the scene stands on something.
+Mesh unit_cylinder(int segments) {
+  Mesh m;
+  for (int i = 0; i <= segments; ++i) {
+    const Eigen::Vector3f n(ring_c(i, segments), ring_s(i, segments), 0);
+    m.vertex({n.x(), n.y(), 0.5f}, n);
+    m.vertex({n.x(), n.y(), -0.5f}, n);
+  }
+  for (uint32_t i = 0; i < uint32_t(segments); ++i) {
+    m.tri(2 * i, 2 * i + 1, 2 * i + 2);
+    m.tri(2 * i + 1, 2 * i + 3, 2 * i + 2);
+  }
+  const Eigen::Vector3f up(0, 0, 1);
+  const uint32_t c = m.vertex({0, 0, 0.5f}, up);
+  const uint32_t first = uint32_t(m.p.size());
+  for (int i = 0; i < segments; ++i) m.vertex({ring_c(i, segments), ring_s(i, segments), 0.5f}, up);
+  for (uint32_t i = 0; i < uint32_t(segments); ++i)
+    m.tri(c, first + i, first + (i + 1) % uint32_t(segments));
+  return m;
+}
+
+// Flat disc facing +z; `soft` fades alpha from the centre to 0 at the rim in rings.
+Mesh unit_disc(bool soft, int segments) {
+  Mesh m;
+  const Eigen::Vector3f up(0, 0, 1);
+  const std::vector<float> radius = soft ? std::vector<float>{0.0f, 0.6f, 1.0f}
+                                         : std::vector<float>{0.0f, 1.0f};
+  const std::vector<float> alpha = soft ? std::vector<float>{1.0f, 0.6f, 0.0f}
+                                        : std::vector<float>{1.0f, 1.0f};
+  const uint32_t c = m.vertex({0, 0, 0}, up, alpha[0]);
+  uint32_t prev = 0;
+  for (size_t k = 1; k < radius.size(); ++k) {
+    const uint32_t first = uint32_t(m.p.size());
+    for (int i = 0; i < segments; ++i)
+      m.vertex({radius[k] * ring_c(i, segments), radius[k] * ring_s(i, segments), 0}, up, alpha[k]);
+    for (uint32_t i = 0; i < uint32_t(segments); ++i) {
+      const uint32_t j = (i + 1) % uint32_t(segments);
+      if (k == 1) {
+        m.tri(c, first + i, first + j);
+      } else {
+        m.tri(prev + i, first + i, first + j);
+        m.tri(prev + i, first + j, prev + j);
+      }
+    }
+    prev = first;
+  }
+  return m;
+}
+
+Mesh unit_sphere(int segments) {
+  Mesh m;
+  const int stacks = 10;
+  for (int j = 0; j <= stacks; ++j) {
+    const double a = std::numbers::pi * (double(j) / stacks - 0.5);
+    for (int i = 0; i <= segments; ++i) {
+      const Eigen::Vector3f n(float(std::cos(a)) * ring_c(i, segments), float(std::cos(a)) * ring_s(i, segments),
+                              float(std::sin(a)));
+      m.vertex(n, n);
+    }
+  }
+  const uint32_t row = uint32_t(segments + 1);
+  for (uint32_t j = 0; j < uint32_t(stacks); ++j)
+    for (uint32_t i = 0; i < uint32_t(segments); ++i) {
+      const uint32_t a = j * row + i, b = a + row;
+      if (j > 0) m.tri(a, a + 1, b + 1);
+      if (j + 1 < uint32_t(stacks)) m.tri(a, b + 1, b);
+    }
+  return m;
+}
+
+// Interleaved vertex as the fixed-function pipeline reads it from client arrays.
+struct Vertex {
+  float p[3];
+  float n[3];
+  uint8_t c[4];
+};
+static_assert(sizeof(Vertex) == 28);
+
+struct Batch {
+  std::vector<Vertex> v;
+  std::vector<uint32_t> idx;
+  void clear() { v.clear(); idx.clear(); }
+  void add(const Mesh& m, const Primitive& prim) {
+    const Eigen::Matrix3f R = prim.pose.linear().cast<float>();
+    const Eigen::Vector3f s = prim.size.cast<float>();
+    const bool flat = prim.shape == Shape::Disc || prim.shape == Shape::SoftDisc;
+    const Eigen::Matrix3f M = R * Eigen::Vector3f(s.x(), s.y(), flat ? 1.0f : s.z()).asDiagonal();
+    const Eigen::Vector3f t = prim.pose.translation().cast<float>();
+    uint8_t rgb[3];
+    for (int k = 0; k < 3; ++k) rgb[k] = uint8_t(std::lround(255.0f * std::clamp(prim.color[k], 0.0f, 1.0f)));
+    const float alpha = std::clamp(prim.color[3], 0.0f, 1.0f);
+    const uint32_t base = uint32_t(v.size());
+    for (size_t i = 0; i < m.p.size(); ++i) {
+      // unit shapes scale equally in x and y, or have axis-aligned normals: R n stays a normal
+      const Eigen::Vector3f p = M * m.p[i] + t, n = R * m.n[i];
+      v.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()},
+                   {rgb[0], rgb[1], rgb[2], uint8_t(std::lround(255.0f * alpha * m.a[i]))}});
+    }
+    for (uint32_t k : m.idx) idx.push_back(base + k);
+  }
+  // Uploads into buffers that persist across frames (growing when needed): a new client-array
+  // upload per frame costs llvmpipe fresh allocations and page faults.
+  GLuint vbo = 0, ibo = 0;
+  size_t vbo_cap = 0, ibo_cap = 0;  // bytes
+  void draw() {
+    if (idx.empty()) return;
+    if (!vbo) {
+      glGenBuffers(1, &vbo);
+      glGenBuffers(1, &ibo);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    const size_t vb = v.size() * sizeof(Vertex), ib = idx.size() * sizeof(uint32_t);
+    if (vb > vbo_cap) glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vbo_cap = vb + vb / 2), nullptr, GL_DYNAMIC_DRAW);
+    if (ib > ibo_cap) glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(ibo_cap = ib + ib / 2), nullptr, GL_DYNAMIC_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(vb), v.data());
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, GLsizeiptr(ib), idx.data());
+    glVertexPointer(3, GL_FLOAT, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, p)));
+    glNormalPointer(GL_FLOAT, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, n)));
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), reinterpret_cast<const void*>(offsetof(Vertex, c)));
+    glDrawRangeElements(GL_TRIANGLES, 0, GLuint(v.size() - 1), GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  }
+  void release() {
+    if (vbo) glDeleteBuffers(1, &vbo);
+    if (ibo) glDeleteBuffers(1, &ibo);
+    vbo = ibo = 0;
+  }
+};
+
+}  // namespace
+
+struct GlRenderer::Batches {
+  Mesh box = unit_box();
+  Mesh cylinder[kLods], disc[kLods], soft_disc[kLods], sphere[kLods];
+  Batch lit, unlit, translucent;
+  Batches() {
+    for (int l = 0; l < kLods; ++l) {
+      cylinder[l] = unit_cylinder(kLodSegments[l]);
+      disc[l] = unit_disc(false, kLodSegments[l]);
+      soft_disc[l] = unit_disc(true, kLodSegments[l]);
+      sphere[l] = unit_sphere(kLodSegments[l]);
+    }
+  }
+  const Mesh& mesh(Shape s, int lod) const {
+    switch (s) {
+      case Shape::Box: return box;
+      case Shape::Cylinder: return cylinder[lod];
+      case Shape::Disc: return disc[lod];
+      case Shape::SoftDisc: return soft_disc[lod];
+      case Shape::Sphere: return sphere[lod];
+    }
+    return box;
+  }
+};
+
+namespace {
+// The level of detail for a primitive: its radius in pixels under the scene's camera.
+int pick_lod(const Primitive& p, const Camera& cam, int height_px) {
+  if (p.shape == Shape::Box) return 0;
+  const double r = std::max(p.size.x(), p.size.y());
+  double px = r * cam.projection(1, 1) * 0.5 * height_px;
+  if (cam.projection(3, 2) != 0.0) {  // perspective: divide by the depth
+    const double depth = -(cam.view * p.pose.translation().homogeneous()).z();
+    px /= std::max(depth, 1e-3);
+  }
+  int lod = 0;
+  while (lod < kLods - 1 && px > kLodMaxPx[lod]) ++lod;
+  return lod;
+}
+}  // namespace
+
+GlRenderer::GlRenderer(int width, int height, int msaa) : width_(width), height_(height) {
+  if (width < 1 || height < 1) throw std::runtime_error("renderer: bad frame size");
+  const int attribs[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
+                         OSMESA_STENCIL_BITS, 0,         OSMESA_ACCUM_BITS, 0,
+                         OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE, 0};
+  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!ctx) throw std::runtime_error("renderer: OSMesaCreateContextAttribs failed");
+  ctx_ = ctx;
+  // the default framebuffer is only a place-holder: drawing goes to our own FBOs
+  osmesa_buffer_.assign(16 * 16 * 4, 0);
+  make_current();
+  gl_renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+
+  GLint max_samples = 0, max_size = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  const auto make_fbo = [&](int samples, int w, int h) {
+    glGenFramebuffers(1, &draw_fbo_);
+    glGenRenderbuffers(3, rb_);
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb_[0]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb_[0]);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb_[1]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb_[1]);
+    bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    if (samples > 0) {
+      glGenFramebuffers(1, &resolve_fbo_);
+      glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+      glBindRenderbuffer(GL_RENDERBUFFER, rb_[2]);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb_[2]);
+      ok = ok && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    }
+    return ok;
+  };
+  const auto drop_fbo = [&]() {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &draw_fbo_);
+    if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
+    glDeleteRenderbuffers(3, rb_);
+    draw_fbo_ = resolve_fbo_ = 0;
+  };
+  bool ok = false;
+  if (msaa > 1 && max_samples >= 2) {
+    samples_ = std::min(msaa, int(max_samples));
+    ok = make_fbo(samples_, width, height);
+    if (ok) {
+      GLint got = 0;
+      glBindRenderbuffer(GL_RENDERBUFFER, rb_[0]);
+      glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
+      samples_ = got;
+    } else {
+      drop_fbo();
+    }
+  }
+  if (!ok) {
+    // supersampling: render larger, downsample with INTER_AREA
+    samples_ = 0;
+    supersample_ = msaa > 1 ? int(std::ceil(std::sqrt(double(msaa)))) : 1;
+    while (supersample_ > 1 && std::max(width, height) * supersample_ > max_size) --supersample_;
+    if (!make_fbo(0, width * supersample_, height * supersample_)) {
+      OSMesaDestroyContext(ctx);
+      throw std::runtime_error("renderer: cannot create a framebuffer of " +
+                               std::to_string(width * supersample_) + "x" +
+                               std::to_string(height * supersample_) + " px");
+    }
+  }
+  batches_ = std::make_unique<Batches>();
+  raw_.create(height * supersample_, width * supersample_, CV_8UC3);
+  frame_.create(height, width, CV_8UC3);
+}
+
+GlRenderer::~GlRenderer() {
+  if (!ctx_) return;
+  make_current();
+  batches_->lit.release();
+  batches_->unlit.release();
+  batches_->translucent.release();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (draw_fbo_) glDeleteFramebuffers(1, &draw_fbo_);
+  if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
+  glDeleteRenderbuffers(3, rb_);
+  OSMesaDestroyContext(static_cast<OSMesaContext>(ctx_));
+}
+
+void GlRenderer::make_current() {
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), osmesa_buffer_.data(), GL_UNSIGNED_BYTE,
+                         16, 16))
+    throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
+}
+
+void GlRenderer::draw(const Scene& scene) {
+  const int w = width_ * supersample_, h = height_ * supersample_;
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  glViewport(0, 0, w, h);
+  glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_NORMALIZE);
+  glShadeModel(GL_SMOOTH);
+  if (samples_ > 0) glEnable(GL_MULTISAMPLE);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glFrontFace(GL_CCW);
+  glCullFace(GL_BACK);
+
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(scene.camera.projection.data());
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(scene.camera.view.data());
+
+  // lights are given in world coordinates: set them under the view matrix
+  const GLfloat zero[4] = {0, 0, 0, 1};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, zero);
+  for (int i = 0; i < 8; ++i) glDisable(GL_LIGHT0 + i);
+  for (size_t i = 0; i < scene.lights.size() && i < 8; ++i) {
+    const Light& L = scene.lights[i];
+    const GLenum id = GLenum(GL_LIGHT0 + i);
+    const GLfloat pos[4] = {float(L.position[0]), float(L.position[1]), float(L.position[2]),
+                            float(L.position[3])};
+    const GLfloat dif[4] = {L.diffuse[0], L.diffuse[1], L.diffuse[2], 1};
+    const GLfloat amb[4] = {L.ambient[0], L.ambient[1], L.ambient[2], 1};
+    const GLfloat spec[4] = {0.5f * L.diffuse[0], 0.5f * L.diffuse[1], 0.5f * L.diffuse[2], 1};
+    glLightfv(id, GL_POSITION, pos);
+    glLightfv(id, GL_DIFFUSE, dif);
+    glLightfv(id, GL_AMBIENT, amb);
+    glLightfv(id, GL_SPECULAR, spec);
+    glEnable(id);
+  }
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  const GLfloat mspec[4] = {0.25f, 0.25f, 0.25f, 1};
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, mspec);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 28.0f);
+
+  // sort primitives into three batches, then one draw call each: lit, unlit, translucent
+  Batches& B = *batches_;
+  B.lit.clear();
+  B.unlit.clear();
+  B.translucent.clear();
+  for (const Primitive& p : scene.primitives) {
+    const bool translucent = p.color[3] < 0.999f || p.shape == Shape::SoftDisc;
+    Batch& b = translucent ? B.translucent : p.emissive ? B.unlit : B.lit;
+    b.add(B.mesh(p.shape, pick_lod(p, scene.camera, h)), p);
+  }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glEnable(GL_CULL_FACE);
+  glEnable(GL_LIGHTING);
+  B.lit.draw();
+  glDisable(GL_LIGHTING);
+  B.unlit.draw();
+  // translucent last (blob shadows on the floor): blended, depth-tested, not depth-written
+  glEnable(GL_BLEND);
+  glDepthMask(GL_FALSE);
+  B.translucent.draw();
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+}
+
+const cv::Mat& GlRenderer::render(const Scene& scene) {
+  make_current();
+  draw(scene);
+  const int w = width_ * supersample_, h = height_ * supersample_;
+  if (samples_ > 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+  }
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_BGR, GL_UNSIGNED_BYTE, raw_.data);
+  // GL rows come bottom-up
+  if (supersample_ > 1) {
+    cv::flip(raw_, raw_, 0);
+    cv::resize(raw_, frame_, frame_.size(), 0, 0, cv::INTER_AREA);
+  } else {
+    cv::flip(raw_, frame_, 0);
+  }
+  draw_overlay(frame_, scene.overlay, scene.legend);
+  return frame_;
+}
+
+}  // namespace battswarm

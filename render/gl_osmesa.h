@@ -1,0 +1,57 @@
+// OSMesa (Mesa llvmpipe, no X server, no GPU) backend: draws a Scene into a BGR cv::Mat.
+// Unit shape meshes are built once; each frame every primitive's mesh is placed by its pose
+// into one of three vertex batches (lit, unlit, translucent), so a frame of 256 robots is three
+// draw calls rather than thousands. Anti-aliasing by a multisample framebuffer when llvmpipe
+// offers the asked sample count, else by rendering larger and downsampling (INTER_AREA).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "render/scene.h"
+
+namespace battswarm {
+
+class GlRenderer {
+ public:
+  // A private OSMesa context with a width x height frame; msaa = samples per pixel (1 = off).
+  // Throws std::runtime_error when OSMesa or the framebuffer cannot be set up.
+  GlRenderer(int width, int height, int msaa);
+  ~GlRenderer();
+  GlRenderer(const GlRenderer&) = delete;
+  GlRenderer& operator=(const GlRenderer&) = delete;
+
+  // Draws the scene (overlay included) and returns the frame: BGR, top row first. The
+  // returned Mat is reused by the next call.
+  const cv::Mat& render(const Scene& scene);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }        // multisample FBO samples, 0 = none
+  int supersample() const { return supersample_; }  // render scale factor per axis
+  const std::string& gl_renderer() const { return gl_renderer_; }  // e.g. "llvmpipe (...)"
+
+ private:
+  void make_current();
+  void draw(const Scene& scene);
+
+  int width_, height_;
+  int samples_ = 0, supersample_ = 1;
+  void* ctx_ = nullptr;  // OSMesaContext
+  std::vector<unsigned char> osmesa_buffer_;
+  unsigned draw_fbo_ = 0, resolve_fbo_ = 0;
+  unsigned rb_[3] = {0, 0, 0};  // colour, depth, resolve colour
+  struct Batches;
+  std::unique_ptr<Batches> batches_;  // per-frame vertex arrays, reused (no per-frame allocation)
+  std::string gl_renderer_;
+  cv::Mat raw_, frame_;  // read-back (bottom-up, maybe supersampled), final frame
+};
+
+// Overlay: text lines top-left on a dark translucent box and the LED legend bottom-left,
+// sized in proportion to the image height so it stays sharp at any resolution.
+void draw_overlay(cv::Mat& bgr, const std::vector<std::string>& lines, bool legend);
+
+}  // namespace battswarm

@@ -1,0 +1,83 @@
+// Snapshots -> frames -> video.mp4 / frame_*.png.
+#include "render/live_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <opencv2/imgcodecs.hpp>
+
+namespace battswarm {
+
+std::filesystem::path render_output_dir(const RunConfig& cfg, const std::filesystem::path& run_dir) {
+  if (cfg.render.dir.empty()) return run_dir;
+  const std::filesystem::path d(cfg.render.dir);
+  return d.is_absolute() ? d : run_dir / d;
+}
+
+std::string LiveRenderer::still_name(double time_s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "frame_%09.2f.png", time_s);
+  return buf;
+}
+
+LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir)
+    : cfg_(cfg), out_dir_(render_output_dir(cfg, run_dir)), stills_at_(cfg.render.frames_at_s) {
+  parse_camera(cfg.render.camera);  // throws on an unknown camera before any work is done
+  std::sort(stills_at_.begin(), stills_at_.end());
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir_, ec);
+  if (ec) throw std::runtime_error(out_dir_.string() + ": cannot create folder: " + ec.message());
+  if (cfg.render.video) {
+    const cv::Size size(cfg.render.width, cfg.render.height);
+    for (const char* cc : {"avc1", "mp4v"}) {
+      fourcc_ = cv::VideoWriter::fourcc(cc[0], cc[1], cc[2], cc[3]);
+      if (video_.open(video_path().string(), cv::CAP_FFMPEG, fourcc_, cfg.render.fps, size, true))
+        break;
+      std::fprintf(stderr, "render: %s: codec %s unavailable%s\n", video_path().c_str(), cc,
+                   cc[0] == 'a' ? ", trying mp4v" : "");
+    }
+    if (!video_.isOpened())
+      throw std::runtime_error(video_path().string() + ": cannot open a video writer");
+  }
+}
+
+LiveRenderer::~LiveRenderer() { finish(); }
+
+bool LiveRenderer::video_due(double t) const {
+  return cfg_.render.video && t >= double(next_k_) * cfg_.render.stride_s - 1e-9;
+}
+
+bool LiveRenderer::still_due(double t) const {
+  return next_still_ < stills_at_.size() && t >= stills_at_[next_still_] - 1e-9;
+}
+
+bool LiveRenderer::due(double t) const { return video_due(t) || still_due(t); }
+
+void LiveRenderer::add(const Snapshot& snap) {
+  const double t = snap.time_s;
+  const bool vid = video_due(t), still = still_due(t);
+  if (!vid && !still) return;
+  if (!gl_) gl_ = std::make_unique<GlRenderer>(cfg_.render.width, cfg_.render.height, cfg_.render.msaa);
+  build_scene(cfg_, snap, cfg_.render.width, cfg_.render.height, scene_);
+  const cv::Mat& frame = gl_->render(scene_);
+  if (vid) {
+    video_.write(frame);
+    ++frames_;
+    next_k_ = std::max(next_k_ + 1, int64_t(std::floor(t / cfg_.render.stride_s + 1e-9)) + 1);
+  }
+  while (still_due(t)) {
+    const std::filesystem::path png = out_dir_ / still_name(stills_at_[next_still_]);
+    if (!cv::imwrite(png.string(), frame)) throw std::runtime_error(png.string() + ": cannot write PNG");
+    ++stills_;
+    ++next_still_;
+  }
+}
+
+void LiveRenderer::finish() {
+  if (video_.isOpened()) video_.release();
+}
+
+}  // namespace battswarm

@@ -1,0 +1,65 @@
+// What the run loop (and `battswarm render`) calls: renders snapshots to video.mp4 at
+// render.stride_s and to PNG stills at render.frames_at_s, straight from memory (no frame
+// folder, never /tmp). Output folder: render.dir relative to the run folder, or the run folder.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include <opencv2/videoio.hpp>
+
+#include "render/gl_osmesa.h"
+#include "render/scene.h"
+#include "sim/config.h"
+#include "sim/snapshot.h"
+
+namespace battswarm {
+
+class LiveRenderer {
+ public:
+  // Checks the camera name, creates the output folder and opens the video (H.264 "avc1",
+  // falling back to "mp4v"). Throws std::runtime_error naming the file on failure.
+  LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir);
+  ~LiveRenderer();
+  LiveRenderer(const LiveRenderer&) = delete;
+  LiveRenderer& operator=(const LiveRenderer&) = delete;
+
+  // A video frame or a still is wanted at this simulated time: the first time at or after
+  // k * stride_s (video), or at or after the next still time.
+  bool due(double time_s) const;
+  // Renders the snapshot once and writes whatever is due (a video frame, stills).
+  void add(const Snapshot& snap);
+  // Closes the video. Called by the destructor too.
+  void finish();
+
+  const std::filesystem::path& out_dir() const { return out_dir_; }
+  std::filesystem::path video_path() const { return out_dir_ / "video.mp4"; }
+  int frames_written() const { return frames_; }
+  int stills_written() const { return stills_; }
+  int fourcc() const { return fourcc_; }  // the codec the video was opened with
+
+  // File name of the still for simulated time t: frame_<t with 2 decimals, zero-padded>.png.
+  static std::string still_name(double time_s);
+
+ private:
+  bool video_due(double t) const;
+  bool still_due(double t) const;
+
+  RunConfig cfg_;
+  std::filesystem::path out_dir_;
+  std::unique_ptr<GlRenderer> gl_;  // created at the first frame (a run may never need one)
+  Scene scene_;
+  cv::VideoWriter video_;
+  int fourcc_ = 0;
+  std::vector<double> stills_at_;  // sorted
+  size_t next_still_ = 0;
+  int64_t next_k_ = 0;  // the next video frame is due at next_k_ * stride_s
+  int frames_ = 0, stills_ = 0;
+};
+
+// The folder a run's frames and video go to: render.dir (relative to run_dir unless absolute)
+// or run_dir itself.
+std::filesystem::path render_output_dir(const RunConfig& cfg, const std::filesystem::path& run_dir);
+
+}  // namespace battswarm
