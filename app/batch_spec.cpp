@@ -32,6 +32,13 @@ std::string join_list(const std::vector<std::string>& v) {
   return out;
 }
 
+// A value as shown in ids and CSV cells: the dump form, strings without YAML quotes.
+std::string display_value(const RunConfig& c, const std::string& key) {
+  const std::string text = dump_value(c, key);
+  if (text.size() >= 2 && text.front() == '"') return YAML::Load(text).as<std::string>();
+  return text;
+}
+
 // Reads a swept list for one key: each value checked by setting it on a copy of the base.
 void read_sweep_list(const YamlDoc& doc, const ConfigBuilder& base, const YamlEntry& e,
                      const std::string& where, Dim& dim) {
@@ -51,7 +58,7 @@ void read_sweep_list(const YamlDoc& doc, const ConfigBuilder& base, const YamlEn
     const YAML::Node v = e.value[i];
     ConfigBuilder probe = base;
     probe.set(e.key, doc, v, doc.pos(e.key_node));
-    const std::string text = dump_value(probe.config, e.key);
+    const std::string text = display_value(probe.config, e.key);
     if (std::find(texts.begin(), texts.end(), text) != texts.end())
       config_fail(doc.pos(v), where + e.key, "duplicate value in the sweep (got " + text + " twice)");
     nodes.push_back(v);
@@ -130,7 +137,7 @@ std::vector<Selector> read_videos(const YamlDoc& doc, const ConfigBuilder& base,
     for (const YamlEntry& e : mapping_entries(doc, n[i], where)) {
       ConfigBuilder probe = base;
       probe.set(e.key, doc, e.value, doc.pos(e.key_node));
-      sel.match.push_back({e.key, dump_value(probe.config, e.key)});
+      sel.match.push_back({e.key, display_value(probe.config, e.key)});
     }
     out.push_back(sel);
   }
@@ -275,15 +282,15 @@ BatchSpec load_batch(const std::string& path) {
         run.values.push_back(dims[d].texts[k][level[d]]);
       }
     b.config.seed = run.seed;
-    b.set_at["seed"] = seeds_pos;
+    b.mark("seed", seeds_pos);
     for (Selector& sel : videos) {
       const bool match = std::all_of(sel.match.begin(), sel.match.end(), [&](const auto& kv) {
-        return dump_value(b.config, kv.first) == kv.second;
+        return display_value(b.config, kv.first) == kv.second;
       });
       if (!match) continue;
       sel.used = true;
       b.config.render.video = true;
-      b.set_at["render.video"] = sel.pos;
+      b.mark("render.video", sel.pos);
     }
     run.id = make_run_id(spec.swept_keys, run.values, run.seed);
     try {

@@ -137,7 +137,7 @@ struct Reader {
       config_fail(doc.pos(n), path,
                   "out of range (got " + n.Scalar() + ", expected " + expected_in(r) + ")");
   }
-  void mark(const YAML::Node& n, const std::string& path) { b.set_at[path] = doc.pos(n); }
+  void mark(const YAML::Node& n, const std::string& path) { b.mark(path, doc.pos(n)); }
 
   void read(const YAML::Node& n, const std::string& path, int& v, const Range& r) {
     const std::string s = plain_scalar(n, path, "an integer");
@@ -573,6 +573,11 @@ void ConfigBuilder::apply_override(const std::string& text, int index) {
   set(key, doc, doc.root(), {"<override>", index, 1});
 }
 
+void ConfigBuilder::mark(const std::string& key_path, const SourcePos& pos) {
+  set_at[key_path] = pos;
+  set_order[key_path] = ++set_count;
+}
+
 SourcePos ConfigBuilder::where(const std::string& key_path) const {
   const auto it = set_at.find(key_path);
   if (it != set_at.end()) return it->second;
@@ -581,12 +586,19 @@ SourcePos ConfigBuilder::where(const std::string& key_path) const {
 
 namespace {
 
-// The first of several keys that was set explicitly, so a cross-field error points at it.
+// Of several keys, the one set last, so a cross-field error points at the latest change.
 std::pair<std::string, SourcePos> where_any(const ConfigBuilder& b,
                                             const std::vector<std::string>& keys) {
-  for (auto it = keys.rbegin(); it != keys.rend(); ++it)
-    if (b.set_at.count(*it)) return {*it, b.set_at.at(*it)};
-  return {keys.front(), b.where(keys.front())};
+  std::string best = keys.front();
+  long best_order = -1;
+  for (const std::string& k : keys) {
+    const auto it = b.set_order.find(k);
+    if (it != b.set_order.end() && it->second > best_order) {
+      best = k;
+      best_order = it->second;
+    }
+  }
+  return {best, b.where(best)};
 }
 
 void check_name(const ConfigBuilder& b, const std::string& key, const std::string& value,

@@ -116,9 +116,13 @@ class ConfigBuilder {
   void validate() const;
   // Where a key was set, or (file of the first layer, 1, 1) if it kept its default.
   SourcePos where(const std::string& key_path) const;
+  // Records that key_path was set at pos (later calls count as set later).
+  void mark(const std::string& key_path, const SourcePos& pos);
 
   RunConfig config;
   std::map<std::string, SourcePos> set_at;
+  std::map<std::string, long> set_order;  // key path -> when it was last set
+  long set_count = 0;
   std::string first_source = "<defaults>";
 };
 
