@@ -62,7 +62,7 @@ const std::vector<BatchFigureSpec>& batch_specs() {
       {"fig1", {"well", "ill", "null", "baseline"}, "eta_prime", 1, "η′ (resources / battery)"},
       {"fig2", {"labella", "labella+null", "liu", "liu+null"}, "eta_prime", 1, "η′ (resources / battery)"},
       {"eta", {}, "eta", 1, "η (resources / s)"},
-      {"collected", {}, "resources_collected", kTotalResources, "resources collected (of 125)"},
+      {"collected", {}, "resources_collected", kTotalResources, "resources collected / 125"},
   };
   return specs;
 }
@@ -374,14 +374,22 @@ PlotResult plot_dir(const std::string& dir, const std::string& figure, const std
     }
     return *ts;
   };
-  if (wanted("resources")) emit(resources_figure(timeseries()), dir, "resources", formats, res);
-  if (wanted("energy")) emit(energy_figure(timeseries()), dir, "energy", formats, res);
+  for (const char* name : {"resources", "energy"}) {
+    if (!wanted(name)) continue;
+    if (timeseries().rows() == 0) {
+      res.notes.push_back(std::string(name) + ": skipped, " + ts_path + " has no rows");
+      continue;
+    }
+    emit(std::string(name) == "resources" ? resources_figure(timeseries()) : energy_figure(timeseries()), dir, name,
+         formats, res);
+  }
   if (wanted("thresholds")) {
     const CsvTable rd = CsvTable::read(rd_path);
     rd.require({"robot", "round", "t_leave_s", "t_return_s", "EL_before", "C_before", "EL_after", "EU_after"});
     if (auto fig = thresholds_figure(rd, res.notes)) emit(*fig, dir, "thresholds", formats, res);
   }
-  if (wanted("states"))
+  if (wanted("states") && timeseries().rows() == 0) res.notes.push_back("states: skipped, " + ts_path + " has no rows");
+  else if (wanted("states"))
     if (auto fig = states_figure(timeseries(), res.notes)) emit(*fig, dir, "states", formats, res);
   return res;
 }

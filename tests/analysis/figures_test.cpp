@@ -205,6 +205,17 @@ TEST(RunFigures, MalformedTimeseriesNamesFileAndLine) {
   EXPECT_NO_THROW(plot_dir(dir, "thresholds", {"png"}));
 }
 
+TEST(RunFigures, EmptyFilesSkipWithNotes) {
+  const std::string dir = testing::temp_dir("emptyrun");
+  testing::write_run(dir, 4, 0, 10);  // no rounds
+  std::string ts = read_file(dir + "/timeseries.csv");
+  testing::write_file(dir + "/timeseries.csv", ts.substr(0, ts.find('\n') + 1));  // header only
+  const PlotResult res = plot_dir(dir, "all", {"svg"});
+  EXPECT_EQ(res.written.size(), 0u);
+  ASSERT_EQ(res.notes.size(), 4u);
+  for (const auto& n : res.notes) EXPECT_NE(n.find("skipped"), std::string::npos) << n;
+}
+
 TEST(Legend, AvoidsData) {
   const std::string dir = testing::temp_dir("legend");
   // a zigzag spanning the full y range over one half of x leaves only the other half empty
