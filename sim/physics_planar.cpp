@@ -44,7 +44,7 @@ class PlanarPhysics final : public Physics {
       bodies_[i] = b;
       planes_[i] = j;
     }
-    grid_.reset(c.arena.size_x, c.arena.size_y, std::max(model.contact_distance, 0.05));
+    grid_.reset(c.arena.size_x, c.arena.size_y, std::max(model.contact_distance, 0.05), n);
   }
   ~PlanarPhysics() override {
     dJointGroupDestroy(contacts_);

@@ -79,8 +79,9 @@ void sense(const Model& model, World& w) {
     double best = c.robot.resource_sensor_range;
     for (const Resource& res : w.resources) {
       if (!res.active || res.carrier >= 0) continue;
-      const double d = std::hypot(res.x - p.x, res.y - p.y);
-      if (d >= best) continue;
+      const double dx = res.x - p.x, dy = res.y - p.y;
+      if (dx * dx + dy * dy >= best * best) continue;
+      const double d = std::sqrt(dx * dx + dy * dy);
       best = d;
       rd.resource_seen = true;
       rd.resource_distance = d;

@@ -11,8 +11,12 @@ namespace battswarm {
 
 class SpatialGrid {
  public:
-  // Cells of `cell` metres over [0, size_x] x [0, size_y] (points outside are clamped in).
-  void reset(double size_x, double size_y, double cell) {
+  // Cells over [0, size_x] x [0, size_y] (points outside are clamped in): at least `min_cell`
+  // metres (the query radius), and no finer than about one point per cell for `points` points,
+  // so that clearing and scanning cells never costs more than the points themselves.
+  void reset(double size_x, double size_y, double min_cell, int points) {
+    const double sparse = std::sqrt(size_x * size_y / std::max(1, points));
+    const double cell = std::max(min_cell, sparse);
     cell_ = cell;
     nx_ = std::max(1, int(std::ceil(size_x / cell)));
     ny_ = std::max(1, int(std::ceil(size_y / cell)));

@@ -50,7 +50,7 @@ World make_world(const Model& model) {
     w.xs[i] = w.pose[i].x;
     w.ys[i] = w.pose[i].y;
   }
-  w.grid.reset(c.arena.size_x, c.arena.size_y, std::max(model.proximity_centre, 0.1));
+  w.grid.reset(c.arena.size_x, c.arena.size_y, std::max(model.proximity_centre, 0.1), n);
   w.grid.build(w.xs.data(), w.ys.data(), n);
   Rng ode_rng(c.seed, kOdeSeedStream);
   w.physics = make_physics(model, w.pose, static_cast<unsigned long>(ode_rng.next() >> 1));
