@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "app/provenance.h"
+#include "render/live_renderer.h"
 #include "sim/config_yaml.h"
 #include "sim/model.h"
 #include "sim/trajectory.h"
@@ -44,12 +45,20 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   Recorder recorder(model, dir);
   std::optional<TrajectoryWriter> trajectory;
   if (config.output.trajectory) trajectory.emplace(dir / "trajectory.bin", config);
+  std::optional<LiveRenderer> renderer;
+  if (config.render.video || !config.render.frames_at_s.empty()) renderer.emplace(config, dir);
 
   const bool progress = options.progress && isatty(STDERR_FILENO);
   auto last = std::chrono::steady_clock::now();
+  // snapshots are built only when a trajectory sample or a frame is due, and then once
   auto sample = [&] {
     const double t = double(world.tick) * model.dt;
-    if (trajectory && trajectory->due(t)) trajectory->add(snapshot(model, world));
+    const bool traj_due = trajectory && trajectory->due(t);
+    const bool frame_due = renderer && renderer->due(t);
+    if (!traj_due && !frame_due) return;
+    const Snapshot snap = snapshot(model, world);
+    if (traj_due) trajectory->add(snap);
+    if (frame_due) renderer->add(snap);
   };
   sample();
   while (world.stop == StopReason::None) {
@@ -67,6 +76,7 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   }
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
   if (trajectory) trajectory->close();
+  if (renderer) renderer->finish();
   const RunSummary summary = recorder.finish(world);
   prov.ended_at = utc_now();
   write_provenance(prov, dir);
