@@ -10,6 +10,8 @@
 
 namespace battswarm::analysis {
 
+inline constexpr double kTotalResources = 125;  // resources of a run: 100 respawned + 25 left (spec)
+
 // summary.csv's columns, in the order docs/formats.md gives them.
 const std::vector<std::string>& summary_columns();
 // The measures aggregated per point.

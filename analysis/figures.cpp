@@ -22,7 +22,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kMaxThresholdRobots = 16;  // more robots make the thresholds figure unreadable
-constexpr double kTotalResources = 125;  // 100 respawned + 25 left on the field (spec)
 
 struct Figure {
   Chart chart;

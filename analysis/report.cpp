@@ -22,7 +22,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kTotalResources = 125;
 const std::vector<std::string> kAdaptive = {"well", "ill", "null"};
 
 std::string f4(double v) {

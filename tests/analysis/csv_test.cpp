@@ -8,16 +8,7 @@
 namespace battswarm::analysis {
 namespace {
 
-// the InputError message of f(), or "" if it did not throw
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 TEST(Csv, ParsesTypedColumns) {
   const CsvTable t = CsvTable::parse("a,b,c\n1,2.5,x\n-3,,\"q,\"\"uoted\"\"\"\n", "t.csv");

@@ -11,20 +11,11 @@
 namespace battswarm::analysis {
 namespace {
 
+using testing::error_of;
 using testing::kSummaryHeader;
 using testing::summary_row;
 using testing::temp_dir;
 using testing::write_file;
-
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 const std::string kHead = std::string("run_id,status,method,swarm.size,seed,") + kSummaryHeader + "\n";
 

@@ -20,13 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::read_file;
 
-int count(const std::string& text, const std::string& needle) {
-  int n = 0;
-  for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
-  return n;
-}
-int svg_series(const std::string& svg) { return count(svg, "stroke-miterlimit:7;"); }
-int svg_legend(const std::string& svg) { return count(svg, "stroke-miterlimit:6;"); }
+int svg_series(const std::string& svg) { return testing::count_of(svg, "stroke-miterlimit:7;"); }
+int svg_legend(const std::string& svg) { return testing::count_of(svg, "stroke-miterlimit:6;"); }
 
 struct PngInfo {
   int width = 0, height = 0;
@@ -91,7 +86,6 @@ TEST(BatchFigures, AllFiguresWithExpectedSeries) {
     const std::string svg = read_file(base + ".svg");
     EXPECT_EQ(svg_series(svg), n) << name;
     EXPECT_EQ(svg_legend(svg), n) << name;
-    EXPECT_EQ(svg.find("width=\"252pt\""), svg.find("width=\"252pt\"")) << name;
     EXPECT_NE(svg.find("width=\"252pt\""), std::string::npos) << name;
     EXPECT_EQ(read_file(base + ".pdf").rfind("%PDF", 0), 0u) << name;
     // the data behind the figure: one row per (method, size)

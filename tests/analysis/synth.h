@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "analysis/csv.h"
+
 namespace battswarm::analysis::testing {
 
 namespace fs = std::filesystem;
@@ -160,6 +162,17 @@ inline void write_run(const std::string& dir, int robots, int rounds, int second
 }  // namespace battswarm::analysis::testing
 
 namespace battswarm::analysis::testing {
+// the InputError message of f(), or "" if it did not throw
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 inline int count_of(const std::string& text, const std::string& needle) {
   int n = 0;
   for (size_t p = text.find(needle); p != std::string::npos; p = text.find(needle, p + 1)) ++n;
