@@ -1,6 +1,7 @@
 // Batch folder files: CSV, atomic writes, runs.csv from the manifest and each run's summary.csv.
 #include "app/batch_files.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -146,7 +147,13 @@ RunsTable runs_csv(const fs::path& dir, const Manifest& manifest,
   const std::vector<std::string>& cols = summary_columns();
   std::vector<std::string> header = {"run_id", "status"};
   header.insert(header.end(), manifest.header.begin() + 1, manifest.header.end() - 1);
-  header.insert(header.end(), cols.begin(), cols.end());
+  // a summary column named like a swept key (method) would repeat the same value
+  std::vector<size_t> used;
+  for (size_t c = 0; c < cols.size(); ++c)
+    if (std::find(manifest.header.begin() + 1, manifest.header.end() - 1, cols[c]) == manifest.header.end() - 1) {
+      used.push_back(c);
+      header.push_back(cols[c]);
+    }
   t.csv = csv_row(header);
   for (size_t i = 0; i < manifest.rows.size(); ++i) {
     if (!include(static_cast<int>(i))) continue;
@@ -173,7 +180,7 @@ RunsTable runs_csv(const fs::path& dir, const Manifest& manifest,
     } else {
       ++t.missing;
     }
-    row.insert(row.end(), summary.begin(), summary.end());
+    for (size_t c : used) row.push_back(summary[c]);
     t.csv += csv_row(row);
   }
   return t;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -112,6 +113,14 @@ void ensure_same(const fs::path& file, const std::string& text, const std::strin
   write_text_atomic(file, text, sync);
 }
 
+// The worker's input: named by manifest index, because `run` reads any argument holding '='
+// (as run ids do) as an override.
+fs::path config_file(const fs::path& out, const BatchRun& run) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d.yaml", run.index);
+  return out / "configs" / name;
+}
+
 struct Job {
   const BatchRun* run;
   fs::path tmp;
@@ -125,7 +134,7 @@ class Runner {
   // Starts one worker: `battswarm run CONFIG -o TMP --quiet`, output to TMP/worker.log.
   bool start(const BatchRun& run, std::map<pid_t, Job>& active) {
     const fs::path tmp = o_.out / "runs" / (run.id + ".tmp-" + std::to_string(::getpid()));
-    const fs::path config = o_.out / "configs" / (run.id + ".yaml");
+    const fs::path config = config_file(o_.out, run);
     std::error_code ec;
     fs::remove_all(tmp, ec);
     fs::create_directories(tmp, ec);
@@ -243,7 +252,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
                     "; use another -o folder)", true);
     ensure_same(o.out / "manifest.csv", manifest, "the folder holds a different batch's manifest", true);
     for (const BatchRun* r : mine)
-      ensure_same(o.out / "configs" / (r->id + ".yaml"), dump_run_config(r->config),
+      ensure_same(config_file(o.out, *r), dump_run_config(r->config),
                   "run " + r->id + "'s resolved config changed since the batch was started (did its base change?)",
                   false);
     // runs left half-done by a killed batch start again from scratch
@@ -268,8 +277,11 @@ int run_batch(const BatchOptions& o, const Args& args) {
                                 " has " + std::to_string(mine.size())).c_str()
                              : "",
                mine.size() - todo.size(), todo.size(), o.jobs, o.out.c_str());
+  // BATTSWARM_WORKER wraps each worker (a profiler, nice, a fault-injecting test script);
+  // it is called with the same arguments as this binary's `run`.
   std::error_code ec;
-  Runner runner(o, fs::read_symlink("/proc/self/exe", ec));
+  const char* worker = std::getenv("BATTSWARM_WORKER");
+  Runner runner(o, worker && *worker ? fs::path(worker) : fs::read_symlink("/proc/self/exe", ec));
   if (ec) {
     std::fprintf(stderr, "battswarm batch: cannot find its own binary: %s\n", ec.message().c_str());
     return 1;

@@ -64,6 +64,7 @@ void Progress::update(double done, int failed) {
 }
 
 void Progress::finish(double done, int failed) {
+  if (!tty_ && last_done_ == done && last_s_ > -1e8) return;  // the last plain line said it all
   const std::string line = format(label_, done, total_, unit_, failed, elapsed());
   std::fprintf(out_, tty_ ? "\r%s\033[K\n" : "%s\n", line.c_str());
   std::fflush(out_);

@@ -29,13 +29,13 @@ TEST(BatchFiles, RunsCsvJoinsManifestAndSummariesInManifestOrder) {
   EXPECT_EQ(t.ok, 1);
   EXPECT_EQ(t.failed, 1);
   EXPECT_EQ(t.missing, 1);
-  const std::string empty15 = std::string(14, ',');
+  const std::string empty14 = std::string(13, ',');
   EXPECT_EQ(t.csv,
-            "run_id,status,method,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,"
+            "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,"
             "energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\n"
-            "\"method=null,seed=0\",failed,null," + empty15 + "\n"
-            "\"method=well,seed=0\",ok,well,well,,0,,,,,,,,,12.5,,,\n"
-            "\"method=ill,seed=0\",missing,ill," + empty15 + "\n");
+            "\"method=null,seed=0\",failed,null," + empty14 + "\n"
+            "\"method=well,seed=0\",ok,well,,0,,,,,,,,,12.5,,,\n"
+            "\"method=ill,seed=0\",missing,ill," + empty14 + "\n");
   const RunsTable only_second = runs_csv(dir.path(), parse_manifest(manifest), [](int i) { return i == 1; });
   EXPECT_EQ(only_second.ok, 1);
   EXPECT_EQ(only_second.failed + only_second.missing, 0);
