@@ -199,7 +199,8 @@ Figure energy_figure(const CsvTable& ts) {
   return fig;
 }
 
-std::optional<Figure> thresholds_figure(const CsvTable& rd, std::vector<std::string>& notes) {
+// t_end: the run's length (s), to which each robot's last thresholds are held; NaN if unknown
+std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::vector<std::string>& notes) {
   if (rd.rows() == 0) {
     notes.push_back("thresholds: skipped, " + rd.path() + " has no rounds");
     return std::nullopt;
@@ -242,6 +243,12 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, std::vector<std::str
       up.x.push_back(rd.num(r, c_ret));
       up.y.push_back(rd.num(r, c_eua));
       fig.csv_rows.push_back({rd.str(r, c_robot), rd.str(r, c_round), rd.str(r, c_ret), rd.str(r, c_ela), rd.str(r, c_eua)});
+    }
+    if (t_end > lo.x.back()) {
+      lo.x.push_back(t_end);
+      lo.y.push_back(lo.y.back());
+      up.x.push_back(t_end);
+      up.y.push_back(up.y.back());
     }
     lows.push_back(std::move(lo));
     ups.push_back(std::move(up));
@@ -385,7 +392,9 @@ PlotResult plot_dir(const std::string& dir, const std::string& figure, const std
   if (wanted("thresholds")) {
     const CsvTable rd = CsvTable::read(rd_path);
     rd.require({"robot", "round", "t_leave_s", "t_return_s", "EL_before", "C_before", "EL_after", "EU_after"});
-    if (auto fig = thresholds_figure(rd, res.notes)) emit(*fig, dir, "thresholds", formats, res);
+    const CsvTable summary = CsvTable::read((fs::path(dir) / "summary.csv").string());
+    const double t_end = summary.rows() == 1 ? summary.num(0, summary.col("sim_seconds")) : kNaN;
+    if (auto fig = thresholds_figure(rd, t_end, res.notes)) emit(*fig, dir, "thresholds", formats, res);
   }
   if (wanted("states") && timeseries().rows() == 0) res.notes.push_back("states: skipped, " + ts_path + " has no rows");
   else if (wanted("states"))
