@@ -236,7 +236,8 @@ int pick_lod(const Primitive& p, const Camera& cam, int height_px) {
 }
 }  // namespace
 
-GlRenderer::GlRenderer(int width, int height, int msaa) : width_(width), height_(height) {
+GlRenderer::GlRenderer(int width, int height, int msaa, Antialias aa)
+    : width_(width), height_(height) {
   if (width < 1 || height < 1) throw std::runtime_error("renderer: bad frame size");
   const int attribs[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_STENCIL_BITS, 0,         OSMESA_ACCUM_BITS, 0,
@@ -281,7 +282,7 @@ GlRenderer::GlRenderer(int width, int height, int msaa) : width_(width), height_
     draw_fbo_ = resolve_fbo_ = 0;
   };
   bool ok = false;
-  if (msaa > 1 && max_samples >= 2) {
+  if (aa == Antialias::MultisampleFbo && msaa > 1 && max_samples >= 2) {
     samples_ = std::min(msaa, int(max_samples));
     ok = make_fbo(samples_, width, height);
     if (ok) {
@@ -294,7 +295,8 @@ GlRenderer::GlRenderer(int width, int height, int msaa) : width_(width), height_
     }
   }
   if (!ok) {
-    // supersampling: render larger, downsample with INTER_AREA
+    // supersampling: render larger, downsample with INTER_AREA (on llvmpipe this costs less
+    // than a 4x multisample buffer, whose resolve blit alone takes longer than the drawing)
     samples_ = 0;
     supersample_ = msaa > 1 ? int(std::ceil(std::sqrt(double(msaa)))) : 1;
     while (supersample_ > 1 && std::max(width, height) * supersample_ > max_size) --supersample_;
@@ -415,8 +417,8 @@ const cv::Mat& GlRenderer::render(const Scene& scene) {
   glReadPixels(0, 0, w, h, GL_BGR, GL_UNSIGNED_BYTE, raw_.data);
   // GL rows come bottom-up
   if (supersample_ > 1) {
-    cv::flip(raw_, raw_, 0);
-    cv::resize(raw_, frame_, frame_.size(), 0, 0, cv::INTER_AREA);
+    cv::resize(raw_, small_, frame_.size(), 0, 0, cv::INTER_AREA);
+    cv::flip(small_, frame_, 0);
   } else {
     cv::flip(raw_, frame_, 0);
   }

@@ -1,10 +1,11 @@
 // OSMesa (Mesa llvmpipe, no X server, no GPU) backend: draws a Scene into a BGR cv::Mat.
 // Unit shape meshes are built once; each frame every primitive's mesh is placed by its pose
 // into one of three vertex batches (lit, unlit, translucent), so a frame of 256 robots is three
-// draw calls rather than thousands. Anti-aliasing by a multisample framebuffer when llvmpipe
-// offers the asked sample count, else by rendering larger and downsampling (INTER_AREA).
+// draw calls rather than thousands. Anti-aliasing by supersampling (render ceil(sqrt(msaa))
+// times larger per axis, downsample with cv::resize INTER_AREA) or by a multisample FBO.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,11 +16,16 @@
 
 namespace battswarm {
 
+enum class Antialias : uint8_t {
+  Supersample,     // the default: cheaper than a multisample resolve on llvmpipe
+  MultisampleFbo,  // GL multisample renderbuffer + blit; falls back to Supersample
+};
+
 class GlRenderer {
  public:
   // A private OSMesa context with a width x height frame; msaa = samples per pixel (1 = off).
   // Throws std::runtime_error when OSMesa or the framebuffer cannot be set up.
-  GlRenderer(int width, int height, int msaa);
+  GlRenderer(int width, int height, int msaa, Antialias aa = Antialias::Supersample);
   ~GlRenderer();
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;
@@ -47,7 +53,7 @@ class GlRenderer {
   struct Batches;
   std::unique_ptr<Batches> batches_;  // per-frame vertex arrays, reused (no per-frame allocation)
   std::string gl_renderer_;
-  cv::Mat raw_, frame_;  // read-back (bottom-up, maybe supersampled), final frame
+  cv::Mat raw_, small_, frame_;  // read-back (bottom-up, maybe supersampled), downsampled, final
 };
 
 // Overlay: text lines top-left on a dark translucent box and the LED legend bottom-left,

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -41,10 +42,39 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
     }
     if (!video_.isOpened())
       throw std::runtime_error(video_path().string() + ": cannot open a video writer");
+    for (cv::Mat& m : slots_) m.create(size, CV_8UC3);
+    encoder_ = std::thread(&LiveRenderer::encode_loop, this);
   }
 }
 
-LiveRenderer::~LiveRenderer() { finish(); }
+void LiveRenderer::encode_loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    cond_.wait(lock, [&] { return queued_ > 0 || closing_; });
+    if (queued_ == 0) return;  // closing and drained
+    cv::Mat& frame = slots_[head_];
+    lock.unlock();
+    try {
+      video_.write(frame);
+    } catch (...) {
+      lock.lock();
+      encode_error_ = std::current_exception();
+      lock.unlock();
+    }
+    lock.lock();
+    head_ = (head_ + 1) % kSlots;
+    --queued_;
+    cond_.notify_all();
+  }
+}
+
+LiveRenderer::~LiveRenderer() {
+  try {
+    finish();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render: %s: %s\n", video_path().c_str(), e.what());
+  }
+}
 
 bool LiveRenderer::video_due(double t) const {
   return cfg_.render.video && t >= double(next_k_) * cfg_.render.stride_s - 1e-9;
@@ -64,7 +94,13 @@ void LiveRenderer::add(const Snapshot& snap) {
   build_scene(cfg_, snap, cfg_.render.width, cfg_.render.height, scene_);
   const cv::Mat& frame = gl_->render(scene_);
   if (vid) {
-    video_.write(frame);
+    std::unique_lock<std::mutex> lock(mutex_);
+    cond_.wait(lock, [&] { return queued_ < kSlots; });
+    if (encode_error_) std::rethrow_exception(encode_error_);
+    frame.copyTo(slots_[(head_ + queued_) % kSlots]);
+    ++queued_;
+    cond_.notify_all();
+    lock.unlock();
     ++frames_;
     next_k_ = std::max(next_k_ + 1, int64_t(std::floor(t / cfg_.render.stride_s + 1e-9)) + 1);
   }
@@ -77,7 +113,16 @@ void LiveRenderer::add(const Snapshot& snap) {
 }
 
 void LiveRenderer::finish() {
+  if (encoder_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closing_ = true;
+    }
+    cond_.notify_all();
+    encoder_.join();
+  }
   if (video_.isOpened()) video_.release();
+  if (encode_error_) std::rethrow_exception(std::exchange(encode_error_, nullptr));
 }
 
 }  // namespace battswarm

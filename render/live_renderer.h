@@ -3,8 +3,12 @@
 // folder, never /tmp). Output folder: render.dir relative to the run folder, or the run folder.
 #pragma once
 
+#include <condition_variable>
+#include <exception>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include <opencv2/videoio.hpp>
@@ -30,7 +34,8 @@ class LiveRenderer {
   bool due(double time_s) const;
   // Renders the snapshot once and writes whatever is due (a video frame, stills).
   void add(const Snapshot& snap);
-  // Closes the video. Called by the destructor too.
+  // Waits for the encoder, closes the video. Called by the destructor too. Throws if encoding
+  // failed.
   void finish();
 
   const std::filesystem::path& out_dir() const { return out_dir_; }
@@ -45,6 +50,7 @@ class LiveRenderer {
  private:
   bool video_due(double t) const;
   bool still_due(double t) const;
+  void encode_loop();
 
   RunConfig cfg_;
   std::filesystem::path out_dir_;
@@ -52,6 +58,16 @@ class LiveRenderer {
   Scene scene_;
   cv::VideoWriter video_;
   int fourcc_ = 0;
+  // H.264 encoding runs on its own thread, overlapping the next frame's rendering; frames pass
+  // through kSlots preallocated images (copy, no allocation per frame).
+  static constexpr int kSlots = 2;
+  cv::Mat slots_[kSlots];
+  int queued_ = 0, head_ = 0;  // frames waiting, index of the oldest
+  bool closing_ = false;
+  std::exception_ptr encode_error_;
+  std::mutex mutex_;
+  std::condition_variable cond_;
+  std::thread encoder_;
   std::vector<double> stills_at_;  // sorted
   size_t next_still_ = 0;
   int64_t next_k_ = 0;  // the next video frame is due at next_k_ * stride_s

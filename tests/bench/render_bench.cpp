@@ -44,7 +44,7 @@ void BM_RenderFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(gl.render(scene).data);
   }
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["samples"] = gl.samples();
+  state.counters["supersample"] = gl.supersample();
 }
 
 // The whole live path: LiveRenderer::add, i.e. scene + GL + read-back + overlay + H.264 encode.

@@ -90,7 +90,23 @@ TEST(Gl, ContextIsLlvmpipeWithoutDisplay) {
   EXPECT_EQ(std::getenv("DISPLAY"), nullptr);
   GlRenderer gl(64, 48, 4);
   EXPECT_NE(gl.gl_renderer().find("llvmpipe"), std::string::npos) << gl.gl_renderer();
-  EXPECT_TRUE(gl.samples() >= 2 || gl.supersample() >= 2);
+  EXPECT_EQ(gl.supersample(), 2);
+  GlRenderer ms(64, 48, 4, Antialias::MultisampleFbo);
+  EXPECT_TRUE(ms.samples() >= 2 || ms.supersample() >= 2);
+}
+
+TEST(Gl, BothAntialiasModesAgree) {
+  // the same scene through the multisample FBO and through supersampling: nearly the same image
+  const RunConfig cfg = small_arena();
+  Scene scene;
+  build_scene(cfg, small_snapshot(), 320, 240, scene);
+  GlRenderer ss(320, 240, 4), ms(320, 240, 4, Antialias::MultisampleFbo);
+  const cv::Mat a = ss.render(scene).clone(), b = ms.render(scene).clone();
+  const cv::Scalar d = cv::mean(cv::abs(a - b) + cv::abs(b - a));
+  EXPECT_LT((d[0] + d[1] + d[2]) / 3.0, 2.0);
+  GlRenderer none(320, 240, 1);
+  EXPECT_EQ(none.supersample(), 1);
+  EXPECT_EQ(none.samples(), 0);
 }
 
 TEST(Gl, ColoursAtProjectedPixels) {
