@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <regex>
@@ -411,6 +412,9 @@ std::string format_double(double value) {
 // ---- YamlDoc ----
 
 YamlDoc YamlDoc::from_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    config_fail({path, 1, 1}, "", "cannot open the file (it is a folder)");
   std::ifstream in(path, std::ios::binary);
   if (!in) config_fail({path, 1, 1}, "", std::string("cannot open the file (") + std::strerror(errno) + ")");
   std::stringstream ss;
