@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 namespace battswarm::analysis {
@@ -76,18 +77,30 @@ BatchData load_batch(const std::string& dir) {
   const CsvTable t = CsvTable::read(runs_path, /*allow_duplicate_names=*/true);
   const auto& h = t.header();
   const auto& sc = summary_columns();
-  // header: run_id,status,<swept keys>,<summary columns in formats.md order>
-  const bool ok_head = h.size() >= 2 + sc.size() && h[0] == "run_id" && h[1] == "status" &&
-                       std::equal(sc.begin(), sc.end(), h.end() - long(sc.size()));
-  if (!ok_head)
+  // header: run_id,status,<swept keys>,<summary columns in formats.md order>, where a summary
+  // column named like a swept key (method) may be left out, the swept column holding its value
+  std::optional<size_t> first_summary;
+  for (size_t k = 2; h.size() >= 2 && h[0] == "run_id" && h[1] == "status" && k <= h.size() && !first_summary; ++k) {
+    const std::vector<std::string> swept(h.begin() + 2, h.begin() + long(k));
+    std::vector<std::string> rest;
+    for (const auto& c : sc)
+      if (std::find(swept.begin(), swept.end(), c) == swept.end()) rest.push_back(c);
+    const std::vector<std::string> tail(h.begin() + long(k), h.end());
+    if (tail == rest || tail == sc) first_summary = k;
+  }
+  if (!first_summary)
     throw InputError(runs_path + ":1: header is not run_id,status,<swept keys>," + join(sc) +
                      " (got " + join(h) + ")");
   b.header = h;
-  const size_t first_summary = h.size() - sc.size();
-  b.swept_keys.assign(h.begin() + 2, h.begin() + long(first_summary));
+  b.swept_keys.assign(h.begin() + 2, h.begin() + long(*first_summary));
   std::set<std::string> swept_set;
   for (const auto& k : b.swept_keys)
     if (!swept_set.insert(k).second) throw InputError(runs_path + ":1: swept key '" + k + "' appears twice");
+  // each summary column's index: its own column, or the swept column that stands for it
+  std::map<std::string, size_t> summary_index;
+  for (size_t c = *first_summary; c < h.size(); ++c) summary_index[h[c]] = c;
+  for (size_t c = 2; c < *first_summary; ++c)
+    if (std::find(sc.begin(), sc.end(), h[c]) != sc.end()) summary_index.emplace(h[c], c);
   std::vector<size_t> extra_cols;
   long method_col = -1, size_col = -1;
   for (size_t i = 0; i < b.swept_keys.size(); ++i) {
@@ -99,9 +112,7 @@ BatchData load_batch(const std::string& dir) {
       extra_cols.push_back(2 + i);
     }
   }
-  auto summary_col = [&](const std::string& name) {
-    return first_summary + size_t(std::find(sc.begin(), sc.end(), name) - sc.begin());
-  };
+  auto summary_col = [&](const std::string& name) { return summary_index.at(name); };
   std::set<std::string> ids;
   for (size_t r = 0; r < t.rows(); ++r) {
     RunRow row;

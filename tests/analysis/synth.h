@@ -73,9 +73,10 @@ struct BatchSpec {
   bool manifest = true;
 };
 
-// Writes DIR/runs.csv (run_id,status,method,swarm.size,seed,<summary>) and DIR/manifest.csv.
+// Writes DIR/runs.csv and DIR/manifest.csv as `battswarm batch` does: runs.csv is
+// run_id,status,method,swarm.size,<summary columns but method, which the swept key holds>.
 inline void write_batch(const std::string& dir, const BatchSpec& spec) {
-  std::string runs = std::string("run_id,status,method,swarm.size,seed,") + kSummaryHeader + "\n";
+  std::string runs = std::string("run_id,status,method,swarm.size,") + (kSummaryHeader + 7) + "\n";
   std::string manifest = "run_id,method,swarm.size,seed\n";
   int index = 0;
   for (const auto& m : spec.methods)
@@ -85,17 +86,18 @@ inline void write_batch(const std::string& dir, const BatchSpec& spec) {
         std::snprintf(id, sizeof id, "r%04d", index);
         manifest += std::string(id) + "," + m + "," + std::to_string(s) + "," + std::to_string(seed) + "\n";
         if (std::find(spec.left_out.begin(), spec.left_out.end(), index) != spec.left_out.end()) continue;
-        const std::string keys = std::string(id) + ",%s," + m + "," + std::to_string(s) + "," + std::to_string(seed) + ",";
+        const std::string keys = std::string(id) + ",%s," + m + "," + std::to_string(s) + ",";
         char head[256];
         if (std::find(spec.failed.begin(), spec.failed.end(), index) != spec.failed.end()) {
           std::snprintf(head, sizeof head, keys.c_str(), "failed");
-          runs += std::string(head) + ",,,,,,,,,,,,,," + "\n";
+          runs += std::string(head) + ",,,,,,,,,,,,," + "\n";  // 14 empty summary cells
           continue;
         }
         std::snprintf(head, sizeof head, keys.c_str(), "ok");
         const double ep = spec.eta_prime(m, s) * (1 + 0.1 * noise(uint64_t(index), 1));
         const double r = std::min(125.0, 60 + 8 * std::log2(double(s)) + 10 * noise(uint64_t(index), 2));
-        runs += head + summary_row(m, s, seed, ep, std::round(r)) + "\n";
+        const std::string summary = summary_row(m, s, seed, ep, std::round(r));
+        runs += head + summary.substr(summary.find(',') + 1) + "\n";
       }
   write_file(dir + "/runs.csv", runs);
   if (spec.manifest) write_file(dir + "/manifest.csv", manifest);
