@@ -50,6 +50,7 @@ Mesh unit_box() {
   Mesh m;
   for (int axis = 0; axis < 3; ++axis)
     for (float sign : {-1.0f, 1.0f}) {
+      if (axis == 2 && sign < 0) continue;  // no bottom face: no camera looks from below the floor
       Eigen::Vector3f n = Eigen::Vector3f::Zero(), u = n, v = n;
       n[axis] = sign;
       u[(axis + 1) % 3] = 1;
@@ -221,17 +222,20 @@ struct GlRenderer::Batches {
 };
 
 namespace {
-// The level of detail for a primitive: its radius in pixels under the scene's camera.
-int pick_lod(const Primitive& p, const Camera& cam, int height_px) {
-  if (p.shape == Shape::Box) return 0;
-  const double r = std::max(p.size.x(), p.size.y());
+// A primitive's half-extent on screen, px, under the scene's camera.
+double screen_radius_px(const Primitive& p, const Camera& cam, int height_px) {
+  const double r = p.shape == Shape::Box ? 0.5 * p.size.maxCoeff() : std::max(p.size.x(), p.size.y());
   double px = r * cam.projection(1, 1) * 0.5 * height_px;
   if (cam.projection(3, 2) != 0.0) {  // perspective: divide by the depth
     const double depth = -(cam.view * p.pose.translation().homogeneous()).z();
     px /= std::max(depth, 1e-3);
   }
+  return px;
+}
+
+int pick_lod(double radius_px) {
   int lod = 0;
-  while (lod < kLods - 1 && px > kLodMaxPx[lod]) ++lod;
+  while (lod < kLods - 1 && radius_px > kLodMaxPx[lod]) ++lod;
   return lod;
 }
 }  // namespace
@@ -381,9 +385,12 @@ void GlRenderer::draw(const Scene& scene) {
   B.unlit.clear();
   B.translucent.clear();
   for (const Primitive& p : scene.primitives) {
+    const double radius_px = screen_radius_px(p, scene.camera, h);
+    // robot details smaller than a pixel (gripper jaws in a wide view) are not worth drawing
+    if (p.robot >= 0 && radius_px < 0.5 * supersample_) continue;
     const bool translucent = p.color[3] < 0.999f || p.shape == Shape::SoftDisc;
     Batch& b = translucent ? B.translucent : p.emissive ? B.unlit : B.lit;
-    b.add(B.mesh(p.shape, pick_lod(p, scene.camera, h)), p);
+    b.add(B.mesh(p.shape, pick_lod(radius_px / supersample_)), p);
   }
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
