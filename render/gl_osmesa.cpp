@@ -241,7 +241,7 @@ int pick_lod(double radius_px) {
 }  // namespace
 
 GlRenderer::GlRenderer(int width, int height, int msaa, Antialias aa)
-    : width_(width), height_(height) {
+    : width_(width), height_(height), ss_w_(width), ss_h_(height) {
   if (width < 1 || height < 1) throw std::runtime_error("renderer: bad frame size");
   const int attribs[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_STENCIL_BITS, 0,         OSMESA_ACCUM_BITS, 0,
@@ -302,17 +302,19 @@ GlRenderer::GlRenderer(int width, int height, int msaa, Antialias aa)
     // supersampling: render larger, downsample with INTER_AREA (on llvmpipe this costs less
     // than a 4x multisample buffer, whose resolve blit alone takes longer than the drawing)
     samples_ = 0;
-    supersample_ = msaa > 1 ? int(std::ceil(std::sqrt(double(msaa)))) : 1;
-    while (supersample_ > 1 && std::max(width, height) * supersample_ > max_size) --supersample_;
-    if (!make_fbo(0, width * supersample_, height * supersample_)) {
+    // msaa samples per pixel: sqrt(msaa) times the pixels per axis (4 -> 2x2, 2 -> 1.41x1.41)
+    supersample_ = msaa > 1 ? std::sqrt(double(msaa)) : 1.0;
+    supersample_ = std::min(supersample_, double(max_size) / std::max(width, height));
+    ss_w_ = std::max(width, int(std::lround(width * supersample_)));
+    ss_h_ = std::max(height, int(std::lround(height * supersample_)));
+    if (!make_fbo(0, ss_w_, ss_h_)) {
       OSMesaDestroyContext(ctx);
       throw std::runtime_error("renderer: cannot create a framebuffer of " +
-                               std::to_string(width * supersample_) + "x" +
-                               std::to_string(height * supersample_) + " px");
+                               std::to_string(ss_w_) + "x" + std::to_string(ss_h_) + " px");
     }
   }
   batches_ = std::make_unique<Batches>();
-  raw_.create(height * supersample_, width * supersample_, CV_8UC3);
+  raw_.create(ss_h_, ss_w_, CV_8UC4);
   frame_.create(height, width, CV_8UC3);
 }
 
@@ -336,7 +338,7 @@ void GlRenderer::make_current() {
 }
 
 void GlRenderer::draw(const Scene& scene) {
-  const int w = width_ * supersample_, h = height_ * supersample_;
+  const int w = ss_w_, h = ss_h_;
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, 0, w, h);
   glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
@@ -411,7 +413,7 @@ void GlRenderer::draw(const Scene& scene) {
 const cv::Mat& GlRenderer::render(const Scene& scene) {
   make_current();
   draw(scene);
-  const int w = width_ * supersample_, h = height_ * supersample_;
+  const int w = ss_w_, h = ss_h_;
   if (samples_ > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
@@ -420,15 +422,16 @@ const cv::Mat& GlRenderer::render(const Scene& scene) {
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   }
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_BGR, GL_UNSIGNED_BYTE, raw_.data);
-  // GL rows come bottom-up
-  if (supersample_ > 1) {
+  // BGRA is llvmpipe's own layout (a plain copy); BGR would be repacked pixel by pixel
+  glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, raw_.data);
+  // downsample first, then drop alpha and flip (GL rows come bottom-up) on the small image
+  if (ss_w_ != width_ || ss_h_ != height_) {
     cv::resize(raw_, small_, frame_.size(), 0, 0, cv::INTER_AREA);
-    cv::flip(small_, frame_, 0);
+    cv::cvtColor(small_, bgr_, cv::COLOR_BGRA2BGR);
   } else {
-    cv::flip(raw_, frame_, 0);
+    cv::cvtColor(raw_, bgr_, cv::COLOR_BGRA2BGR);
   }
+  cv::flip(bgr_, frame_, 0);
   draw_overlay(frame_, scene.overlay, scene.legend);
   return frame_;
 }

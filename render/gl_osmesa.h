@@ -1,8 +1,8 @@
 // OSMesa (Mesa llvmpipe, no X server, no GPU) backend: draws a Scene into a BGR cv::Mat.
 // Unit shape meshes are built once; each frame every primitive's mesh is placed by its pose
 // into one of three vertex batches (lit, unlit, translucent), so a frame of 256 robots is three
-// draw calls rather than thousands. Anti-aliasing by supersampling (render ceil(sqrt(msaa))
-// times larger per axis, downsample with cv::resize INTER_AREA) or by a multisample FBO.
+// draw calls rather than thousands. Anti-aliasing by supersampling (render sqrt(msaa) times
+// larger per axis, downsample with cv::resize INTER_AREA) or by a multisample FBO.
 #pragma once
 
 #include <cstdint>
@@ -37,7 +37,7 @@ class GlRenderer {
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }        // multisample FBO samples, 0 = none
-  int supersample() const { return supersample_; }  // render scale factor per axis
+  double supersample() const { return supersample_; }  // render scale factor per axis
   const std::string& gl_renderer() const { return gl_renderer_; }  // e.g. "llvmpipe (...)"
 
  private:
@@ -45,7 +45,9 @@ class GlRenderer {
   void draw(const Scene& scene);
 
   int width_, height_;
-  int samples_ = 0, supersample_ = 1;
+  int samples_ = 0;
+  double supersample_ = 1.0;
+  int ss_w_, ss_h_;  // px, the drawn (supersampled) frame
   void* ctx_ = nullptr;  // OSMesaContext
   std::vector<unsigned char> osmesa_buffer_;
   unsigned draw_fbo_ = 0, resolve_fbo_ = 0;
@@ -53,7 +55,7 @@ class GlRenderer {
   struct Batches;
   std::unique_ptr<Batches> batches_;  // per-frame vertex arrays, reused (no per-frame allocation)
   std::string gl_renderer_;
-  cv::Mat raw_, small_, frame_;  // read-back (bottom-up, maybe supersampled), downsampled, final
+  cv::Mat raw_, small_, bgr_, frame_;  // read-back BGRA (bottom-up, supersampled), downsampled, BGR, final
 };
 
 // Overlay: text lines top-left on a dark translucent box and the LED legend bottom-left,

@@ -21,6 +21,7 @@ RunConfig bench_config(const benchmark::State& state) {
   cfg.render.width = int(state.range(0));
   cfg.render.height = int(state.range(1));
   cfg.render.camera = "overview";
+  cfg.render.msaa = int(state.range(3));
   return cfg;
 }
 
@@ -68,12 +69,17 @@ void BM_RenderEncode(benchmark::State& state) {
   std::filesystem::remove_all(out);
 }
 
+// msaa 4 (the default) for every size; 2 and 1 at 256 robots to show what anti-aliasing costs.
 void sizes(benchmark::internal::Benchmark* b) {
   for (int robots : {16, 256}) {
-    b->Args({1280, 720, robots});
-    b->Args({1920, 1080, robots});
+    b->Args({1280, 720, robots, 4});
+    b->Args({1920, 1080, robots, 4});
   }
-  b->ArgNames({"w", "h", "robots"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+  for (int msaa : {2, 1}) {
+    b->Args({1280, 720, 256, msaa});
+    b->Args({1920, 1080, 256, msaa});
+  }
+  b->ArgNames({"w", "h", "robots", "msaa"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 }
 
 BENCHMARK(BM_RenderFrame)->Apply(sizes);

@@ -1,4 +1,5 @@
 // The OSMesa backend: a golden image, colours at projected pixels, the video and stills.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -90,7 +91,7 @@ TEST(Gl, ContextIsLlvmpipeWithoutDisplay) {
   EXPECT_EQ(std::getenv("DISPLAY"), nullptr);
   GlRenderer gl(64, 48, 4);
   EXPECT_NE(gl.gl_renderer().find("llvmpipe"), std::string::npos) << gl.gl_renderer();
-  EXPECT_EQ(gl.supersample(), 2);
+  EXPECT_DOUBLE_EQ(gl.supersample(), 2.0);
   GlRenderer ms(64, 48, 4, Antialias::MultisampleFbo);
   EXPECT_TRUE(ms.samples() >= 2 || ms.supersample() >= 2);
 }
@@ -104,8 +105,14 @@ TEST(Gl, BothAntialiasModesAgree) {
   const cv::Mat a = ss.render(scene).clone(), b = ms.render(scene).clone();
   const cv::Scalar d = cv::mean(cv::abs(a - b) + cv::abs(b - a));
   EXPECT_LT((d[0] + d[1] + d[2]) / 3.0, 2.0);
+  GlRenderer two(320, 240, 2);  // 2 samples per pixel: 1.41x per axis
+  EXPECT_NEAR(two.supersample(), std::sqrt(2.0), 1e-12);
+  const cv::Mat c = two.render(scene).clone();
+  ASSERT_EQ(c.size(), a.size());
+  const cv::Scalar d2 = cv::mean(cv::abs(a - c) + cv::abs(c - a));
+  EXPECT_LT((d2[0] + d2[1] + d2[2]) / 3.0, 3.0);
   GlRenderer none(320, 240, 1);
-  EXPECT_EQ(none.supersample(), 1);
+  EXPECT_DOUBLE_EQ(none.supersample(), 1.0);
   EXPECT_EQ(none.samples(), 0);
 }
 
