@@ -78,9 +78,14 @@ TEST_F(BatchRun, KillNineThenResumeGivesTheSameBytes) {
     return n;
   };
   // waits for progress, not for a time: no assertion depends on how long this takes
-  while (finished() < 3) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(pid, SIGKILL);
   int status = 0;
+  bool exited = false;
+  while (finished() < 3 && !exited) {
+    exited = ::waitpid(pid, &status, WNOHANG) == pid;  // a batch that died early ends the wait
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_FALSE(exited) << "the batch ended on its own before it could be killed";
+  ::kill(pid, SIGKILL);
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));
   ASSERT_LT(finished(), 8) << "the batch finished before it was killed";

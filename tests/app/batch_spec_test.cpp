@@ -147,6 +147,27 @@ const BadBatch kBadBatches[] = {
 INSTANTIATE_TEST_SUITE_P(Table, BadBatchFile, ::testing::ValuesIn(kBadBatches),
                          [](const auto& info) { return std::string(info.param.name); });
 
+TEST(BatchSpec, ShippedConfigsLoad) {
+  const std::string dir = std::string(BATTSWARM_SOURCE_DIR) + "/configs/";
+  const RunConfig paper = load_run_config(dir + "paper.yaml");
+  EXPECT_EQ(paper.stop.time_limit_s, 20000.0);
+  const BatchSpec quick = load_batch(dir + "quick.yaml");
+  EXPECT_EQ(quick.runs.size(), 8u * 2 * 3);
+  EXPECT_EQ(std::count_if(quick.runs.begin(), quick.runs.end(), [](const BatchRun& r) { return r.config.render.video; }), 1);
+  for (const char* fig : {"paper_fig1.yaml", "paper_fig2.yaml"}) {
+    const BatchSpec s = load_batch(dir + fig);
+    EXPECT_EQ(s.runs.size(), 4u * 8 * 20) << fig;
+    EXPECT_EQ(s.runs.back().config.swarm.size, 256) << fig;
+    EXPECT_EQ(s.runs.back().seed, 19u) << fig;
+    // the base is the paper config, untouched apart from the swept keys and the seed
+    RunConfig expected = paper;
+    expected.method = s.runs.back().config.method;
+    expected.swarm.size = 256;
+    expected.seed = 19;
+    EXPECT_EQ(dump_run_config(s.runs.back().config), dump_run_config(expected)) << fig;
+  }
+}
+
 TEST(BatchSpec, ErrorsInTheBaseFileNameTheBaseFile) {
   TempDir dir;
   write_file(dir / "base.yaml", "swarm:\n  size: 1.5\n");
