@@ -426,7 +426,10 @@ const cv::Mat& GlRenderer::render(const Scene& scene) {
   glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, raw_.data);
   // downsample first, then drop alpha and flip (GL rows come bottom-up) on the small image
   if (ss_w_ != width_ || ss_h_ != height_) {
-    cv::resize(raw_, small_, frame_.size(), 0, 0, cv::INTER_AREA);
+    // INTER_AREA is a box filter, fast for whole factors; for 1.41x its generic path is slower
+    // than drawing, and bilinear already averages the 2x2 neighbourhood
+    const bool whole = ss_w_ % width_ == 0 && ss_h_ % height_ == 0;
+    cv::resize(raw_, small_, frame_.size(), 0, 0, whole ? cv::INTER_AREA : cv::INTER_LINEAR);
     cv::cvtColor(small_, bgr_, cv::COLOR_BGRA2BGR);
   } else {
     cv::cvtColor(raw_, bgr_, cv::COLOR_BGRA2BGR);
