@@ -298,10 +298,16 @@ int run_batch(const BatchOptions& o, const Args& args) {
         continue;
       }
       int status = 0;
-      const pid_t pid = ::waitpid(-1, &status, 0);
+      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
       if (pid < 0) {
         if (errno == EINTR) continue;
         throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+      }
+      if (pid == 0) {
+        // poll, so the progress line keeps its rate and ETA fresh while long runs go on
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        progress.update(runner.ok() + runner.failed(), runner.failed());
+        continue;
       }
       const auto it = active.find(pid);
       if (it == active.end()) continue;
