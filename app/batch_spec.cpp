@@ -190,7 +190,9 @@ BatchSpec load_batch(const std::string& path) {
   std::map<std::string, YamlEntry> top;
   for (const YamlEntry& e : mapping_entries(doc, doc.root(), "")) {
     if (std::find(kBatchKeys.begin(), kBatchKeys.end(), e.key) == kBatchKeys.end())
-      config_fail(doc.pos(e.key_node), e.key, "unknown batch key (expected one of " + join_list(kBatchKeys) + ")");
+      config_fail(doc.pos(e.key_node), e.key,
+                  "unknown batch key (expected one of " + join_list(kBatchKeys) +
+                      (is_config_key(e.key) ? "; run config keys go under run:" : "") + ")");
     top[e.key] = e;
   }
   BatchSpec spec;
