@@ -6,17 +6,13 @@
 #include <optional>
 #include <set>
 
+#include "sim/formats.h"
+
 namespace battswarm::analysis {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string>& summary_columns() {
-  static const std::vector<std::string> cols = {
-      "method",  "swarm_size", "seed",          "ticks",       "sim_seconds",
-      "stop_reason", "resources_collected", "energy_used", "energy_left", "energy_in",
-      "eta",     "eta_prime",  "robots_lost",   "robots_retired", "rounds"};
-  return cols;
-}
+const std::vector<std::string>& summary_columns() { return formats::summary_columns(); }
 
 const std::vector<std::string>& measure_names() {
   static const std::vector<std::string> m = {"eta_prime", "eta", "resources_collected"};

@@ -13,6 +13,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "sim/formats.h"
+
 namespace battswarm {
 
 namespace fs = std::filesystem;
@@ -105,13 +107,7 @@ void write_text_atomic(const fs::path& file, const std::string& text, bool sync)
   }
 }
 
-const std::vector<std::string>& summary_columns() {
-  static const std::vector<std::string> cols = {
-      "method",         "swarm_size",  "seed",        "ticks",        "sim_seconds",
-      "stop_reason",    "resources_collected", "energy_used", "energy_left", "energy_in",
-      "eta",            "eta_prime",   "robots_lost", "robots_retired", "rounds"};
-  return cols;
-}
+const std::vector<std::string>& summary_columns() { return formats::summary_columns(); }
 
 namespace {
 std::vector<std::string> split_lines(const std::string& text) {

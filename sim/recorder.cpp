@@ -3,6 +3,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "sim/formats.h"
+
 namespace battswarm {
 
 CsvFile::CsvFile(const std::filesystem::path& path) : path_(path) {
@@ -116,10 +118,7 @@ RunSummary Recorder::finish(const World& w) {
 void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
   {
     CsvFile f(dir / "summary.csv");
-    std::fprintf(f.get(),
-                 "method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,"
-                 "energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,"
-                 "rounds\n");
+    std::fprintf(f.get(), "%s\n", formats::header_row(formats::summary_columns()).c_str());
     std::fprintf(f.get(), "%s,%d,%llu,%lld,%.6f,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%d\n",
                  s.method.c_str(), s.swarm_size, (unsigned long long)s.seed, (long long)s.ticks,
                  s.sim_seconds, s.stop_reason.c_str(), s.resources_collected, s.energy_used,
