@@ -129,7 +129,11 @@ struct Job {
 
 class Runner {
  public:
-  Runner(const BatchOptions& o, fs::path self) : o_(o), self_(std::move(self)) {}
+  // `exec_worker`: exec `self` for each run (BATTSWARM_WORKER); otherwise the forked child runs
+  // cmd_run itself. Forking alone skips loading ~250 shared libraries per run (~0.35 s of CPU),
+  // and each run still has a process of its own, reseeding ODE from its own seed.
+  Runner(const BatchOptions& o, fs::path self, bool exec_worker)
+      : o_(o), self_(std::move(self)), exec_worker_(exec_worker) {}
 
   // Starts one worker: `battswarm run CONFIG -o TMP --quiet`, output to TMP/worker.log.
   bool start(const BatchRun& run, std::map<pid_t, Job>& active) {
@@ -147,6 +151,7 @@ class Runner {
     for (const std::string& s : argv_s) argv.push_back(const_cast<char*>(s.c_str()));
     argv.push_back(nullptr);
     const pid_t parent = ::getpid();
+    std::fflush(nullptr);  // nothing buffered may be written twice by the child
     const pid_t pid = ::fork();
     if (pid < 0) {
       ::close(fd);
@@ -158,6 +163,16 @@ class Runner {
       if (::getppid() != parent) ::_exit(127);
       ::dup2(fd, 1);
       ::dup2(fd, 2);
+      if (!exec_worker_) {
+        int code = 1;
+        try {
+          code = cmd_run(Args(argv_s.begin() + 2, argv_s.end()));  // after "battswarm run"
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "battswarm run: %s\n", e.what());
+        }
+        std::fflush(nullptr);
+        ::_exit(code);  // no parent's atexit handlers or destructors in the child
+      }
       ::execv(argv[0], argv.data());
       const char msg[] = "battswarm batch: cannot exec the worker\n";
       [[maybe_unused]] ssize_t n = ::write(2, msg, sizeof msg - 1);
@@ -219,6 +234,7 @@ class Runner {
 
   const BatchOptions& o_;
   fs::path self_;
+  bool exec_worker_ = false;
   int ok_ = 0, failed_ = 0;
 };
 
@@ -281,7 +297,8 @@ int run_batch(const BatchOptions& o, const Args& args) {
   // it is called with the same arguments as this binary's `run`.
   std::error_code ec;
   const char* worker = std::getenv("BATTSWARM_WORKER");
-  Runner runner(o, worker && *worker ? fs::path(worker) : fs::read_symlink("/proc/self/exe", ec));
+  const bool wrapped = worker && *worker;
+  Runner runner(o, wrapped ? fs::path(worker) : fs::read_symlink("/proc/self/exe", ec), wrapped);
   if (ec) {
     std::fprintf(stderr, "battswarm batch: cannot find its own binary: %s\n", ec.message().c_str());
     return 1;
