@@ -5,6 +5,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "tests/app/app_test_util.h"
+#include "tests/method_test_names.h"
 
 namespace battswarm::testing {
 namespace {
@@ -52,12 +53,7 @@ TEST_P(RunEveryMethod, WritesEveryFileWithItsSchema) {
 INSTANTIATE_TEST_SUITE_P(AllMethods, RunEveryMethod,
                          ::testing::Values("baseline", "well", "ill", "null", "labella", "liu",
                                            "labella+null", "liu+null"),
-                         [](const auto& info) {
-                           std::string s = info.param;
-                           for (char& c : s)
-                             if (c == '+') c = '_';
-                           return s;
-                         });
+                         [](const auto& info) { return method_test_name(info.param); });
 
 TEST(RunCommand, SameConfigAndSeedGiveByteIdenticalOutputs) {
   TempDir tmp;

@@ -4,6 +4,7 @@
 #include "sim/recorder.h"
 #include "sim/scenarios.h"
 #include "sim/world.h"
+#include "tests/method_test_names.h"
 
 namespace battswarm {
 namespace {
@@ -42,12 +43,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"labella", StopReason::AllCollected}, Case{"liu", StopReason::AllCollected},
                       Case{"labella+null", StopReason::AllCollected},
                       Case{"liu+null", StopReason::AllCollected}),
-    [](const auto& info) {
-      std::string s = info.param.method;
-      for (char& ch : s)
-        if (ch == '+') ch = '_';
-      return s;
-    });
+    [](const auto& info) { return method_test_name(info.param.method); });
 
 class EndgameRun : public ::testing::TestWithParam<const char*> {};
 
@@ -70,12 +66,7 @@ TEST_P(EndgameRun, StopsByTheEndgameRule) {
 
 INSTANTIATE_TEST_SUITE_P(EndgameMethods, EndgameRun,
                          ::testing::Values("well", "ill", "null", "labella+null", "liu+null"),
-                         [](const auto& info) {
-                           std::string s = info.param;
-                           for (char& ch : s)
-                             if (ch == '+') ch = '_';
-                           return s;
-                         });
+                         [](const auto& info) { return method_test_name(info.param); });
 
 }  // namespace
 }  // namespace battswarm

@@ -9,6 +9,7 @@
 #include "sim/sensors.h"
 #include "sim/world.h"
 #include "sim/scenarios.h"
+#include "tests/method_test_names.h"
 
 namespace battswarm {
 namespace {
@@ -281,12 +282,7 @@ TEST_P(EnergyAccounting, UsedPlusLeftEqualsPutInExactlyPerRobot) {
 INSTANTIATE_TEST_SUITE_P(AllMethods, EnergyAccounting,
                          ::testing::Values("baseline", "well", "ill", "null", "labella", "liu",
                                            "labella+null", "liu+null"),
-                         [](const auto& info) {
-                           std::string s = info.param;
-                           for (char& ch : s)
-                             if (ch == '+') ch = '_';
-                           return s;
-                         });
+                         [](const auto& info) { return method_test_name(info.param); });
 
 }  // namespace
 }  // namespace battswarm
