@@ -1,7 +1,10 @@
-// Planar fidelity: one ODE body per robot, held to the floor plane by a Plane2D joint, driven by
-// setting its velocity from the differential-drive kinematics every substep. Robot-robot and
-// robot-wall contacts are found with our own grid (circles against circles and four walls,
-// cheaper than ODE's spaces for equal discs) and resolved by ODE contact joints.
+// Planar fidelity: one ODE body per robot, held to the floor plane, driven by setting its
+// velocity from the differential-drive kinematics every substep. Holding is by projection after
+// each step (z, roll and pitch reset, as ODE's demo_plane2d does after its Plane2D joint): with
+// no gravity and contact normals in the plane, a Plane2D joint would only add solver rows (it
+// halved the speed). Robot-robot and robot-wall contacts are found with our own grid (discs
+// against discs and four walls, cheaper than ODE's spaces for equal discs) and resolved by ODE
+// contact joints.
 #include <ode/ode.h>
 
 #include <cmath>
@@ -19,14 +22,13 @@ class PlanarPhysics final : public Physics {
     radius_ = c.robot.radius;
     h_ = model.dt / model.substeps;
     world_ = dWorldCreate();
-    dWorldSetGravity(world_, 0, 0, 0);  // the plane joint holds z; no floor contacts needed
+    dWorldSetGravity(world_, 0, 0, 0);  // held to the plane by projection; no floor contacts
     dWorldSetQuickStepNumIterations(world_, c.physics.quickstep_iterations);
     dWorldSetERP(world_, 0.2);
     dWorldSetCFM(world_, 1e-5);
     contacts_ = dJointGroupCreate(0);
     const int n = int(start.size());
     bodies_.resize(n);
-    planes_.resize(n);
     drive_v_.assign(n, 0.0);
     drive_w_.assign(n, 0.0);
     frozen_.assign(n, 0);
@@ -39,10 +41,7 @@ class PlanarPhysics final : public Physics {
       dBodySetMass(b, &m);
       dBodySetPosition(b, start[i].x, start[i].y, c.robot.height / 2);
       set_yaw(b, start[i].yaw);
-      dJointID j = dJointCreatePlane2D(world_, 0);
-      dJointAttach(j, b, 0);
       bodies_[i] = b;
-      planes_[i] = j;
     }
     grid_.reset(c.arena.size_x, c.arena.size_y, std::max(model.contact_distance, 0.05), n);
   }
@@ -59,7 +58,6 @@ class PlanarPhysics final : public Physics {
     if (frozen_[i]) return;
     frozen_[i] = 1;
     drive_v_[i] = drive_w_[i] = 0;
-    dJointDisable(planes_[i]);
     dBodySetLinearVel(bodies_[i], 0, 0, 0);
     dBodySetAngularVel(bodies_[i], 0, 0, 0);
     dBodySetKinematic(bodies_[i]);
@@ -142,7 +140,8 @@ class PlanarPhysics final : public Physics {
     }
     dWorldQuickStep(world_, h_);
     dJointGroupEmpty(contacts_);
-    // keep each body exactly planar: the Plane2D joint lets small tilts creep in (ODE demo_plane2d)
+    // hold each body to the plane: height, roll and pitch back to the floor pose
+    const double z = model_.config.robot.height / 2;
     for (int i = 0; i < n; ++i) {
       if (frozen_[i]) continue;
       dBodyID b = bodies_[i];
@@ -151,6 +150,10 @@ class PlanarPhysics final : public Physics {
       set_yaw(b, yaw);
       const dReal* w = dBodyGetAngularVel(b);
       dBodySetAngularVel(b, 0, 0, w[2]);
+      const dReal* v = dBodyGetLinearVel(b);
+      dBodySetLinearVel(b, v[0], v[1], 0);
+      const dReal* p0 = dBodyGetPosition(b);
+      dBodySetPosition(b, p0[0], p0[1], z);
       const dReal* p = dBodyGetPosition(b);
       if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || p[0] < -0.01 || p[0] > sx + 0.01 ||
           p[1] < -0.01 || p[1] > sy + 0.01)
@@ -164,7 +167,6 @@ class PlanarPhysics final : public Physics {
   dWorldID world_{};
   dJointGroupID contacts_{};
   std::vector<dBodyID> bodies_;
-  std::vector<dJointID> planes_;
   std::vector<double> drive_v_, drive_w_, x_, y_;
   std::vector<char> frozen_;
   SpatialGrid grid_;
