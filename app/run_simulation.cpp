@@ -60,6 +60,7 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
     if (traj_due) trajectory->add(snap);
     if (frame_due) renderer->add(snap);
   };
+  recorder.begin(world);
   sample();
   while (world.stop == StopReason::None) {
     step(model, world);

@@ -345,8 +345,7 @@ Action control_step(const ControllerParams& params, const Readings& readings,
   return a;
 }
 
-bool endgame_stop(const ControllerParams& params, const ControllerState* states,
-                  const bool* on_nest, int count) {
+bool endgame_stop(const ControllerParams& params, const ControllerState* states, int count) {
   if (!method_adaptive(params.method)) return false;
   const bool null_rule = endgame_of(params.method) == Endgame::Null;
   int live = 0;
@@ -355,8 +354,10 @@ bool endgame_stop(const ControllerParams& params, const ControllerState* states,
     if (s.state == RobotState::Lost) continue;
     ++live;
     if (!s.eee) return false;
-    // Well/Ill: "no robot is foraging" = every live robot is in EEE and waiting in the nest
-    if (!null_rule && (!on_nest[i] || out_on_a_round(s.state))) return false;
+    // Well/Ill: "no robot is foraging" = every live robot is in EEE and waiting in the nest.
+    // Waiting states are only entered on the nest; the floor sensor is not asked, because
+    // waiting robots wander over the patch and at large N some are always crossing its edge.
+    if (!null_rule && out_on_a_round(s.state)) return false;
   }
   return live > 0;  // a swarm with no live robot stops as all_lost, not as an endgame
 }

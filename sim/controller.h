@@ -155,11 +155,10 @@ Action control_step(const ControllerParams& params, const Readings& readings,
                     ControllerState& state, Rng& rng);
 
 // Whether the method's own endgame stop rule holds for this swarm (paper Table 1), given every
-// robot's state and whether it is on the nest. Well/Ill: every live (non-Lost) robot is in EEE,
-// on the nest and not out on a round (Charging, Resting or Retired); Null, labella+null,
+// robot's state. Well/Ill: every live (non-Lost) robot is in EEE and waiting in the nest, i.e.
+// not out on a round (Charging, Resting or Retired, states only entered on the nest); Null, labella+null,
 // liu+null: every live robot is in EEE. False with no live robot (that stop is all_lost) and
 // always false for baseline, labella, liu and random_walk.
-bool endgame_stop(const ControllerParams& params, const ControllerState* states,
-                  const bool* on_nest, int count);
+bool endgame_stop(const ControllerParams& params, const ControllerState* states, int count);
 
 }  // namespace battswarm

@@ -48,20 +48,27 @@ RunSummary summarize(const Model& model, const World& w, int rounds) {
 }
 
 Recorder::Recorder(const Model& model, const std::filesystem::path& dir)
-    : model_(model),
-      dir_(dir),
-      timeseries_(dir / "timeseries.csv"),
-      rounds_(dir / "rounds.csv") {
+    : model_(model), dir_(dir) {
   const Method m = model.controller.method;
   with_P_ = m == Method::Labella || m == Method::LabellaNull;
   with_Ts_ = m == Method::Liu || m == Method::LiuNull;
-  std::fprintf(timeseries_.get(),
-               "tick,time_s,searching,collecting,retreating,charging,resting,retired,lost,"
-               "resources_collected,energy_in,energy_used,energy_left\n");
-  std::fprintf(rounds_.get(),
-               "robot,round,t_leave_s,t_return_s,f,v,dE,EL_before,C_before,EL_after,C_after,"
-               "EU_after,eee,nest_delay_s%s%s\n",
-               with_P_ ? ",P" : "", with_Ts_ ? ",Ts_s" : "");
+  if (model.config.output.timeseries) {
+    timeseries_.emplace(dir / "timeseries.csv");
+    std::fprintf(timeseries_->get(),
+                 "tick,time_s,searching,collecting,retreating,charging,resting,retired,lost,"
+                 "resources_collected,energy_in,energy_used,energy_left\n");
+  }
+  if (model.config.output.rounds) {
+    rounds_.emplace(dir / "rounds.csv");
+    std::fprintf(rounds_->get(),
+                 "robot,round,t_leave_s,t_return_s,f,v,dE,EL_before,C_before,EL_after,C_after,"
+                 "EU_after,eee,nest_delay_s%s%s\n",
+                 with_P_ ? ",P" : "", with_Ts_ ? ",Ts_s" : "");
+  }
+}
+
+void Recorder::begin(const World& w) {
+  if (timeseries_) timeseries_row(w);
 }
 
 void Recorder::timeseries_row(const World& w) {
@@ -69,7 +76,7 @@ void Recorder::timeseries_row(const World& w) {
   for (int i = 0; i < model_.robots; ++i)
     ++counts[size_t(w.lost[i] ? RobotState::Lost : w.ctrl[i].state)];
   const EnergyTotals t = energy_totals(w);
-  std::fprintf(timeseries_.get(), "%lld,%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%.17g,%.17g,%.17g\n",
+  std::fprintf(timeseries_->get(), "%lld,%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%.17g,%.17g,%.17g\n",
                (long long)w.tick, double(w.tick) * model_.dt, counts[0], counts[1], counts[2],
                counts[3], counts[4], counts[5], counts[6], w.collected, to_fraction(t.in),
                to_fraction(t.used), to_fraction(t.left));
@@ -77,24 +84,28 @@ void Recorder::timeseries_row(const World& w) {
 }
 
 void Recorder::after_tick(const World& w) {
-  for (const RoundRecord& r : w.events.rounds) {
-    std::fprintf(rounds_.get(),
-                 "%d,%d,%.6f,%.6f,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f", r.robot,
-                 r.round, r.t_leave_s, r.t_return_s, r.f, r.v, r.dE, r.EL_before, r.C_before,
-                 r.EL_after, r.C_after, r.EU_after, r.eee, r.nest_delay_s);
-    if (with_P_) std::fprintf(rounds_.get(), ",%.17g", r.P);
-    if (with_Ts_) std::fprintf(rounds_.get(), ",%.6f", r.Ts_s);
-    std::fputc('\n', rounds_.get());
-    ++rounds_count_;
-  }
-  if (model_.config.output.timeseries && (w.tick % model_.ticks_per_second == 0 || w.tick == 1))
-    timeseries_row(w);
+  rounds_count_ += int(w.events.rounds.size());
+  if (rounds_)
+    for (const RoundRecord& r : w.events.rounds) write_round(r);
+  if (timeseries_ && w.tick % model_.ticks_per_second == 0) timeseries_row(w);
+}
+
+void Recorder::write_round(const RoundRecord& r) {
+  std::fprintf(rounds_->get(),
+               "%d,%d,%.6f,%.6f,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f", r.robot, r.round,
+               r.t_leave_s, r.t_return_s, r.f, r.v, r.dE, r.EL_before, r.C_before, r.EL_after,
+               r.C_after, r.EU_after, r.eee, r.nest_delay_s);
+  if (with_P_) std::fprintf(rounds_->get(), ",%.17g", r.P);
+  if (with_Ts_) std::fprintf(rounds_->get(), ",%.6f", r.Ts_s);
+  std::fputc('\n', rounds_->get());
 }
 
 RunSummary Recorder::finish(const World& w) {
-  if (last_row_tick_ != w.tick) timeseries_row(w);
-  timeseries_.close();
-  rounds_.close();
+  if (timeseries_) {
+    if (last_row_tick_ != w.tick) timeseries_row(w);
+    timeseries_->close();
+  }
+  if (rounds_) rounds_->close();
   {
     CsvFile robots(dir_ / "robots.csv");
     std::fprintf(robots.get(),
@@ -102,9 +113,10 @@ RunSummary Recorder::finish(const World& w) {
                  "energy_left\n");
     for (int i = 0; i < model_.robots; ++i) {
       const ControllerState& c = w.ctrl[i];
-      std::fprintf(robots.get(), "%d,%s,%.6f,%.6f,%.6f,%.17g,%.17g,%.17g,%.17g,%d,%d,%d,%.17g,%.17g,%.17g\n", i,
-                   state_name(w.lost[i] ? RobotState::Lost : c.state), w.pose[i].x, w.pose[i].y,
-                   w.pose[i].yaw, to_fraction(w.battery[i]), c.EL, c.C, c.EU, c.eee ? 1 : 0,
+      const Pose2 p = w.physics->pose(i);  // where the last tick's physics left it
+      std::fprintf(robots.get(),
+                   "%d,%s,%.6f,%.6f,%.6f,%.17g,%.17g,%.17g,%.17g,%d,%d,%d,%.17g,%.17g,%.17g\n", i,
+                   state_name(w.lost[i] ? RobotState::Lost : c.state), p.x, p.y, p.yaw, to_fraction(w.battery[i]), c.EL, c.C, c.EU, c.eee ? 1 : 0,
                    c.round, w.delivered[i], to_fraction(w.energy_in[i]),
                    to_fraction(w.energy_used[i]), to_fraction(w.battery[i]));
     }

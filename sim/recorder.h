@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "sim/model.h"
@@ -47,6 +48,8 @@ class CsvFile {
 class Recorder {
  public:
   Recorder(const Model& model, const std::filesystem::path& dir);
+  // Called once before the first tick: the timeseries row of tick 0.
+  void begin(const World& world);
   // Called after every tick: writes this tick's rounds and, once per second, a timeseries row.
   void after_tick(const World& world);
   // Writes the last timeseries row, robots.csv and the summaries; closes every file.
@@ -54,9 +57,10 @@ class Recorder {
 
  private:
   void timeseries_row(const World& world);
+  void write_round(const RoundRecord& r);
   const Model& model_;
   std::filesystem::path dir_;
-  CsvFile timeseries_, rounds_;
+  std::optional<CsvFile> timeseries_, rounds_;  // per output.timeseries / output.rounds
   bool with_P_ = false, with_Ts_ = false;
   int rounds_count_ = 0;
   int64_t last_row_tick_ = -1;

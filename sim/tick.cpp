@@ -10,10 +10,15 @@
 namespace battswarm {
 namespace {
 
+void lose(World& w, int i);
+
 // control: every robot's controller, a pure function of its readings and own state
 void control(const Model& model, World& w) {
-  for (int i = 0; i < model.robots; ++i)
+  for (int i = 0; i < model.robots; ++i) {
     w.actions[i] = control_step(model.controller, w.readings[i], w.ctrl[i], w.rng[i]);
+    // a controller that finds itself flat off the nest is lost: world and controller agree
+    if (w.ctrl[i].state == RobotState::Lost && !w.lost[i]) lose(w, i);
+  }
 }
 
 // actuate: treel speeds within the actuator limit; lost robots stay still
@@ -34,17 +39,25 @@ bool drain(World& w, int i, Energy cost) {
   return cost > 0 && w.battery[i] == 0;
 }
 
-void lose(const Model& model, World& w, int i) {
+// A robot whose battery is empty is lost unless it is on the nest floor now (after physics):
+// there it is at the charger, and its controller sends it to Charging (controller contract).
+bool flat_off_nest(const Model& model, const World& w, int i) {
+  const Pose2 p = w.physics->pose(i);
+  return !in_nest(model.config.arena, p.x, p.y);
+}
+
+void lose(World& w, int i) {
   w.lost[i] = 1;
   w.ctrl[i].state = RobotState::Lost;  // the world decides death; the controller sees battery 0
   w.physics->freeze(i);
   w.events.deaths.push_back(i);
-  // a carried resource falls where the robot stopped, so the task stays completable
+  // a carried resource falls at the robot's centre, so the task stays completable: off the nest
+  // (a robot is never lost on it), inside the arena, and within pick-up reach of a neighbour
   if (w.carrying[i] >= 0) {
     Resource& res = w.resources[w.carrying[i]];
-    const double reach = model.config.robot.radius + 0.5 * model.config.resources.size;
-    res.x = w.pose[i].x + reach * std::cos(w.pose[i].yaw);
-    res.y = w.pose[i].y + reach * std::sin(w.pose[i].yaw);
+    const Pose2 p = w.physics->pose(i);
+    res.x = p.x;
+    res.y = p.y;
     res.carrier = -1;
     w.carrying[i] = -1;
   }
@@ -71,7 +84,7 @@ void resolve_events(const Model& model, World& w) {
         w.resources[best].carrier = i;
         w.carrying[i] = best;
         w.events.pickups.push_back({i, best});
-        if (drain(w, i, p) && !w.on_nest[i]) lose(model, w, i);
+        if (drain(w, i, p) && flat_off_nest(model, w, i)) lose(w, i);
       }
     }
     if (a.drop && w.carrying[i] >= 0 && w.readings[i].on_nest) {
@@ -100,8 +113,8 @@ void resolve_events(const Model& model, World& w) {
 void account_energy(const Model& model, World& w) {
   for (int i = 0; i < model.robots; ++i) {
     if (w.lost[i]) continue;
-    // flat on the nest floor is not lost: the robot is at the charger (controller contract)
-    if (drain(w, i, tick_cost(model.controller, w.ctrl[i].state)) && !w.on_nest[i]) lose(model, w, i);
+    if (drain(w, i, tick_cost(model.controller, w.ctrl[i].state)) && flat_off_nest(model, w, i))
+      lose(w, i);
   }
 }
 
@@ -110,7 +123,7 @@ StopReason check_stop(const Model& model, const World& w) {
   if (std::all_of(w.lost.begin(), w.lost.end(), [](char l) { return l != 0; }))
     return StopReason::AllLost;
   // endgame_stop reads the controller states of live robots; lost ones are marked Lost there
-  if (endgame_stop(model.controller, w.ctrl.data(), w.on_nest.get(), model.robots))
+  if (endgame_stop(model.controller, w.ctrl.data(), model.robots))
     return StopReason::Endgame;
   if (w.tick >= model.time_limit_ticks) return StopReason::TimeLimit;
   return StopReason::None;

@@ -38,7 +38,7 @@ World make_world(const Model& model) {
   w.carrying.assign(n, -1);
   w.delivered.assign(n, 0);
   w.lost.assign(n, 0);
-  w.on_nest = std::make_unique<bool[]>(size_t(n));
+  w.on_nest.assign(n, 0);
   w.xs.resize(n);
   w.ys.resize(n);
   const Energy start = initial_battery(model.controller);

@@ -58,7 +58,7 @@ struct World {
   std::vector<int> carrying;            // resource index or -1
   std::vector<int> delivered;           // resources this robot brought home
   std::vector<char> lost;
-  std::unique_ptr<bool[]> on_nest;      // floor sensor of each robot this tick
+  std::vector<char> on_nest;            // floor sensor of each robot this tick
   // resources
   std::vector<Resource> resources;
   int spawned = 0;

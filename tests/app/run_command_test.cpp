@@ -2,6 +2,8 @@
 // writes for every method, their schemas, byte-identical reruns, live video and re-rendering.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <opencv2/videoio.hpp>
 
 #include "tests/app/app_test_util.h"
@@ -44,6 +46,10 @@ TEST_P(RunEveryMethod, WritesEveryFileWithItsSchema) {
   for (const char* key : {"\"git_commit\"", "\"git_dirty\"", "\"seed\": 5", "\"ode\"", "\"opencv4\"",
                           "\"mesa\"", "\"host\"", "\"started_at\"", "\"ended_at\""})
     EXPECT_NE(prov.find(key), std::string::npos) << key;
+  // one timeseries row per simulated second, from tick 0: 120 s -> 121 rows
+  const std::string ts = read_file(out / "timeseries.csv");
+  EXPECT_EQ(std::count(ts.begin(), ts.end(), '\n'), 1 + 121);
+  EXPECT_EQ(ts.substr(ts.find('\n') + 1, 11), "0,0.000000,");
   // the config as run loads back and names the method
   EXPECT_NE(read_file(out / "config.yaml").find("method: "), std::string::npos);
   const Result check = run_battswarm({"check", (out / "config.yaml").string()});
@@ -62,6 +68,17 @@ TEST(RunCommand, SameConfigAndSeedGiveByteIdenticalOutputs) {
   for (const char* f : {"config.yaml", "timeseries.csv", "robots.csv", "rounds.csv", "summary.json",
                         "summary.csv"})
     EXPECT_EQ(read_file(tmp / "a" / f), read_file(tmp / "b" / f)) << f;
+}
+
+TEST(RunCommand, OutputSwitchesLeaveOutTheirFiles) {
+  TempDir tmp;
+  std::vector<std::string> args = small_run("well", tmp / "run");
+  args.push_back("output.rounds=false");
+  args.push_back("output.timeseries=false");
+  ASSERT_EQ(run_battswarm(args).exit_code, 0);
+  EXPECT_FALSE(fs::exists(tmp / "run" / "rounds.csv"));
+  EXPECT_FALSE(fs::exists(tmp / "run" / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(tmp / "run" / "summary.csv"));
 }
 
 TEST(RunCommand, UnwritableOutputFolderIsAClearError) {

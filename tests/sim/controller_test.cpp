@@ -217,8 +217,7 @@ TEST(Controller, EndgameStopNeverForNonAdaptiveMethods) {
     ControllerState s = initial_controller_state(p, 0);
     s.eee = true;
     s.state = RobotState::Retired;
-    const bool on = true;
-    EXPECT_FALSE(endgame_stop(p, &s, &on, 1)) << m;
+    EXPECT_FALSE(endgame_stop(p, &s, 1)) << m;
   }
 }
 

@@ -19,8 +19,7 @@ constexpr double kTol = 1e-12;
 const RoundScript kNeverFinds{1, -1, 50, 0};
 
 bool stop_one(const ControllerParams& p, const ScriptedWorld& w) {
-  const bool on = w.on_nest;
-  return endgame_stop(p, &w.state, &on, 1);
+  return endgame_stop(p, &w.state, 1);
 }
 
 // Round 0 of every adaptive method with nothing found, from E^U = 0.8 and E^L = 0.3:
@@ -284,12 +283,8 @@ TEST(MethodsRounds, WellSwarmStopsWhenAllWaitInTheNest) {
   for (int i = 0; i < 3; ++i) ws.emplace_back(p, std::vector<RoundScript>{{1, -1, 50 + 173 * i, 0}}, i);
   auto stop = [&] {
     ControllerState s[3];
-    bool on[3];
-    for (int i = 0; i < 3; ++i) {
-      s[i] = ws[i].state;
-      on[i] = ws[i].on_nest;
-    }
-    return endgame_stop(p, s, on, 3);
+    for (int i = 0; i < 3; ++i) s[i] = ws[i].state;
+    return endgame_stop(p, s, 3);
   };
   bool all_eee_seen_before_stop = false;
   int64_t t = 0;

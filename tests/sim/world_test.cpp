@@ -261,6 +261,46 @@ TEST(Sensors, EncountersCountOncePerPairUntilApart) {
   EXPECT_EQ(n.events.encounters.size(), 1u);
 }
 
+TEST(World, ARobotLostWhileCarryingDropsTheResourceAtItsCentre) {
+  RunConfig c = scenario_foraging("baseline", 1, Fidelity::Planar, 1, 100);
+  c.resources.on_field = 0;
+  const Model model = make_model(c);
+  World w = world_at(model, {{6.0, 3.0, 0.0}});
+  w.resources.push_back({6.1, 3.0, 0, true});
+  w.carrying[0] = 0;
+  w.ctrl[0].state = RobotState::Retreating;
+  w.battery[0] = 1;  // one nano-battery: this tick's retreat cost empties it
+  w.energy_in[0] = w.energy_used[0] + 1;
+  step(model, w);
+  ASSERT_TRUE(w.lost[0]);
+  EXPECT_EQ(w.ctrl[0].state, RobotState::Lost);
+  EXPECT_EQ(w.events.deaths.size(), 1u);
+  const Pose2 p = w.physics->pose(0);
+  EXPECT_EQ(w.resources[0].carrier, -1);
+  EXPECT_EQ(w.carrying[0], -1);
+  EXPECT_DOUBLE_EQ(w.resources[0].x, p.x);
+  EXPECT_DOUBLE_EQ(w.resources[0].y, p.y);
+  EXPECT_EQ(w.battery[0] + w.energy_used[0], w.energy_in[0]);
+  // frozen where it stopped
+  step(model, w);
+  EXPECT_DOUBLE_EQ(w.physics->pose(0).x, p.x);
+}
+
+TEST(World, AFlatBatteryOnTheNestFloorIsNotLost) {
+  RunConfig c = scenario_foraging("baseline", 1, Fidelity::Planar, 1, 100);
+  c.baseline.retreat_below = 0;  // the authors' setting: search until the battery is empty
+  const Model model = make_model(c);
+  World w = world_at(model, {{2.0, 3.0, 0.0}});
+  w.ctrl[0].state = RobotState::Searching;
+  w.energy_in[0] -= w.battery[0] - 1;
+  w.battery[0] = 1;
+  step(model, w);
+  EXPECT_FALSE(w.lost[0]);
+  EXPECT_EQ(w.battery[0], 0);
+  step(model, w);  // the controller sees an empty battery on the nest: it goes to charge
+  EXPECT_EQ(w.ctrl[0].state, RobotState::Charging);
+}
+
 class EnergyAccounting : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EnergyAccounting, UsedPlusLeftEqualsPutInExactlyPerRobot) {
