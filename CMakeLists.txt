@@ -33,7 +33,9 @@ if(BATTSWARM_WERROR)
   target_compile_options(battswarm_flags INTERFACE -Werror)
 endif()
 if(BATTSWARM_SANITIZE)
-  target_compile_options(battswarm_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++ (std::regex, std::function) under ASan
+  target_compile_options(battswarm_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(battswarm_flags INTERFACE -fsanitize=address,undefined)
 endif()
 target_include_directories(battswarm_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/lsan_suppressions.h"
 
 namespace {
 

@@ -11,9 +11,6 @@
 #include "analysis/csv.h"
 #include "tests/analysis/synth.h"
 
-// fontconfig keeps its font cache until exit by design; LeakSanitizer builds must not flag it
-extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
-
 namespace battswarm::analysis {
 namespace {
 
