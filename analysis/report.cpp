@@ -70,6 +70,27 @@ bool ci_above(const Group* a, const Group* b) {
   return a->stats.at("eta_prime").ci_low > b->stats.at("eta_prime").ci_high;
 }
 
+// Pairwise "challenger beats reference on mean eta'" comparisons, shared by claims 1 and 4.
+struct Tally {
+  int compared = 0, wins = 0, sig = 0;
+  std::string losses;  // "null at 4, well at 64"
+  void compare(const Group* challenger, const Group* reference, const std::string& name,
+               long long size) {
+    if (!challenger || !reference) return;
+    ++compared;
+    if (mean_of(challenger) > mean_of(reference)) {
+      ++wins;
+      sig += ci_above(challenger, reference);
+    } else {
+      losses += (losses.empty() ? "" : ", ") + name + " at " + std::to_string(size);
+    }
+  }
+  std::string counts() const {
+    return std::to_string(wins) + " of " + std::to_string(compared) + " comparisons won (" +
+           std::to_string(sig) + " with non-overlapping 95% CIs)";
+  }
+};
+
 std::set<long long> sizes_of(const Table& t) {
   std::set<long long> s;
   for (const auto& [m, by] : t)
@@ -83,38 +104,28 @@ Claim claim1(const Table& t) {
   c.statement = "every adaptive variant (Well, Ill, Null) beats the baseline on η′ at each swarm size";
   std::ostringstream ev;
   ev << "| size | baseline | well | ill | null |\n| --- | --- | --- | --- | --- |\n";
-  int compared = 0, wins = 0, sig = 0;
-  std::string losses;
+  Tally tally;
   for (long long s : sizes_of(t)) {
     const Group* b = find(t, "baseline", s);
     ev << "| " << s << " | " << cell(b);
     for (const auto& v : kAdaptive) {
       const Group* g = find(t, v, s);
       ev << " | " << cell(g);
-      if (!b || !g) continue;
-      ++compared;
-      if (mean_of(g) > mean_of(b)) {
-        ++wins;
-        sig += ci_above(g, b);
-      } else {
-        losses += (losses.empty() ? "" : ", ") + v + " at " + std::to_string(s);
-      }
+      tally.compare(g, b, v, s);
     }
     ev << " |\n";
   }
   c.evidence = ev.str();
   const std::string miss = missing_list(t, {"baseline", "well", "ill", "null"});
-  const std::string counts = std::to_string(wins) + " of " + std::to_string(compared) +
-                             " comparisons won (" + std::to_string(sig) + " with non-overlapping 95% CIs)";
   if (!miss.empty()) {
     c.verdict = Verdict::CannotJudge;
-    c.reason = "missing methods: " + miss + "; " + counts;
-  } else if (compared == 0) {
+    c.reason = "missing methods: " + miss + "; " + tally.counts();
+  } else if (tally.compared == 0) {
     c.verdict = Verdict::CannotJudge;
     c.reason = "no swarm size has both the baseline and a variant";
   } else {
-    c.verdict = wins == compared ? Verdict::Holds : Verdict::DoesNotHold;
-    c.reason = counts + (losses.empty() ? "" : "; not beaten: " + losses);
+    c.verdict = tally.wins == tally.compared ? Verdict::Holds : Verdict::DoesNotHold;
+    c.reason = tally.counts() + (tally.losses.empty() ? "" : "; not beaten: " + tally.losses);
   }
   return c;
 }
@@ -205,35 +216,25 @@ Claim claim4(const Table& t) {
   c.statement = "with the method, Labella and Liu beat themselves without it (labella+null > labella, liu+null > liu)";
   std::ostringstream ev;
   ev << "| size | labella | labella+null | liu | liu+null |\n| --- | --- | --- | --- | --- |\n";
-  int compared = 0, wins = 0, sig = 0;
-  std::string losses;
+  Tally tally;
   for (long long s : sizes_of(t)) {
     ev << "| " << s;
     for (const auto& base : {std::string("labella"), std::string("liu")}) {
       const Group *a = find(t, base, s), *b = find(t, base + "+null", s);
       ev << " | " << cell(a) << " | " << cell(b);
-      if (!a || !b) continue;
-      ++compared;
-      if (mean_of(b) > mean_of(a)) {
-        ++wins;
-        sig += ci_above(b, a);
-      } else {
-        losses += (losses.empty() ? "" : ", ") + base + " at " + std::to_string(s);
-      }
+      tally.compare(b, a, base, s);
     }
     ev << " |\n";
   }
   c.evidence = ev.str();
   const std::string miss = missing_list(t, {"labella", "labella+null", "liu", "liu+null"});
-  const std::string counts = std::to_string(wins) + " of " + std::to_string(compared) +
-                             " comparisons won (" + std::to_string(sig) + " with non-overlapping 95% CIs)";
-  if (!miss.empty() || compared == 0) {
+  if (!miss.empty() || tally.compared == 0) {
     c.verdict = Verdict::CannotJudge;
     c.reason = (miss.empty() ? std::string("no size has both variants of a method") : "missing methods: " + miss) +
-               "; " + counts;
+               "; " + tally.counts();
   } else {
-    c.verdict = wins == compared ? Verdict::Holds : Verdict::DoesNotHold;
-    c.reason = counts + (losses.empty() ? "" : "; not improved: " + losses);
+    c.verdict = tally.wins == tally.compared ? Verdict::Holds : Verdict::DoesNotHold;
+    c.reason = tally.counts() + (tally.losses.empty() ? "" : "; not improved: " + tally.losses);
   }
   return c;
 }
