@@ -1,4 +1,5 @@
-// battswarm merge -o OUT DIR...: combines shard folders of one batch into OUT, refusing
+// battswarm merge [-o OUT] DIR...: combines shard folders of one batch into OUT (by default the
+// folder that holds them), refusing
 // folders of different batches, and writes runs.csv over the union.
 #include <cstdio>
 #include <filesystem>
@@ -50,9 +51,20 @@ int cmd_merge(const Args& args) {
       dirs.push_back(args[i]);
     }
   }
-  if (out.empty() || dirs.empty()) {
-    std::fprintf(stderr, "usage: battswarm merge -o OUT DIR...\n");
+  if (dirs.empty()) {
+    std::fprintf(stderr, "usage: battswarm merge [-o OUT] DIR...\n");
     return 2;
+  }
+  if (out.empty()) {
+    // shards side by side (as `battswarm slurm` lays them out: OUT/shard-K) merge into their parent
+    const fs::path parent = fs::absolute(dirs[0]).lexically_normal().parent_path();
+    for (const fs::path& d : dirs)
+      if (fs::absolute(d).lexically_normal().parent_path() != parent) {
+        std::fprintf(stderr, "battswarm merge: %s and %s are not in one folder; name the output with -o OUT\n",
+                     dirs[0].c_str(), d.c_str());
+        return 2;
+      }
+    out = parent;
   }
   try {
     // every folder must come from the same batch: same batch.yaml and manifest.csv

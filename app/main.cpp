@@ -22,7 +22,7 @@ const Verb kVerbs[] = {
     {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...]         print the resolved config"},
     {"batch", battswarm::cmd_batch,
      "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N]   a sweep of runs"},
-    {"merge", battswarm::cmd_merge, "merge -o OUT DIR...                      combine shard folders"},
+    {"merge", battswarm::cmd_merge, "merge [-o OUT] DIR...                    combine shard folders"},
     {"slurm", battswarm::cmd_slurm, "slurm BATCH.yaml --array N [-o DIR]      write an sbatch array script"},
     {"plot", battswarm::cmd_plot, "plot DIR [--figure NAME|all] [--format png,svg,pdf]   figures"},
     {"report", battswarm::cmd_report, "report DIR                               Markdown report"},

@@ -143,10 +143,14 @@ TEST_F(BatchRun, SlurmShardsMergedEqualTheUnshardedBatch) {
   }
   const std::string shard0 = read_file(dir / "cluster/shard-0/runs.csv");
   EXPECT_EQ(std::count(shard0.begin(), shard0.end(), '\n'), 5);  // runs 0, 2, 4, 6
-  const Result m = run_battswarm({"merge", "-o", "cluster", "cluster/shard-1", "cluster/shard-0"}, dir.path());
+  // `merge DIR...` merges shards into the folder that holds them; -o names another
+  const Result m = run_battswarm({"merge", "cluster/shard-1", "cluster/shard-0"}, dir.path());
   ASSERT_EQ(m.exit_code, 0) << m.output;
   EXPECT_EQ(read_file(dir / "cluster/runs.csv"), read_file(dir / "whole/runs.csv"));
   EXPECT_EQ(tree_files(dir / "cluster/runs", kVolatile), tree_files(dir / "whole/runs", kVolatile));
+  const Result mo = run_battswarm({"merge", "-o", "elsewhere", "cluster/shard-0", "cluster/shard-1"}, dir.path());
+  ASSERT_EQ(mo.exit_code, 0) << mo.output;
+  EXPECT_EQ(read_file(dir / "elsewhere/runs.csv"), read_file(dir / "whole/runs.csv"));
 
   // shard folders of another batch are refused
   write_file(dir / "other.yaml", "base: base.yaml\nsweep:\n  method: [well]\nseeds: 1\n");
