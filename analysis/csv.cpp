@@ -9,21 +9,9 @@
 #include <set>
 #include <sstream>
 
+#include "sim/formats.h"
+
 namespace battswarm::analysis {
-
-namespace {
-
-std::string quote_if_needed(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"') out += '"';
-    out += ch;
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 CsvTable CsvTable::read(const std::string& path, bool allow_duplicate_names) {
   std::ifstream in(path, std::ios::binary);
@@ -180,7 +168,7 @@ void write_csv(const std::string& path, const std::vector<std::string>& header,
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path + ": cannot write file");
   auto line = [&](const std::vector<std::string>& cells) {
-    for (size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << quote_if_needed(cells[i]);
+    for (size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << formats::csv_cell(cells[i]);
     out << '\n';
   };
   line(header);

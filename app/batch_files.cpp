@@ -19,15 +19,7 @@ namespace battswarm {
 
 namespace fs = std::filesystem;
 
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
+std::string csv_cell(const std::string& s) { return formats::csv_cell(s); }
 
 std::string csv_row(const std::vector<std::string>& cells) {
   std::string out;

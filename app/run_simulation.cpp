@@ -1,12 +1,10 @@
 #include "app/run_simulation.h"
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
+#include "app/progress.h"
 #include "app/provenance.h"
 #include "render/live_renderer.h"
 #include "sim/config_yaml.h"
@@ -48,8 +46,8 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   std::optional<LiveRenderer> renderer;
   if (config.render.video || !config.render.frames_at_s.empty()) renderer.emplace(config, dir);
 
-  const bool progress = options.progress && isatty(STDERR_FILENO);
-  auto last = std::chrono::steady_clock::now();
+  std::optional<Progress> progress;
+  if (options.progress) progress.emplace("run", config.stop.time_limit_s, "s");
   // snapshots are built only when a trajectory sample or a frame is due, and then once
   auto sample = [&] {
     const double t = double(world.tick) * model.dt;
@@ -66,16 +64,9 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
     step(model, world);
     recorder.after_tick(world);
     sample();
-    if (progress && (world.tick & 255) == 0) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last > std::chrono::milliseconds(250)) {
-        last = now;
-        std::fprintf(stderr, "\r  t = %.0f / %.0f s, %d / %d resources   ", world.tick * model.dt,
-                     config.stop.time_limit_s, world.collected, model.total_resources);
-      }
-    }
+    if (progress && (world.tick & 255) == 0) progress->update(double(world.tick) * model.dt);
   }
-  if (progress) std::fprintf(stderr, "\r%60s\r", "");
+  if (progress) progress->finish(double(world.tick) * model.dt);
   if (trajectory) trajectory->close();
   if (renderer) renderer->finish();
   const RunSummary summary = recorder.finish(world);

@@ -23,4 +23,15 @@ inline std::string header_row(const std::vector<std::string>& cols) {
   return row;
 }
 
+// One CSV cell: quoted (with doubled quotes) only when it holds a comma, quote or newline.
+inline std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 }  // namespace battswarm::formats

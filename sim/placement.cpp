@@ -11,15 +11,13 @@ namespace battswarm {
 namespace {
 
 // Hexagonal lattice of robot centres over the arena, at least `margin` from the walls.
-std::vector<Pose2> lattice(const Model& model, double spacing, double x0, double y0, double x1,
-                           double y1) {
+std::vector<Pose2> lattice(double spacing, double x0, double y0, double x1, double y1) {
   std::vector<Pose2> pts;
   const double row = spacing * std::sqrt(3.0) / 2;
   int r = 0;
   for (double y = y0; y <= y1 + 1e-12; y += row, ++r)
     for (double x = x0 + (r % 2 ? spacing / 2 : 0); x <= x1 + 1e-12; x += spacing)
       pts.push_back({x, y, 0});
-  (void)model;
   return pts;
 }
 
@@ -42,13 +40,13 @@ std::vector<Pose2> place_robots(const Model& model, Rng& rng) {
   const double spacing = 2 * r + gap, margin = r + 0.02;
   std::vector<Pose2> pts;
   if (c.swarm.placement == "scatter") {
-    pts = lattice(model, spacing, std::max(margin, c.swarm.scatter_min.x),
+    pts = lattice(spacing, std::max(margin, c.swarm.scatter_min.x),
                   std::max(margin, c.swarm.scatter_min.y),
                   std::min(c.arena.size_x - margin, c.swarm.scatter_max.x),
                   std::min(c.arena.size_y - margin, c.swarm.scatter_max.y));
     for (size_t i = pts.size(); i > 1; --i) std::swap(pts[i - 1], pts[rng.below(i)]);
   } else {
-    pts = lattice(model, spacing, margin, margin, c.arena.size_x - margin, c.arena.size_y - margin);
+    pts = lattice(spacing, margin, margin, c.arena.size_x - margin, c.arena.size_y - margin);
     // nest first (distance 0), then nearest free space; ties by distance to the nest centre
     auto key = [&](const Pose2& p) {
       return std::pair{nest_distance(c.arena, p.x, p.y),

@@ -87,7 +87,7 @@ Snapshot snapshot(const Model& model, const World& w) {
     ResourceSnapshot rs;
     if (res.carrier >= 0) {
       // held in front of the carrier's gripper, off the floor
-      const Pose2& p = w.pose[res.carrier];
+      const Pose2 p = w.physics->pose(res.carrier);  // the pose its robot is drawn at
       const double reach = model.config.robot.radius + 0.5 * size;
       rs.position = {p.x + reach * std::cos(p.yaw), p.y + reach * std::sin(p.yaw), 0.06 + size / 2};
       rs.carried = true;
