@@ -65,7 +65,6 @@ struct RobotConfig {
   double mass = 0.7;                // kg
   double speed = 0.15;              // m/s, cruise speed
   double max_wheel_speed = 0.3;     // m/s, actuator limit
-  double max_wheel_torque = 0.5;    // N m, full fidelity motor torque limit
   double proximity_range = 0.15;    // m, hull to hull
   int proximity_sensors = 8;        // IR ring size
   double pickup_range = 0.1;        // m, hull to resource centre
@@ -126,8 +125,9 @@ struct StopConfig {
 struct PhysicsConfig {
   double control_hz = 5.0;  // control ticks per simulated second
   int substeps = 2;         // physics steps per control tick, planar fidelity
-  int full_substeps = 10;   // physics steps per control tick, full 3D s-bot fidelity
-  double friction = 0.8;    // Coulomb friction (full fidelity, robot-floor)
+  int full_substeps = 2;    // physics steps per control tick, full 3D s-bot fidelity (SbotStability test)
+  double friction = 0.8;    // Coulomb friction (full fidelity, treel-floor)
+  double hull_friction = 0.3;  // Coulomb friction (full fidelity, hull-hull and hull-wall)
   int quickstep_iterations = 10;
 };
 
@@ -211,7 +211,6 @@ template <class V> void visit_fields(V& v, RobotConfig& c) {
   v("mass", c.mass, kPositive);
   v("speed", c.speed, kPositive);
   v("max_wheel_speed", c.max_wheel_speed, kPositive);
-  v("max_wheel_torque", c.max_wheel_torque, kPositive);
   v("proximity_range", c.proximity_range, kPositive);
   v("proximity_sensors", c.proximity_sensors, Range{1, 64});
   v("pickup_range", c.pickup_range, kPositive);
@@ -267,6 +266,7 @@ template <class V> void visit_fields(V& v, PhysicsConfig& c) {
   v("substeps", c.substeps, Range{1, 100});
   v("full_substeps", c.full_substeps, Range{1, 1000});
   v("friction", c.friction, kNonNegative);
+  v("hull_friction", c.hull_friction, Range{0, 10});
   v("quickstep_iterations", c.quickstep_iterations, Range{1, 1000});
 }
 template <class V> void visit_fields(V& v, OutputConfig& c) {

@@ -2,6 +2,7 @@
 // sensors, controllers and the tick never see ODE. Robots are addressed by index.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -10,6 +11,12 @@
 #include "sim/model.h"
 
 namespace battswarm {
+
+// What the solver did, summed over the run so far (for benchmarks and tests).
+struct PhysicsStats {
+  int64_t contacts = 0;  // contact points handed to the solver
+  int64_t solves = 0;    // solver calls (physics substeps)
+};
 
 struct Pose2 {
   double x = 0, y = 0;  // m
@@ -30,7 +37,24 @@ class Physics {
   virtual Eigen::Quaterniond orientation(int robot) const = 0;
   // Counted numerical trouble: NaN states or bodies outside the arena (style.md principle 11).
   virtual int numerical_faults() const = 0;
+  virtual PhysicsStats stats() const { return {}; }
 };
+
+// The full fidelity's s-bot, derived from robot.radius and robot.height. Body frame: x forward,
+// y left, z up; heights are above the floor when the robot stands on it.
+struct SbotGeometry {
+  double wheel_radius = 0;  // m, each treel's central wheel (a sphere against the floor)
+  double track_radius = 0;  // m, the track's ends: smaller, so they clear the floor when level
+  double track_x = 0;       // m, track ends at x = +-track_x
+  double treel_y = 0;       // m, treels at y = +-treel_y (the track gauge is 2 treel_y)
+  double hull_radius = 0;   // m, the upright cylinder that touches other robots and walls
+  double hull_z = 0;        // m, height of the hull's contact point
+  double base_share = 0;    // share of the mass in the low base (the rest is the turret)
+  double base_z = 0, turret_z = 0;  // m, heights of the two mass parts' centres
+  double com_x = 0;         // m, centre of mass ahead of the wheel axle (negative: behind)
+  double com_z = 0;         // m, height of the centre of mass (the body origin)
+};
+SbotGeometry sbot_geometry(const RobotConfig& robot);
 
 // Creates the physics for model.fidelity with robots at the given starting poses. Seeds ODE's
 // process-global generator from `ode_seed` (platform.md): call once per run, one run at a time.

@@ -25,7 +25,7 @@ TEST(GoldenHash, SmallPlanarNullRun) {
 
 TEST(GoldenHash, SmallFullBaselineRun) {
   const uint64_t h = final_hash(scenario_foraging("baseline", 4, Fidelity::Full, 42, 30));
-  EXPECT_EQ(h, 0xa1a25d598474b675ull) << "new hash: 0x" << std::hex << h;
+  EXPECT_EQ(h, 0xf2cfcbc75be1526aull) << "new hash: 0x" << std::hex << h;
 }
 
 }  // namespace
