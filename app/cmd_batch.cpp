@@ -1,4 +1,4 @@
-// battswarm batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N]: every run of a sweep,
+// battswarm batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]: every run of a sweep,
 // each in its own worker process (ODE's global random generator forbids threads, see
 // notes/platform.md), written under a temporary name and renamed when it succeeded.
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -19,10 +20,12 @@
 #include <unistd.h>
 
 #include "app/batch_files.h"
+#include "app/batch_reuse.h"
 #include "app/batch_spec.h"
 #include "app/commands.h"
 #include "app/progress.h"
 #include "app/provenance.h"
+#include "app/worker_wait.h"
 #include "sim/config_yaml.h"
 
 namespace battswarm {
@@ -36,6 +39,7 @@ struct BatchOptions {
   int jobs = 0;
   bool resume = false;
   Shard shard;
+  std::vector<fs::path> reuse;  // batch folders whose finished runs may be copied (batch_reuse.h)
 };
 
 // Bad input on the command line: a one-line error and exit code 2.
@@ -61,6 +65,10 @@ BatchOptions parse_options(const Args& args) {
     else if (a.rfind("-j", 0) == 0 && a.size() > 2) o.jobs = parse_jobs(a.substr(2));
     else if (a == "-o" || a == "--out") o.out = value();
     else if (a == "--resume") o.resume = true;
+    else if (a == "--reuse") {
+      while (i + 1 < args.size() && !args[i + 1].starts_with("-")) o.reuse.push_back(args[++i]);
+      if (o.reuse.empty()) throw UsageError("--reuse: expected one or more batch folders after it");
+    }
     else if (a == "--shard") {
       try {
         o.shard = parse_shard(value());
@@ -71,7 +79,8 @@ BatchOptions parse_options(const Args& args) {
     else if (o.batch_path.empty()) o.batch_path = a;
     else throw UsageError("unexpected argument '" + a + "' (one batch file only)");
   }
-  if (o.batch_path.empty()) throw UsageError("expected a batch file: batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N]");
+  if (o.batch_path.empty())
+    throw UsageError("expected a batch file: batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]");
   if (o.jobs == 0) o.jobs = std::max(1u, std::thread::hardware_concurrency());
   if (o.out.empty()) o.out = fs::path("out") / fs::path(o.batch_path).stem();
   return o;
@@ -246,6 +255,13 @@ int run_batch(const BatchOptions& o, const Args& args) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
+  std::optional<RunReuse> reuse;
+  try {
+    if (!o.reuse.empty()) reuse.emplace(o.reuse, o.out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    return 2;
+  }
   std::vector<const BatchRun*> mine;
   for (const BatchRun& r : spec.runs)
     if (o.shard.contains(r.index)) mine.push_back(&r);
@@ -263,6 +279,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
     if (!ec) fs::create_directories(o.out / "configs", ec);
     if (ec) throw std::runtime_error("cannot create the output folder " + o.out.string() + ": " + ec.message());
     const std::string given = read_text(o.batch_path);
+    ensure_version_record(o.out);
     ensure_same(o.out / "batch.yaml", given,
                 "the folder holds a different batch (batch.yaml differs from " + o.batch_path +
                     "; use another -o folder)", true);
@@ -278,9 +295,14 @@ int run_batch(const BatchOptions& o, const Args& args) {
       if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove_all(e.path());
     for (const BatchRun* r : mine)
       if (!fs::is_directory(o.out / "runs" / r->id)) todo.push_back(r);
+    if (reuse)
+      todo = reuse_runs(*reuse, todo, o.out, [&](const std::string& l) { append_line(o.out / "jobs.log", utc_now() + " " + l); });
     write_provenance(prov, o.out);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    return 2;
+  } catch (const ConfigError& e) {  // a folder of another build (version.yaml)
+    std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "battswarm batch: %s\n", e.what());
@@ -321,8 +343,10 @@ int run_batch(const BatchOptions& o, const Args& args) {
         throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
       }
       if (pid == 0) {
-        // poll, so the progress line keeps its rate and ETA fresh while long runs go on
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        // wake when a worker exits, or after 100 ms so that the progress line keeps its rate and ETA fresh
+        std::vector<pid_t> pids;
+        for (const auto& [p, job] : active) pids.push_back(p);
+        wait_for_worker_exit(pids, std::chrono::milliseconds(100));
         progress.update(runner.ok() + runner.failed(), runner.failed());
         continue;
       }
