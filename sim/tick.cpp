@@ -1,5 +1,5 @@
 // The tick, written once (style.md principle 3; paper Algorithm 1 for the per-robot part):
-// sense -> control -> actuate -> physics -> events -> energy -> stop.
+// sense -> control -> actuate -> physics -> events -> energy -> stop -> monitors.
 #include <algorithm>
 #include <cmath>
 
@@ -132,6 +132,7 @@ StopReason check_stop(const Model& model, const World& w) {
 }  // namespace
 
 void step(const Model& model, World& w) {
+  if (w.tick == 0) start_monitors(model, w);  // resting heights from the start pose
   w.events.clear();
   sense(model, w);
   control(model, w);
@@ -141,10 +142,11 @@ void step(const Model& model, World& w) {
   account_energy(model, w);
   ++w.tick;
   w.stop = check_stop(model, w);
+  check_monitors(model, w);  // the state this tick left: NaN, arena, floor, overlaps, energy
 }
 
 StopReason run_to_end(const Model& model, World& w) {
-  while (w.stop == StopReason::None) step(model, w);
+  while (w.stop == StopReason::None && !w.monitor.fault) step(model, w);
   return w.stop;
 }
 

@@ -10,6 +10,7 @@
 
 #include "sim/controller.h"
 #include "sim/model.h"
+#include "sim/monitors.h"
 #include "sim/physics.h"
 #include "sim/rng.h"
 #include "sim/snapshot.h"
@@ -72,15 +73,16 @@ struct World {
   std::unordered_set<uint64_t> engaged; // robot pairs in an encounter, not yet 0.4 m apart
   TickEvents events;
   StopReason stop = StopReason::None;
+  MonitorState monitor;                 // physics monitors; a run stops at monitor.fault
 };
 
 // A new world: robots placed per swarm.placement, resources spawned, ODE seeded from the seed.
 World make_world(const Model& model);
 
-// One tick: sense, control, actuate, physics, events, energy, stop check.
+// One tick: sense, control, actuate, physics, events, energy, stop check, monitors.
 void step(const Model& model, World& world);
 
-// Runs ticks until a stop rule fires; returns the reason.
+// Runs ticks until a stop rule fires or a monitor faults; returns the reason (None on a fault).
 StopReason run_to_end(const Model& model, World& world);
 
 // The plain picture of the world now (for recorders, trajectories and the renderer).
