@@ -1,4 +1,6 @@
-// battswarm: the command line. Dispatches a verb to its command; see `battswarm help`.
+// battswarm: the command line. Dispatches a verb to its command; `battswarm help [VERB]`,
+// `battswarm VERB --help` and `battswarm --version` are answered here.
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -7,53 +9,126 @@
 
 #include "app/commands.h"
 #include "app/lsan_suppressions.h"
+#include "app/provenance.h"
 
 namespace {
 
 struct Verb {
   const char* name;
   int (*fn)(const battswarm::Args&);
-  const char* usage;
+  const char* usage;  // one line, for the list of verbs
+  const char* help;   // what it does, its arguments and flags
 };
 
 const Verb kVerbs[] = {
-    {"run", battswarm::cmd_run, "run CONFIG.yaml [-o DIR] [key=value ...]   one simulation"},
-    {"check", battswarm::cmd_check, "check CONFIG.yaml [key=value ...]        validate only"},
-    {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...]         print the resolved config"},
+    {"run", battswarm::cmd_run, "run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]   one simulation",
+     "One simulation of a run config, headless. Its files are written into DIR.tmp-PID and renamed\n"
+     "to DIR once complete, so DIR never holds half a run; on any failure DIR is left as it was.\n"
+     "  CONFIG.yaml    a run config (docs/config.md)\n"
+     "  key=value      overrides, e.g. swarm.size=64 method=null seed=3\n"
+     "  -o, --out DIR  the run's folder: new or empty (default: out/<config>_seed<N>_<time>)\n"
+     "  --force        replace DIR if it holds an earlier run (the new run takes its place once\n"
+     "                 complete; the old files are deleted then, none of them is kept)\n"
+     "  -q, --quiet    no progress line and no closing summary\n"
+     "Exit: 0 done, 1 the run or its output failed (a physics monitor, a full disk), 2 bad input,\n"
+     "130/143 stopped by SIGINT/SIGTERM (nothing kept)."},
+    {"check", battswarm::cmd_check, "check CONFIG.yaml [key=value ...]        validate only",
+     "Validates a run or batch config (and overrides) without running anything.\n"
+     "  key=value      overrides (run configs only)\n"
+     "Exit: 0 valid, 2 bad input, with FILE:LINE:COL: key: what is wrong."},
+    {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...]         print the resolved config",
+     "Prints the fully resolved config (defaults, base files and overrides applied) as YAML.\n"
+     "  key=value      overrides\n"
+     "  --keys         every key with its type, default and range, as a Markdown table"},
     {"batch", battswarm::cmd_batch,
-     "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N]   a sweep of runs"},
-    {"merge", battswarm::cmd_merge, "merge [-o OUT] DIR...                    combine shard folders"},
-    {"slurm", battswarm::cmd_slurm, "slurm BATCH.yaml --array N [-o DIR]      write an sbatch array script"},
-    {"plot", battswarm::cmd_plot, "plot DIR [--figure NAME|all] [--format png,svg,pdf]   figures"},
-    {"report", battswarm::cmd_report, "report DIR                               Markdown report"},
-    {"render", battswarm::cmd_render, "render RUN_DIR [camera=...] [key=value ...]   re-render a run"},
+     "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N]   a sweep of runs",
+     "Every run of a batch (sweeps, zips, seeds), each in its own worker process. Finished runs\n"
+     "are kept: running the same command again (or with --resume) does only what is missing or\n"
+     "failed, and gives byte-identical results for any -j.\n"
+     "  -j, --jobs N    worker processes (default: the number of cores)\n"
+     "  -o, --out DIR   the batch folder (default: out/<name of BATCH.yaml without .yaml>)\n"
+     "  --resume        continue a stopped batch (the same as running it again)\n"
+     "  --shard K/N     only the runs of shard K of N (stable slices, for Slurm arrays)\n"
+     "Ctrl-C or SIGTERM stops the workers, removes their temporary files and prints what was done\n"
+     "and the command that resumes; a second Ctrl-C stops at once.\n"
+     "Exit: 0 all ok, 1 some runs failed (runs/<id>.failed) or the batch could not go on, 2 bad\n"
+     "input, 130/143 stopped by SIGINT/SIGTERM."},
+    {"merge", battswarm::cmd_merge, "merge [-o OUT] DIR...                    combine shard folders",
+     "Combines the shard folders of one batch into one batch folder, with the runs.csv an unsharded\n"
+     "batch would have written.\n"
+     "  DIR...          shard folders (e.g. out/fig1/shard-*)\n"
+     "  -o, --out OUT   the merged folder (default: the folder that holds the shards)"},
+    {"slurm", battswarm::cmd_slurm, "slurm BATCH.yaml --array N [-o DIR]      write an sbatch array script",
+     "Writes DIR/slurm.sbatch: a Slurm job array whose task K runs shard K/N into DIR/shard-K.\n"
+     "  --array N         array tasks (shards)\n"
+     "  -o, --out DIR     the folder (default: out/<name of BATCH.yaml without .yaml>)\n"
+     "  --cpus C          CPUs per task, workers per shard (default 4)\n"
+     "  --time HH:MM:SS   the tasks' time limit"},
+    {"plot", battswarm::cmd_plot, "plot DIR [--figure NAME|all] [--format png,svg,pdf]   figures",
+     "Figures of a batch folder (fig1 fig2 eta collected) or a run folder (resources energy\n"
+     "thresholds states), drawn from the recorded CSVs.\n"
+     "  --figure NAME     one figure, or all (default)\n"
+     "  --format LIST     png,svg,pdf (default: all three)"},
+    {"report", battswarm::cmd_report, "report DIR                               Markdown report",
+     "Writes DIR/report.md: tables of a batch (or a run) and the paper's claims checked against\n"
+     "the measured numbers."},
+    {"render", battswarm::cmd_render, "render RUN_DIR [camera=...] [key=value ...]   re-render a run",
+     "Renders a recorded run (its trajectory.bin) again, without simulating: video and stills.\n"
+     "  camera=top|overview|follow   the camera\n"
+     "  key=value                    render.* overrides (render.dir, render.width, ...)"},
 };
 
 void usage(FILE* out) {
-  std::fprintf(out, "usage: battswarm VERB ...\n");
+  std::fprintf(out, "usage: battswarm VERB ...   (battswarm help VERB, battswarm --version)\n");
   for (const Verb& v : kVerbs) std::fprintf(out, "  battswarm %s\n", v.usage);
 }
+
+const Verb* find_verb(const std::string& name) {
+  for (const Verb& v : kVerbs)
+    if (name == v.name) return &v;
+  return nullptr;
+}
+
+int help(const Verb& v) {
+  std::printf("usage: battswarm %s\n%s\n", v.usage, v.help);
+  return 0;
+}
+
+bool is_help(const char* a) { return !std::strcmp(a, "--help") || !std::strcmp(a, "-h"); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
-      !std::strcmp(argv[1], "-h")) {
+  // past a file size limit (ulimit -f) writes fail with EFBIG and are reported, instead of the
+  // process dying of SIGXFSZ with half a file
+  std::signal(SIGXFSZ, SIG_IGN);
+  battswarm::set_program_path(argv[0]);
+  if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
+    std::fputs(battswarm::version_text().c_str(), stdout);
+    return 0;
+  }
+  if (argc < 2 || !std::strcmp(argv[1], "help") || is_help(argv[1])) {
+    if (argc >= 3 && !std::strcmp(argv[1], "help")) {
+      if (const Verb* v = find_verb(argv[2])) return help(*v);
+      std::fprintf(stderr, "battswarm help: unknown verb '%s'\n", argv[2]);
+      usage(stderr);
+      return 2;
+    }
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
-  const std::string verb = argv[1];
-  const battswarm::Args args(argv + 2, argv + argc);
-  for (const Verb& v : kVerbs) {
-    if (verb != v.name) continue;
-    try {
-      return v.fn(args);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "battswarm %s: %s\n", v.name, e.what());
-      return 1;
-    }
+  const Verb* v = find_verb(argv[1]);
+  if (!v) {
+    std::fprintf(stderr, "battswarm: unknown verb '%s'\n", argv[1]);
+    usage(stderr);
+    return 2;
   }
-  std::fprintf(stderr, "battswarm: unknown verb '%s'\n", verb.c_str());
-  usage(stderr);
-  return 2;
+  for (int i = 2; i < argc; ++i)
+    if (is_help(argv[i])) return help(*v);
+  try {
+    return v->fn(battswarm::Args(argv + 2, argv + argc));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm %s: %s\n", v->name, e.what());
+    return 1;
+  }
 }

@@ -4,14 +4,16 @@
 
 #include <cstdio>
 #include <ctime>
-#include <stdexcept>
 #include <utility>
 
+#include "app/batch_files.h"
 #include "battswarm_libs.h"
 #include "battswarm_version.h"
 
 namespace battswarm {
 namespace {
+
+const std::pair<const char*, const char*> kLibraries[] = {BATTSWARM_LIB_VERSIONS};
 
 std::string json_escape(const std::string& s) {
   std::string out;
@@ -46,7 +48,6 @@ std::string host_name() {
 }
 
 std::string provenance_json(const Provenance& p) {
-  static const std::pair<const char*, const char*> libs[] = {BATTSWARM_LIB_VERSIONS};
   std::string j = "{\n";
   j += "  \"kind\": \"" + json_escape(p.kind) + "\",\n";
   j += "  \"battswarm_version\": \"" BATTSWARM_VERSION "\",\n";
@@ -55,7 +56,7 @@ std::string provenance_json(const Provenance& p) {
   if (p.has_seed) j += "  \"seed\": " + std::to_string(p.seed) + ",\n";
   j += "  \"libraries\": {";
   bool first = true;
-  for (const auto& [name, version] : libs) {
+  for (const auto& [name, version] : kLibraries) {
     j += std::string(first ? "" : ",") + "\n    \"" + name + "\": \"" + version + "\"";
     first = false;
   }
@@ -72,12 +73,44 @@ std::string provenance_json(const Provenance& p) {
 }
 
 void write_provenance(const Provenance& p, const std::filesystem::path& dir) {
-  const std::filesystem::path file = dir / "provenance.json";
-  std::FILE* f = std::fopen(file.c_str(), "w");
-  if (!f) throw std::runtime_error(file.string() + ": cannot open for writing");
-  const std::string text = provenance_json(p);
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(file.string() + ": write failed (disk full?)");
+  write_text_atomic(dir / "provenance.json", provenance_json(p), false);
+}
+
+namespace {
+std::string& program_path_storage() {
+  static std::string path = "battswarm";
+  return path;
+}
+}  // namespace
+
+void set_program_path(const std::string& argv0) {
+  if (!argv0.empty()) program_path_storage() = argv0;
+}
+const std::string& program_path() { return program_path_storage(); }
+
+std::string shell_command(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) {
+    if (!out.empty()) out += ' ';
+    const bool plain = !w.empty() && w.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                         "0123456789_./=:,+-@%") == std::string::npos;
+    if (plain) {
+      out += w;
+      continue;
+    }
+    out += '\'';
+    for (char c : w) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    out += '\'';
+  }
+  return out;
+}
+
+std::string version_text() {
+  std::string t = "battswarm " BATTSWARM_VERSION "\n";
+  t += std::string("git commit ") + BATTSWARM_GIT_COMMIT + (BATTSWARM_GIT_DIRTY ? " (with uncommitted changes)" : "") + "\n";
+  t += "compiler " BATTSWARM_COMPILER "\n";
+  for (const auto& [name, version] : kLibraries) t += std::string(name) + " " + version + "\n";
+  return t;
 }
 
 }  // namespace battswarm

@@ -21,7 +21,18 @@ struct Provenance {
 std::string utc_now();  // "2026-12-14T04:05:06Z"
 std::string host_name();
 std::string provenance_json(const Provenance& p);
-// Writes provenance.json in dir (throws std::runtime_error naming the file on failure).
+// Writes provenance.json in dir, atomically (a full disk leaves the earlier one intact); throws
+// std::runtime_error naming the file on failure.
 void write_provenance(const Provenance& p, const std::filesystem::path& dir);
+
+// The program as the user invoked it (main's argv[0]), for commands printed back to them;
+// "battswarm" until set.
+void set_program_path(const std::string& argv0);
+const std::string& program_path();
+// argv as one shell command line, each word quoted only when it needs to be.
+std::string shell_command(const std::vector<std::string>& words);
+
+// `battswarm --version`: the version, the git commit and every library's version, one a line.
+std::string version_text();
 
 }  // namespace battswarm
