@@ -10,8 +10,10 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -23,6 +25,7 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "app/provenance.h"
+#include "app/stop_signals.h"
 #include "sim/config_yaml.h"
 
 namespace battswarm {
@@ -88,13 +91,8 @@ void append_line(const fs::path& file, const std::string& line) {
     throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(err));
 }
 
-std::string tail_lines(const fs::path& file, size_t count) {
-  std::string text;
-  try {
-    if (!read_text_if_exists(file, text)) return "";
-  } catch (const std::exception&) {
-    return "";
-  }
+// The last `count` lines of a worker's output.
+std::string tail_lines(const std::string& text, size_t count) {
   std::vector<std::string> lines;
   std::stringstream ss(text);
   for (std::string l; std::getline(ss, l);) lines.push_back(l);
@@ -121,11 +119,37 @@ fs::path config_file(const fs::path& out, const BatchRun& run) {
   return out / "configs" / name;
 }
 
+// One worker: its run writes runs/<id>.tmp-PID (PID: the batch's), its output goes to
+// runs/<id>.tmp-PID.log; both move into runs/<id> once the run succeeded.
 struct Job {
   const BatchRun* run;
-  fs::path tmp;
+  fs::path tmp, log;
   std::chrono::steady_clock::time_point start;
 };
+
+// The last non-empty line of a worker's output: the reason it gave for failing.
+std::string last_line(const std::string& text) {
+  size_t end = text.find_last_not_of("\r\n");
+  if (end == std::string::npos) return "";
+  const size_t begin = text.rfind('\n', end);
+  return text.substr(begin == std::string::npos ? 0 : begin + 1, end - (begin == std::string::npos ? 0 : begin + 1) + 1);
+}
+
+// A worker's last line as the batch's reason: without "battswarm run: ", without what `run`
+// says of its own folder, and with the run's final folder in place of its temporary names.
+std::string worker_reason(std::string said, const fs::path& tmp, const fs::path& final_dir) {
+  const std::string prefix = "battswarm run: ";
+  if (said.rfind(prefix, 0) == 0) said.erase(0, prefix.size());
+  if (const size_t kept = said.find("; the run is not kept"); kept != std::string::npos) said.erase(kept);
+  const std::string t = tmp.string();
+  for (size_t at = said.find(t); at != std::string::npos; at = said.find(t, at)) {
+    size_t end = at + t.size();
+    if (said.compare(end, 5, ".tmp-") == 0) end = said.find_first_not_of("0123456789", end + 5);
+    said.replace(at, (end == std::string::npos ? said.size() : end) - at, final_dir.string());
+    at += final_dir.string().size();
+  }
+  return said;
+}
 
 class Runner {
  public:
@@ -133,31 +157,34 @@ class Runner {
   // cmd_run itself. Forking alone skips loading ~250 shared libraries per run (~0.35 s of CPU),
   // and each run still has a process of its own, reseeding ODE from its own seed.
   Runner(const BatchOptions& o, fs::path self, bool exec_worker)
-      : o_(o), self_(std::move(self)), exec_worker_(exec_worker) {}
+      : o_(o), self_(std::move(self)), exec_worker_(exec_worker),
+        tmp_tag_(".tmp-" + std::to_string(::getpid())) {}
 
-  // Starts one worker: `battswarm run CONFIG -o TMP --quiet`, output to TMP/worker.log.
-  bool start(const BatchRun& run, std::map<pid_t, Job>& active) {
-    const fs::path tmp = o_.out / "runs" / (run.id + ".tmp-" + std::to_string(::getpid()));
+  // Starts one worker: `battswarm run CONFIG -o TMP --quiet`, output to TMP.log.
+  bool start(const BatchRun& run) {
+    const fs::path tmp = o_.out / "runs" / (run.id + tmp_tag_);
+    const fs::path log = tmp.string() + ".log";
     const fs::path config = config_file(o_.out, run);
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    fs::create_directories(tmp, ec);
-    if (ec) return fail(run, tmp, "cannot create " + tmp.string() + ": " + ec.message(), "");
-    const fs::path log = tmp / "worker.log";
+    remove_temp(tmp, log);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) return fail(run, tmp, "cannot create " + log.string() + ": " + std::strerror(errno), "");
+    if (fd < 0) return fail(run, tmp, log, "cannot create " + log.string() + ": " + std::strerror(errno), "");
     const std::vector<std::string> argv_s = {self_.string(), "run", config.string(), "-o", tmp.string(), "--quiet"};
     std::vector<char*> argv;
     for (const std::string& s : argv_s) argv.push_back(const_cast<char*>(s.c_str()));
     argv.push_back(nullptr);
     const pid_t parent = ::getpid();
     std::fflush(nullptr);  // nothing buffered may be written twice by the child
+    // stop signals wait until the child has its own dispositions (a signal in between would run
+    // the batch's handler in the child)
+    sigset_t stops, old;
+    sigemptyset(&stops);
+    sigaddset(&stops, SIGINT);
+    sigaddset(&stops, SIGTERM);
+    ::sigprocmask(SIG_BLOCK, &stops, &old);
     const pid_t pid = ::fork();
-    if (pid < 0) {
-      ::close(fd);
-      return fail(run, tmp, std::string("cannot start a worker: ") + std::strerror(errno), "");
-    }
     if (pid == 0) {
+      reset_stop_signals_for_worker();
+      ::sigprocmask(SIG_SETMASK, &old, nullptr);
       // a worker dies with its batch, so kill -9 of the batch leaves no orphan writing
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (::getppid() != parent) ::_exit(127);
@@ -178,12 +205,67 @@ class Runner {
       [[maybe_unused]] ssize_t n = ::write(2, msg, sizeof msg - 1);
       ::_exit(127);
     }
+    const int fork_errno = errno;
+    ::sigprocmask(SIG_SETMASK, &old, nullptr);
     ::close(fd);
-    active[pid] = {&run, tmp, std::chrono::steady_clock::now()};
+    if (pid < 0) return fail(run, tmp, log, std::string("cannot start a worker: ") + std::strerror(fork_errno), "");
+    active_[pid] = {&run, tmp, log, std::chrono::steady_clock::now()};
     log_line("start " + run.id + " pid=" + std::to_string(pid));
     return true;
   }
 
+  // Reaps one finished worker if there is one; false if none has finished yet.
+  bool reap() {
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid < 0) {
+      if (errno == EINTR || errno == ECHILD) return false;
+      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    }
+    if (pid == 0) return false;
+    const auto it = active_.find(pid);
+    if (it == active_.end()) return true;
+    const Job job = it->second;
+    active_.erase(it);
+    finish(job, status);
+    return true;
+  }
+
+  // Asks every worker to stop (SIGTERM: the run removes its temporary folder) or, with `now`,
+  // kills it (SIGKILL).
+  void stop_workers(bool now) {
+    for (const auto& [pid, job] : active_) ::kill(pid, now ? SIGKILL : SIGTERM);
+  }
+
+  // After a failure of the batch itself: kills and reaps every worker, removes their files.
+  void abandon_workers() {
+    stop_workers(true);
+    for (const auto& [pid, job] : active_) {
+      ::waitpid(pid, nullptr, 0);
+      remove_temp(job.tmp, job.log);
+      stopped_.push_back(job.run->id);
+    }
+    active_.clear();
+  }
+
+  // Removes every temporary file this batch left in runs/ (PID-tagged names).
+  void remove_all_temps() {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(o_.out / "runs", ec))
+      if (e.path().filename().string().find(tmp_tag_) != std::string::npos) fs::remove_all(e.path(), ec);
+  }
+
+  // Failures since the last call, one line each, for the terminal.
+  std::vector<std::string> take_failures() { return std::exchange(new_failures_, {}); }
+
+  size_t active() const { return active_.size(); }
+  int ok() const { return ok_; }
+  int failed() const { return failed_; }
+  const std::vector<std::string>& stopped() const { return stopped_; }
+
+  void log_line(const std::string& what) { append_line(o_.out / "jobs.log", utc_now() + " " + what); }
+
+ private:
   void finish(const Job& job, int status) {
     const BatchRun& run = *job.run;
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count();
@@ -191,6 +273,12 @@ class Runner {
     std::string reason;
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
       if (!fs::is_regular_file(job.tmp / "summary.csv", ec)) reason = "exit status 0 but no summary.csv";
+    } else if (stop_signal()) {
+      // stopped by the batch's own stop: not a failure, the run is simply still to do
+      remove_temp(job.tmp, job.log);
+      stopped_.push_back(run.id);
+      log_line("stopped " + run.id);
+      return;
     } else if (WIFEXITED(status)) {
       reason = "exit status " + std::to_string(WEXITSTATUS(status));
     } else if (WIFSIGNALED(status)) {
@@ -200,11 +288,20 @@ class Runner {
     }
     const fs::path final_dir = o_.out / "runs" / run.id;
     if (reason.empty()) {
-      fs::rename(job.tmp, final_dir, ec);
+      // the worker's output joins its run, then the run takes its final name in one rename
+      fs::rename(job.log, job.tmp / "worker.log", ec);
+      if (!ec) fs::rename(job.tmp, final_dir, ec);
       if (ec) reason = "cannot rename " + job.tmp.string() + " to " + final_dir.string() + ": " + ec.message();
     }
     if (!reason.empty()) {
-      fail(run, job.tmp, reason, tail_lines(job.tmp / "worker.log", 30));
+      std::string output;
+      try {
+        read_text_if_exists(job.log, output);
+      } catch (const std::exception&) {
+      }
+      const std::string said = worker_reason(last_line(output), job.tmp, final_dir);
+      if (!said.empty()) reason += ": " + said;
+      fail(run, job.tmp, job.log, reason, tail_lines(output, 30));
       return;
     }
     fs::remove(o_.out / "runs" / (run.id + ".failed"), ec);
@@ -214,20 +311,26 @@ class Runner {
     log_line("ok " + run.id + buf);
   }
 
-  int ok() const { return ok_; }
-  int failed() const { return failed_; }
-
-  void log_line(const std::string& what) { append_line(o_.out / "jobs.log", utc_now() + " " + what); }
-
- private:
-  // Records a failed run (runs/<id>.failed, jobs.log) and goes on with the others.
-  bool fail(const BatchRun& run, const fs::path& tmp, const std::string& reason, const std::string& output) {
-    ++failed_;
-    std::string text = "run " + run.id + " failed: " + reason + "\n";
-    if (!output.empty()) text += "--- last lines of the worker's output ---\n" + output;
-    write_text_atomic(o_.out / "runs" / (run.id + ".failed"), text);
+  // The run's temporary folders (its own and its worker's `run` sibling) and output.
+  void remove_temp(const fs::path& tmp, const fs::path& log) {
     std::error_code ec;
     fs::remove_all(tmp, ec);
+    fs::remove(log, ec);
+    const std::string prefix = tmp.filename().string() + ".tmp-";
+    for (const auto& e : fs::directory_iterator(tmp.parent_path(), ec))
+      if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(e.path(), ec);
+  }
+
+  // Records a failed run (runs/<id>.failed, jobs.log) and goes on with the others. Its files go
+  // first, so that a full disk has room for the record.
+  bool fail(const BatchRun& run, const fs::path& tmp, const fs::path& log, const std::string& reason,
+            const std::string& output) {
+    ++failed_;
+    remove_temp(tmp, log);
+    std::string text = "run " + run.id + " failed: " + reason + "\n";
+    if (!output.empty()) text += "--- last lines of the worker's output ---\n" + output;
+    new_failures_.push_back("run " + run.id + " failed: " + reason);
+    write_text_atomic(o_.out / "runs" / (run.id + ".failed"), text);
     log_line("failed " + run.id + ": " + reason);
     return false;
   }
@@ -235,10 +338,39 @@ class Runner {
   const BatchOptions& o_;
   fs::path self_;
   bool exec_worker_ = false;
+  std::string tmp_tag_;
+  std::map<pid_t, Job> active_;
+  std::vector<std::string> stopped_, new_failures_;
   int ok_ = 0, failed_ = 0;
 };
 
+// The command that continues this batch: the same one, with --resume.
+std::string resume_command(const Args& args) {
+  std::vector<std::string> words = {program_path(), "batch"};
+  words.insert(words.end(), args.begin(), args.end());
+  if (std::find(args.begin(), args.end(), "--resume") == args.end()) words.push_back("--resume");
+  return shell_command(words);
+}
+
+// What a stopped batch did and did not do, and how to go on.
+void report_stop(const std::string& why, const BatchSpec& spec, size_t mine, size_t already, const Runner& runner,
+                 size_t not_started, const Args& args) {
+  const size_t done = already + size_t(runner.ok() + runner.failed());
+  std::string stopped;
+  for (const std::string& id : runner.stopped()) stopped += (stopped.empty() ? "" : ", ") + id;
+  if (!stopped.empty()) stopped = ": " + stopped;
+  std::fprintf(stderr,
+               "batch %s: %s. Done: %zu of %zu runs (%d ok and %d failed now, %zu ok before). "
+               "Not done: %zu (%zu stopped mid-run%s; %zu not started). Temporary files removed.\n"
+               "resume with: %s\n",
+               spec.name.c_str(), why.c_str(), done, mine, runner.ok(), runner.failed(), already, mine - done,
+               runner.stopped().size(), stopped.c_str(), not_started, resume_command(args).c_str());
+}
+
 int run_batch(const BatchOptions& o, const Args& args) {
+  // SIGINT, SIGTERM: stop the workers, keep what finished, remove the rest, say how to resume
+  // (from here on, so that a signal while the folder is prepared ends as cleanly)
+  install_stop_handlers();
   BatchSpec spec;
   try {
     spec = load_batch(o.batch_path);
@@ -263,6 +395,10 @@ int run_batch(const BatchOptions& o, const Args& args) {
     if (!ec) fs::create_directories(o.out / "configs", ec);
     if (ec) throw std::runtime_error("cannot create the output folder " + o.out.string() + ": " + ec.message());
     const std::string given = read_text(o.batch_path);
+    // runs left half-done by a killed batch start again from scratch; so do half-written files
+    for (const fs::path& dir : {o.out / "runs", o.out / "configs", o.out})
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove_all(e.path());
     ensure_same(o.out / "batch.yaml", given,
                 "the folder holds a different batch (batch.yaml differs from " + o.batch_path +
                     "; use another -o folder)", true);
@@ -271,11 +407,6 @@ int run_batch(const BatchOptions& o, const Args& args) {
       ensure_same(config_file(o.out, *r), dump_run_config(r->config),
                   "run " + r->id + "'s resolved config changed since the batch was started (did its base change?)",
                   false);
-    // runs left half-done by a killed batch start again from scratch
-    for (const auto& e : fs::directory_iterator(o.out / "runs"))
-      if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove_all(e.path());
-    for (const auto& e : fs::directory_iterator(o.out))
-      if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove_all(e.path());
     for (const BatchRun* r : mine)
       if (!fs::is_directory(o.out / "runs" / r->id)) todo.push_back(r);
     write_provenance(prov, o.out);
@@ -287,12 +418,13 @@ int run_batch(const BatchOptions& o, const Args& args) {
     return 1;
   }
 
+  const size_t already = mine.size() - todo.size();
   std::fprintf(stderr, "batch %s: %zu runs%s, %zu already done, running %zu with %d workers -> %s\n",
                spec.name.c_str(), spec.runs.size(),
                o.shard.n > 1 ? (", shard " + std::to_string(o.shard.k) + "/" + std::to_string(o.shard.n) +
                                 " has " + std::to_string(mine.size())).c_str()
                              : "",
-               mine.size() - todo.size(), todo.size(), o.jobs, o.out.c_str());
+               already, todo.size(), o.jobs, o.out.c_str());
   // BATTSWARM_WORKER wraps each worker (a profiler, nice, a fault-injecting test script);
   // it is called with the same arguments as this binary's `run`.
   std::error_code ec;
@@ -303,37 +435,55 @@ int run_batch(const BatchOptions& o, const Args& args) {
     std::fprintf(stderr, "battswarm batch: cannot find its own binary: %s\n", ec.message().c_str());
     return 1;
   }
+  size_t next = 0;
   try {
     runner.log_line("batch start: " + std::to_string(todo.size()) + " runs to do");
-    Progress progress("batch " + spec.name, static_cast<double>(todo.size()), "runs");
-    std::map<pid_t, Job> active;
-    size_t next = 0;
-    while (next < todo.size() || !active.empty()) {
-      while (static_cast<int>(active.size()) < o.jobs && next < todo.size()) runner.start(*todo[next++], active);
-      if (active.empty()) {
-        progress.update(runner.ok() + runner.failed(), runner.failed());
+    std::optional<Progress> progress;
+    progress.emplace("batch " + spec.name, static_cast<double>(todo.size()), "runs");
+    bool stopping = false, killed = false;
+    constexpr int kShownFailures = 10;
+    int shown = 0;
+    std::chrono::steady_clock::time_point stop_asked;
+    while ((!stopping && next < todo.size()) || runner.active() > 0) {
+      if (stop_signal() && !stopping) {
+        stopping = true;
+        stop_asked = std::chrono::steady_clock::now();
+        runner.stop_workers(false);
+        progress.reset();  // ends a live progress line
+        if (runner.active() > 0)
+          std::fprintf(stderr, "batch %s: %s: stopping %zu workers (again to stop at once)\n", spec.name.c_str(),
+                       signal_name(stop_signal()), runner.active());
+      }
+      // a second signal, or workers that do not stop within 10 s: kill them
+      if (stopping && !killed &&
+          (stop_count() >= 2 || std::chrono::steady_clock::now() - stop_asked > std::chrono::seconds(10))) {
+        killed = true;
+        runner.stop_workers(true);
+      }
+      while (!stopping && static_cast<int>(runner.active()) < o.jobs && next < todo.size()) runner.start(*todo[next++]);
+      if (runner.reap()) {
+        // the first failures in full on the terminal, the rest in jobs.log and runs/*.failed
+        for (const std::string& f : runner.take_failures())
+          if (++shown <= kShownFailures && progress)
+            progress->note(shown < kShownFailures ? f : f + " (further failures only in jobs.log)");
+        if (progress) progress->update(runner.ok() + runner.failed(), runner.failed());
         continue;
       }
-      int status = 0;
-      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-      if (pid < 0) {
-        if (errno == EINTR) continue;
-        throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-      }
-      if (pid == 0) {
-        // poll, so the progress line keeps its rate and ETA fresh while long runs go on
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        progress.update(runner.ok() + runner.failed(), runner.failed());
-        continue;
-      }
-      const auto it = active.find(pid);
-      if (it == active.end()) continue;
-      const Job job = it->second;
-      active.erase(it);
-      runner.finish(job, status);
-      progress.update(runner.ok() + runner.failed(), runner.failed());
+      if (runner.active() == 0) continue;
+      // poll, so the progress line keeps its rate and ETA fresh while long runs go on
+      std::this_thread::sleep_for(std::chrono::milliseconds(stopping ? 10 : 100));
+      if (progress) progress->update(runner.ok() + runner.failed(), runner.failed());
     }
-    progress.finish(runner.ok() + runner.failed(), runner.failed());
+    if (stopping) {
+      runner.remove_all_temps();
+      const std::string why = std::string("stopped by ") + signal_name(stop_signal()) + (killed ? " (at once)" : "");
+      runner.log_line("batch " + why + ": " + std::to_string(runner.ok()) + " ok, " +
+                      std::to_string(runner.failed()) + " failed, " + std::to_string(runner.stopped().size()) +
+                      " stopped, " + std::to_string(todo.size() - next) + " not started");
+      report_stop(why, spec, mine.size(), already, runner, todo.size() - next, args);
+      return stopped_exit_code(stop_signal());
+    }
+    progress->finish(runner.ok() + runner.failed(), runner.failed());
 
     const RunsTable table = runs_csv(o.out, parse_manifest(manifest),
                                      [&](int i) { return o.shard.contains(i); });
@@ -349,7 +499,11 @@ int run_batch(const BatchOptions& o, const Args& args) {
       return 1;
     }
   } catch (const std::exception& e) {
+    // the batch itself cannot go on (its own files unwritable, a full disk): stop cleanly
+    runner.abandon_workers();
+    runner.remove_all_temps();
     std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    report_stop("stopped by an error", spec, mine.size(), already, runner, todo.size() - next, args);
     return 1;
   }
   return 0;

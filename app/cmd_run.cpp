@@ -1,32 +1,115 @@
-// battswarm run CONFIG.yaml [-o DIR] [--quiet] [key=value ...]: one simulation, headless.
+// battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]: one simulation,
+// headless. The run is written into a temporary sibling DIR.tmp-PID and renamed into place
+// when complete, so DIR never holds half a run or a mix of two runs.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "app/batch_files.h"
 #include "app/commands.h"
 #include "app/provenance.h"
 #include "app/run_simulation.h"
+#include "app/stop_signals.h"
 #include "sim/config_yaml.h"
 
 namespace battswarm {
 namespace {
 
+namespace fs = std::filesystem;
+
 // A new folder under ./out/ named after the config and the seed; never an existing one.
-std::filesystem::path default_out_dir(const std::string& config_path, uint64_t seed) {
-  const std::string stem = std::filesystem::path(config_path).stem().string();
+fs::path default_out_dir(const std::string& config_path, uint64_t seed) {
+  const std::string stem = fs::path(config_path).stem().string();
   std::string when = utc_now();
   for (char& c : when)
     if (c == ':') c = '-';
-  std::filesystem::path base = std::filesystem::path("out") / (stem + "_seed" + std::to_string(seed) + "_" + when);
-  std::filesystem::path dir = base;
-  for (int k = 2; std::filesystem::exists(dir); ++k) dir = base.string() + "_" + std::to_string(k);
+  fs::path base = fs::path("out") / (stem + "_seed" + std::to_string(seed) + "_" + when);
+  fs::path dir = base;
+  for (int k = 2; fs::exists(dir); ++k) dir = base.string() + "_" + std::to_string(k);
   return dir;
+}
+
+// Bad input about the output folder: exit 2.
+struct FolderRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Whether dir holds a battswarm run (its provenance says so): the only kind --force replaces,
+// so that a mistyped -o never deletes a home folder or a batch.
+bool holds_a_run(const fs::path& dir) {
+  std::string prov;
+  try {
+    if (!read_text_if_exists(dir / "provenance.json", prov)) return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  return prov.find("\"kind\": \"run\"") != std::string::npos;
+}
+
+// Checks DIR before any work: a new or empty folder, or (with --force) an earlier run.
+void check_out_dir(const fs::path& dir, bool force) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st)) throw FolderRefused(dir.string() + ": exists and is not a folder");
+  if (fs::is_empty(dir, ec)) return;
+  if (!force)
+    throw FolderRefused(dir.string() +
+                        ": the folder is not empty (an earlier run?); give a new folder, or --force to replace it");
+  if (!holds_a_run(dir))
+    throw FolderRefused(dir.string() +
+                        ": --force replaces only an earlier run's folder, and this one holds no run "
+                        "(no provenance.json of a run); remove it yourself or give another folder");
+}
+
+// The temporary sibling, created empty; on the same file system as DIR, so the final rename
+// is atomic.
+fs::path make_temp_dir(const fs::path& dir) {
+  const fs::path tmp = dir.string() + ".tmp-" + std::to_string(::getpid());
+  std::error_code ec;
+  if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path(), ec);
+  if (ec) throw std::runtime_error("cannot create " + dir.parent_path().string() + ": " + ec.message());
+  fs::remove_all(tmp, ec);
+  if (::mkdir(tmp.c_str(), 0755) != 0)
+    throw std::runtime_error("cannot create " + tmp.string() + ": " + std::strerror(errno));
+  struct stat a {}, b {};
+  if (::stat(dir.c_str(), &a) == 0 && ::stat(tmp.c_str(), &b) == 0 && a.st_dev != b.st_dev) {
+    fs::remove_all(tmp, ec);
+    throw FolderRefused(dir.string() + ": is a mount point (another file system than its parent folder), so a "
+                                       "run cannot be renamed into it; give a folder inside it");
+  }
+  return tmp;
+}
+
+// Puts the finished run in place: a rename onto a missing or empty DIR, or (--force) an atomic
+// exchange with the earlier run, which is deleted afterwards.
+void commit(const fs::path& tmp, const fs::path& dir) {
+  if (std::rename(tmp.c_str(), dir.c_str()) == 0) return;
+  if (errno != ENOTEMPTY && errno != EEXIST)
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + dir.string() + ": " + std::strerror(errno));
+  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0) {
+    // a file system without RENAME_EXCHANGE: move the old run aside first
+    const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
+    if (std::rename(dir.c_str(), old.c_str()) != 0 || std::rename(tmp.c_str(), dir.c_str()) != 0)
+      throw std::runtime_error("cannot replace " + dir.string() + " with " + tmp.string() + ": " + std::strerror(errno));
+    std::error_code ec;
+    fs::remove_all(old, ec);
+    return;
+  }
+  std::error_code ec;
+  fs::remove_all(tmp, ec);  // now the earlier run
 }
 
 }  // namespace
 
 int cmd_run(const Args& args) {
   std::string config_path, out;
-  bool quiet = false;
+  bool quiet = false, force = false;
   std::vector<std::string> overrides;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -38,8 +121,13 @@ int cmd_run(const Args& args) {
       out = args[++i];
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
+    } else if (a == "--force") {
+      force = true;
     } else if (a.find('=') != std::string::npos) {
       overrides.push_back(a);
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "battswarm run: unknown option '%s' (see battswarm run --help)\n", a.c_str());
+      return 2;
     } else if (config_path.empty()) {
       config_path = a;
     } else {
@@ -48,7 +136,7 @@ int cmd_run(const Args& args) {
     }
   }
   if (config_path.empty()) {
-    std::fprintf(stderr, "usage: battswarm run CONFIG.yaml [-o DIR] [--quiet] [key=value ...]\n");
+    std::fprintf(stderr, "usage: battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]\n");
     return 2;
   }
   RunConfig config;
@@ -58,21 +146,48 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  const std::filesystem::path dir =
-      out.empty() ? default_out_dir(config_path, config.seed) : std::filesystem::path(out);
+  fs::path dir = out.empty() ? default_out_dir(config_path, config.seed) : fs::path(out).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // "out/run/" names out/run
+  if (dir.filename().empty() || dir.filename() == "." || dir.filename() == "..") {
+    std::fprintf(stderr, "battswarm run: -o %s: name the run's folder itself, not . or ..\n", out.c_str());
+    return 2;
+  }
   RunOptions options;
   options.progress = !quiet;
   options.command = {"battswarm", "run"};
   options.command.insert(options.command.end(), args.begin(), args.end());
+  fs::path tmp;
   try {
-    const RunSummary s = run_simulation(config, dir, options);
+    check_out_dir(dir, force);
+    tmp = make_temp_dir(dir);
+  } catch (const FolderRefused& e) {
+    std::fprintf(stderr, "battswarm run: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm run: %s\n", e.what());
+    return 1;
+  }
+  install_stop_handlers();
+  // on any failure the partial run goes with its temporary folder; DIR is as it was
+  auto discard = [&] {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+  };
+  try {
+    const RunSummary s = run_simulation(config, tmp, options);
+    commit(tmp, dir);
     if (!quiet)
       std::printf("%s: %s, %d robots, seed %llu: %s after %.1f s, %d resources, eta' %.4g -> %s\n",
                   config_path.c_str(), s.method.c_str(), s.swarm_size, (unsigned long long)s.seed,
                   s.stop_reason.c_str(), s.sim_seconds, s.resources_collected, s.eta_prime,
                   dir.c_str());
+  } catch (const RunInterrupted& e) {
+    discard();
+    std::fprintf(stderr, "battswarm run: %s; the run is not kept (%s left as it was)\n", e.what(), dir.c_str());
+    return stopped_exit_code(e.signal);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm run: %s\n", e.what());
+    discard();
+    std::fprintf(stderr, "battswarm run: %s; the run is not kept (%s left as it was)\n", e.what(), dir.c_str());
     return 1;
   }
   return 0;

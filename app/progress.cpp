@@ -10,6 +10,13 @@ Progress::Progress(std::string label, double total, std::string unit, FILE* out)
     : label_(std::move(label)), unit_(std::move(unit)), total_(total), out_(out),
       tty_(::isatty(::fileno(out)) != 0), start_(std::chrono::steady_clock::now()) {}
 
+Progress::~Progress() {
+  if (live_line_) {
+    std::fputc('\n', out_);
+    std::fflush(out_);
+  }
+}
+
 double Progress::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
@@ -54,6 +61,7 @@ void Progress::update(double done, int failed) {
     // at most 10 redraws a second, so a fast loop does not flood the terminal
     if (now - last_s_ < 0.1 && done < total_) return;
     std::fprintf(out_, "\r%s\033[K", format(label_, done, total_, unit_, failed, now).c_str());
+    live_line_ = true;
   } else {
     if (!plain_due(now, last_s_, done, last_done_, total_)) return;
     std::fprintf(out_, "%s\n", format(label_, done, total_, unit_, failed, now).c_str());
@@ -63,11 +71,19 @@ void Progress::update(double done, int failed) {
   last_done_ = done;
 }
 
+void Progress::note(const std::string& line) {
+  std::fprintf(out_, live_line_ ? "\r\033[K%s\n" : "%s\n", line.c_str());
+  std::fflush(out_);
+  live_line_ = false;
+  last_s_ = -1e9;  // redraw at the next update
+}
+
 void Progress::finish(double done, int failed) {
   if (!tty_ && last_done_ == done && last_s_ > -1e8) return;  // the last plain line said it all
   const std::string line = format(label_, done, total_, unit_, failed, elapsed());
   std::fprintf(out_, tty_ ? "\r%s\033[K\n" : "%s\n", line.c_str());
   std::fflush(out_);
+  live_line_ = false;
 }
 
 }  // namespace battswarm

@@ -12,10 +12,18 @@ class Progress {
  public:
   // `unit` names what is counted ("runs", "s"); out is usually stderr.
   Progress(std::string label, double total, std::string unit, FILE* out = stderr);
+  // Ends a live line left without finish() (the job stopped early), so what follows starts on
+  // a line of its own.
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
   // Reports `done` units so far and `failed` failures; prints only when due.
   void update(double done, int failed = 0);
   // Prints the final line (and the newline that ends a live line).
   void finish(double done, int failed = 0);
+  // Prints a line of its own (a failure, a warning) above the live line, which the next update
+  // draws again.
+  void note(const std::string& line);
 
   // The text of one line, e.g. "batch: 12/48 runs, 1 failed, 5.3 runs/min, ETA 6m48s".
   static std::string format(const std::string& label, double done, double total,
@@ -29,6 +37,7 @@ class Progress {
   double total_;
   FILE* out_;
   bool tty_;
+  bool live_line_ = false;  // a \r line is on the terminal without its newline
   std::chrono::steady_clock::time_point start_;
   double last_s_ = -1e9, last_done_ = 0;
 };

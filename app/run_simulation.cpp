@@ -4,8 +4,11 @@
 #include <memory>
 #include <optional>
 
+#include <opencv2/videoio.hpp>
+
 #include "app/progress.h"
 #include "app/provenance.h"
+#include "app/stop_signals.h"
 #include "render/live_renderer.h"
 #include "sim/config_yaml.h"
 #include "sim/model.h"
@@ -22,7 +25,22 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error(file.string() + ": write failed (disk full?)");
 }
 
+// OpenCV's writer reports no write errors (a full disk leaves a video without its index): read
+// the file back and count its frames.
+void verify_video(const LiveRenderer& renderer) {
+  const std::filesystem::path file = renderer.video_path();
+  cv::VideoCapture check(file.string(), cv::CAP_FFMPEG);
+  const int frames = check.isOpened() ? int(check.get(cv::CAP_PROP_FRAME_COUNT)) : -1;
+  if (frames != renderer.frames_written())
+    throw std::runtime_error(file.string() + ": the video is incomplete (" + std::to_string(renderer.frames_written()) +
+                             " frames written, " + (frames < 0 ? std::string("unreadable") : std::to_string(frames) + " readable") +
+                             "; disk full?)");
+}
+
 }  // namespace
+
+RunInterrupted::RunInterrupted(int sig)
+    : std::runtime_error(std::string("interrupted by ") + signal_name(sig)), signal(sig) {}
 
 RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& dir,
                           const RunOptions& options) {
@@ -60,15 +78,21 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   };
   recorder.begin(world);
   sample();
-  while (world.stop == StopReason::None) {
+  while (world.stop == StopReason::None && !world.monitor.fault) {
+    if (const int sig = stop_signal()) throw RunInterrupted(sig);
     step(model, world);
     recorder.after_tick(world);
     sample();
     if (progress && (world.tick & 255) == 0) progress->update(double(world.tick) * model.dt);
   }
+  // a physics fault fails the run loudly: the monitor's line names the tick, robot and value
+  if (world.monitor.fault) throw std::runtime_error(world.monitor.fault->message);
   if (progress) progress->finish(double(world.tick) * model.dt);
   if (trajectory) trajectory->close();
-  if (renderer) renderer->finish();
+  if (renderer) {
+    renderer->finish();
+    if (config.render.video) verify_video(*renderer);
+  }
   const RunSummary summary = recorder.finish(world);
   prov.ended_at = utc_now();
   write_provenance(prov, dir);

@@ -1,6 +1,8 @@
 #include "sim/recorder.h"
 
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 #include "sim/formats.h"
@@ -19,7 +21,8 @@ void CsvFile::close() {
   const bool bad = std::ferror(f_) != 0;
   const bool close_failed = std::fclose(f_) != 0;
   f_ = nullptr;
-  if (bad || close_failed) throw std::runtime_error(path_.string() + ": write failed (disk full?)");
+  // errno still holds the failed write's reason (no space left, file too large)
+  if (bad || close_failed) throw std::runtime_error(path_.string() + ": write failed: " + std::strerror(errno));
 }
 
 RunSummary summarize(const Model& model, const World& w, int rounds) {

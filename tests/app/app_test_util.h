@@ -9,6 +9,9 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -79,6 +82,74 @@ inline Result run_battswarm(const std::vector<std::string>& args, const fs::path
   fs::remove(log);
   return r;
 }
+
+// A battswarm process started as a user's shell would start it in the foreground: default
+// signal dispositions (a test runner may ignore SIGINT, and ignored signals are inherited) and a
+// process group of its own, which its workers join, so that a test can signal it all as a
+// terminal's Ctrl-C does and reap every member afterwards.
+class Spawned {
+ public:
+  Spawned(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& output) {
+    // orphaned workers of a killed batch come back to this process, to be reaped in wait()
+    ::prctl(PR_SET_CHILD_SUBREAPER, 1);
+    std::vector<std::string> all = {BATTSWARM_BINARY};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& s : all) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addchdir_np(&files, cwd.c_str());
+    posix_spawn_file_actions_addopen(&files, 1, output.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&files, 1, 2);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t defaults, none;
+    sigemptyset(&defaults);
+    for (int sig : {SIGINT, SIGTERM, SIGQUIT, SIGHUP, SIGPIPE}) sigaddset(&defaults, sig);
+    sigemptyset(&none);
+    posix_spawnattr_setsigdefault(&attr, &defaults);
+    posix_spawnattr_setsigmask(&attr, &none);
+    posix_spawnattr_setpgroup(&attr, 0);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETPGROUP);
+    if (posix_spawn(&pid_, argv[0], &files, &attr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawnattr_destroy(&attr);
+    posix_spawn_file_actions_destroy(&files);
+  }
+  ~Spawned() {
+    if (pid_ > 0 && !done_) {
+      ::kill(-pid_, SIGKILL);
+      wait();
+    }
+  }
+  pid_t pid() const { return pid_; }
+  // Signals the whole process group, as a terminal does.
+  void signal_group(int sig) const { ::kill(-pid_, sig); }
+  // Whether it has ended (reaping it if so).
+  bool exited() {
+    if (done_) return true;
+    if (::waitpid(pid_, &status_, WNOHANG) != pid_) return false;
+    done_ = true;
+    reap_group();
+    return true;
+  }
+  // Waits for it and for every process of its group; returns the exit code (-signal if killed).
+  int wait() {
+    if (!done_) ::waitpid(pid_, &status_, 0);
+    done_ = true;
+    reap_group();
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : -WTERMSIG(status_);
+  }
+
+ private:
+  void reap_group() {
+    while (::waitpid(-pid_, nullptr, 0) > 0) {
+    }
+  }
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool done_ = false;
+};
 
 // Every regular file under dir (relative path -> bytes), for byte-for-byte comparisons.
 inline std::vector<std::pair<std::string, std::string>> tree_files(const fs::path& dir,

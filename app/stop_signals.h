@@ -1,0 +1,25 @@
+// SIGINT and SIGTERM as a request to stop, polled by the long loops (a run's ticks, a batch's
+// workers) so that they end cleanly: temporary folders removed, nothing half-written left.
+// The first signal asks; a second one ends at once (the loops poll stop_count() for it); a third
+// meets the default action. A signal ignored when the process started stays ignored (a batch
+// starts its workers so, and leaves the stopping to itself).
+#pragma once
+
+namespace battswarm {
+
+// Installs the handlers (again after a fork is harmless).
+void install_stop_handlers();
+// In a batch's forked worker, before it runs: SIGINT ignored (a Ctrl-C reaches the whole
+// process group, and the batch decides), SIGTERM default until the run installs its handler,
+// and no signal counted yet.
+void reset_stop_signals_for_worker();
+// The first stop signal received (SIGINT or SIGTERM), or 0.
+int stop_signal();
+// How many stop signals arrived so far.
+int stop_count();
+// "SIGINT", "SIGTERM", ...
+const char* signal_name(int sig);
+// Exit code of a process stopped by sig: 128 + sig, as the shell reports it.
+inline int stopped_exit_code(int sig) { return 128 + sig; }
+
+}  // namespace battswarm
