@@ -4,6 +4,9 @@
 #include <memory>
 #include <optional>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <opencv2/videoio.hpp>
 
 #include "app/progress.h"
@@ -29,8 +32,18 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 // the file back and count its frames.
 void verify_video(const LiveRenderer& renderer) {
   const std::filesystem::path file = renderer.video_path();
-  cv::VideoCapture check(file.string(), cv::CAP_FFMPEG);
-  const int frames = check.isOpened() ? int(check.get(cv::CAP_PROP_FRAME_COUNT)) : -1;
+  // FFmpeg logs a broken file to stderr itself; our one line says it better
+  std::fflush(stderr);
+  const int saved = ::dup(2), null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null_fd >= 0) ::dup2(null_fd, 2);
+  int frames = -1;
+  {
+    cv::VideoCapture check(file.string(), cv::CAP_FFMPEG);
+    if (check.isOpened()) frames = int(check.get(cv::CAP_PROP_FRAME_COUNT));
+  }
+  if (saved >= 0) ::dup2(saved, 2);
+  for (int fd : {saved, null_fd})
+    if (fd >= 0) ::close(fd);
   if (frames != renderer.frames_written())
     throw std::runtime_error(file.string() + ": the video is incomplete (" + std::to_string(renderer.frames_written()) +
                              " frames written, " + (frames < 0 ? std::string("unreadable") : std::to_string(frames) + " readable") +

@@ -343,6 +343,23 @@ TEST_F(Faults, AFullDiskFailsARunAndLosesNothingWrittenBefore) {
   }
 }
 
+TEST_F(Faults, AVideoCutShortByAFullDiskFailsTheRun) {
+  // OpenCV's writer does not report write errors: the run reads the video back
+  Tmpfs disk(dir / "disk", "size=60k");
+  if (!disk.mounted()) GTEST_SKIP() << disk.reason;
+  const Result r = run_battswarm(run_args("disk/v", {"stop.time_limit_s=120", "output.timeseries=false",
+                                                     "output.rounds=false", "render.video=true", "render.width=320",
+                                                     "render.height=240", "render.stride_s=0.2"}),
+                                 dir.path());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find("/video.mp4: the video is incomplete (601 frames written, unreadable; disk full?)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "disk/v"));
+  EXPECT_EQ(temp_files(dir / "disk"), std::vector<std::string>{});
+}
+
 TEST_F(Faults, AFileSizeLimitFailsARunCleanlyToo) {
   // ulimit -f, the fallback where tmpfs cannot be mounted: writes past it fail with EFBIG
   // (battswarm ignores SIGXFSZ) and are reported like a full disk

@@ -1,0 +1,67 @@
+// `battswarm VERB --help`, `battswarm help VERB` and `battswarm --version` through the binary.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "app_test_util.h"
+
+namespace battswarm {
+namespace {
+
+using namespace battswarm::testing;
+
+const char* const kVerbs[] = {"run", "check", "show", "batch", "merge", "slurm", "plot", "report", "render"};
+
+TEST(Help, EveryVerbAnswersHelpWithItsUsageAndFlags) {
+  std::map<std::string, std::string> help;
+  for (const char* verb : kVerbs) {
+    const Result a = run_battswarm({verb, "--help"});
+    EXPECT_EQ(a.exit_code, 0) << verb << ": " << a.output;
+    EXPECT_EQ(a.output.rfind(std::string("usage: battswarm ") + verb + " ", 0), 0u) << a.output;
+    EXPECT_GT(std::count(a.output.begin(), a.output.end(), '\n'), 2) << verb << ": more than a usage line";
+    EXPECT_EQ(run_battswarm({"help", verb}).output, a.output) << verb;
+    help[verb] = a.output;
+  }
+  // -h too, and the help wins over any other argument
+  EXPECT_EQ(run_battswarm({"batch", "some.yaml", "-j", "2", "-h"}).output, help["batch"]);
+  // each flag a verb parses is in its help
+  const std::pair<const char*, std::vector<const char*>> flags[] = {
+      {"run", {"-o, --out DIR", "--force", "-q, --quiet"}},
+      {"batch", {"-j, --jobs N", "-o, --out DIR", "--resume", "--shard K/N", "130/143"}},
+      {"slurm", {"--array N", "--cpus C", "--time HH:MM:SS"}},
+      {"plot", {"--figure NAME", "--format LIST"}},
+      {"show", {"--keys"}},
+      {"merge", {"-o, --out OUT"}}};
+  for (const auto& [verb, names] : flags)
+    for (const char* f : names) EXPECT_NE(help[verb].find(f), std::string::npos) << verb << " " << f;
+  const Result unknown = run_battswarm({"help", "fly"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.output.rfind("battswarm help: unknown verb 'fly'\n", 0), 0u) << unknown.output;
+  const Result all = run_battswarm({"--help"});
+  EXPECT_EQ(all.exit_code, 0);
+  for (const char* verb : kVerbs) EXPECT_NE(all.output.find(std::string("  battswarm ") + verb + " "), std::string::npos);
+}
+
+TEST(Help, VersionNamesTheCommitAndTheLibrariesAsProvenanceDoes) {
+  const Result v = run_battswarm({"--version"});
+  ASSERT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.output.rfind("battswarm ", 0), 0u) << v.output;
+  // the same commit and library versions a run records in its provenance.json
+  TempDir tmp;
+  ASSERT_EQ(run_battswarm({"run", std::string(BATTSWARM_SOURCE_DIR) + "/configs/paper.yaml", "-o",
+                           (tmp / "r").string(), "--quiet", "stop.time_limit_s=5"})
+                .exit_code,
+            0);
+  const std::string prov = read_file(tmp / "r/provenance.json");
+  const auto json_value = [&](const std::string& key) {
+    const size_t at = prov.find("\"" + key + "\": \"") + key.size() + 5;
+    return prov.substr(at, prov.find('"', at) - at);
+  };
+  EXPECT_NE(v.output.find("battswarm " + json_value("battswarm_version") + "\n"), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("git commit " + json_value("git_commit")), std::string::npos) << v.output;
+  for (const char* lib : {"ode", "opencv4", "mesa", "yaml-cpp", "cairo", "eigen3", "osmesa"})
+    EXPECT_NE(v.output.find(std::string("\n") + lib + " " + json_value(lib) + "\n"), std::string::npos) << lib;
+}
+
+}  // namespace
+}  // namespace battswarm
