@@ -21,6 +21,6 @@ else
   $BIN plot "$OUT/quick"
   $BIN report "$OUT/quick"
 fi
-$BIN run configs/demo.yaml -o "$OUT/demo"
+$BIN run configs/demo.yaml -o "$OUT/demo" --force   # replaces the demo of an earlier main.sh
 $BIN plot "$OUT/demo"
 echo "main: figures, report and video in $OUT"

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# CI: the whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (in
+# build-asan; no benchmarks). Any sanitizer report fails its test: UBSan does not recover, and
+# ASan/LSan exit non-zero.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+BUILD_DIR=build-asan scripts/build.sh -DBATTSWARM_SANITIZE=ON -DBATTSWARM_BENCHMARKS=OFF "$@"
+cd build-asan
+ctest --output-on-failure -j "$(nproc)" --timeout 1800
