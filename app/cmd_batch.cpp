@@ -165,7 +165,6 @@ class Runner {
     const fs::path tmp = o_.out / "runs" / (run.id + tmp_tag_);
     const fs::path log = tmp.string() + ".log";
     const fs::path config = config_file(o_.out, run);
-    remove_temp(tmp, log);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) return fail(run, tmp, log, "cannot create " + log.string() + ": " + std::strerror(errno), "");
     const std::vector<std::string> argv_s = {self_.string(), "run", config.string(), "-o", tmp.string(), "--quiet"};
@@ -227,7 +226,7 @@ class Runner {
     if (it == active_.end()) return true;
     const Job job = it->second;
     active_.erase(it);
-    finish(job, status);
+    finish(job, pid, status);
     return true;
   }
 
@@ -242,7 +241,7 @@ class Runner {
     stop_workers(true);
     for (const auto& [pid, job] : active_) {
       ::waitpid(pid, nullptr, 0);
-      remove_temp(job.tmp, job.log);
+      remove_temp(job.tmp, job.log, pid);
       stopped_.push_back(job.run->id);
     }
     active_.clear();
@@ -266,7 +265,7 @@ class Runner {
   void log_line(const std::string& what) { append_line(o_.out / "jobs.log", utc_now() + " " + what); }
 
  private:
-  void finish(const Job& job, int status) {
+  void finish(const Job& job, pid_t pid, int status) {
     const BatchRun& run = *job.run;
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count();
     std::error_code ec;
@@ -275,7 +274,7 @@ class Runner {
       if (!fs::is_regular_file(job.tmp / "summary.csv", ec)) reason = "exit status 0 but no summary.csv";
     } else if (stop_signal()) {
       // stopped by the batch's own stop: not a failure, the run is simply still to do
-      remove_temp(job.tmp, job.log);
+      remove_temp(job.tmp, job.log, pid);
       stopped_.push_back(run.id);
       log_line("stopped " + run.id);
       return;
@@ -301,7 +300,7 @@ class Runner {
       }
       const std::string said = worker_reason(last_line(output), job.tmp, final_dir);
       if (!said.empty()) reason += ": " + said;
-      fail(run, job.tmp, job.log, reason, tail_lines(output, 30));
+      fail(run, job.tmp, job.log, reason, tail_lines(output, 30), pid);
       return;
     }
     fs::remove(o_.out / "runs" / (run.id + ".failed"), ec);
@@ -311,22 +310,21 @@ class Runner {
     log_line("ok " + run.id + buf);
   }
 
-  // The run's temporary folders (its own and its worker's `run` sibling) and output.
-  void remove_temp(const fs::path& tmp, const fs::path& log) {
+  // The run's temporary folders (its own and the one its worker's `run` writes, named by the
+  // worker's pid) and its output.
+  static void remove_temp(const fs::path& tmp, const fs::path& log, pid_t worker = 0) {
     std::error_code ec;
     fs::remove_all(tmp, ec);
     fs::remove(log, ec);
-    const std::string prefix = tmp.filename().string() + ".tmp-";
-    for (const auto& e : fs::directory_iterator(tmp.parent_path(), ec))
-      if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(e.path(), ec);
+    if (worker > 0) fs::remove_all(tmp.string() + ".tmp-" + std::to_string(worker), ec);
   }
 
   // Records a failed run (runs/<id>.failed, jobs.log) and goes on with the others. Its files go
   // first, so that a full disk has room for the record.
   bool fail(const BatchRun& run, const fs::path& tmp, const fs::path& log, const std::string& reason,
-            const std::string& output) {
+            const std::string& output, pid_t worker = 0) {
     ++failed_;
-    remove_temp(tmp, log);
+    remove_temp(tmp, log, worker);
     std::string text = "run " + run.id + " failed: " + reason + "\n";
     if (!output.empty()) text += "--- last lines of the worker's output ---\n" + output;
     new_failures_.push_back("run " + run.id + " failed: " + reason);

@@ -88,10 +88,11 @@ fs::path make_temp_dir(const fs::path& dir) {
 
 // Puts the finished run in place: a rename onto a missing or empty DIR, or (--force) an atomic
 // exchange with the earlier run, which is deleted afterwards.
-void commit(const fs::path& tmp, const fs::path& dir) {
+void commit(const fs::path& tmp, const fs::path& dir, bool force) {
   if (std::rename(tmp.c_str(), dir.c_str()) == 0) return;
   if (errno != ENOTEMPTY && errno != EEXIST)
     throw std::runtime_error("cannot rename " + tmp.string() + " to " + dir.string() + ": " + std::strerror(errno));
+  if (!force) throw std::runtime_error(dir.string() + ": something was written into the folder while the run went");
   if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0) {
     // a file system without RENAME_EXCHANGE: move the old run aside first
     const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
@@ -175,7 +176,7 @@ int cmd_run(const Args& args) {
   };
   try {
     const RunSummary s = run_simulation(config, tmp, options);
-    commit(tmp, dir);
+    commit(tmp, dir, force);
     if (!quiet)
       std::printf("%s: %s, %d robots, seed %llu: %s after %.1f s, %d resources, eta' %.4g -> %s\n",
                   config_path.c_str(), s.method.c_str(), s.swarm_size, (unsigned long long)s.seed,

@@ -6,3 +6,7 @@
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:libfontconfig.so\nleak:libOSMesa.so\n";
 }
+
+// No "Suppressions used" table at exit: those leaks are expected, and the table would add lines
+// to a command's output (a failed run's one-line error).
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }

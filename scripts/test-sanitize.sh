@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-BUILD_DIR=build-asan scripts/build.sh -DBATTSWARM_SANITIZE=ON -DBATTSWARM_BENCHMARKS=OFF "$@"
+# -O1 with assertions on: a third of -O3's compile time, and what ASan recommends
+BUILD_DIR=build-asan scripts/build.sh -DBATTSWARM_SANITIZE=ON -DBATTSWARM_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_RELEASE=-O1 "$@"
 cd build-asan
 ctest --output-on-failure -j "$(nproc)" --timeout 1800
