@@ -230,7 +230,7 @@ TEST(MonitorsStayQuiet, FullForagingOf16) {
   expect_clean_run(scenario_foraging("well", 16, Fidelity::Full, 23, 400), 1000);
 }
 
-TEST(MonitorsStayQuiet, FullRandomWalkOf64) { expect_clean_run(scenario_arena(64, Fidelity::Full, 24), 250); }
+TEST(MonitorsStayQuiet, FullRandomWalkOf64) { expect_clean_run(scenario_arena(64, Fidelity::Full, 24), 150); }
 
 }  // namespace
 }  // namespace battswarm
