@@ -41,7 +41,7 @@ const Verb kVerbs[] = {
      "  key=value      overrides\n"
      "  --keys         every key with its type, default and range, as a Markdown table"},
     {"batch", battswarm::cmd_batch,
-     "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N]   a sweep of runs",
+     "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]   a sweep of runs",
      "Every run of a batch (sweeps, zips, seeds), each in its own worker process. Finished runs\n"
      "are kept: running the same command again (or with --resume) does only what is missing or\n"
      "failed, and gives byte-identical results for any -j.\n"
@@ -49,6 +49,8 @@ const Verb kVerbs[] = {
      "  -o, --out DIR   the batch folder (default: out/<name of BATCH.yaml without .yaml>)\n"
      "  --resume        continue a stopped batch (the same as running it again)\n"
      "  --shard K/N     only the runs of shard K of N (stable slices, for Slurm arrays)\n"
+     "  --reuse DIR...  copy, instead of simulating, runs whose resolved config and build equal a\n"
+     "                  finished run's in those batch folders (docs/config.md)\n"
      "Ctrl-C or SIGTERM stops the workers, removes their temporary files and prints what was done\n"
      "and the command that resumes; a second Ctrl-C stops at once.\n"
      "Exit: 0 all ok, 1 some runs failed (runs/<id>.failed) or the batch could not go on, 2 bad\n"
@@ -58,20 +60,24 @@ const Verb kVerbs[] = {
      "batch would have written.\n"
      "  DIR...          shard folders (e.g. out/fig1/shard-*)\n"
      "  -o, --out OUT   the merged folder (default: the folder that holds the shards)"},
-    {"slurm", battswarm::cmd_slurm, "slurm BATCH.yaml --array N [-o DIR]      write an sbatch array script",
+    {"slurm", battswarm::cmd_slurm, "slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]   write an sbatch array script",
      "Writes DIR/slurm.sbatch: a Slurm job array whose task K runs shard K/N into DIR/shard-K.\n"
      "  --array N         array tasks (shards)\n"
      "  -o, --out DIR     the folder (default: out/<name of BATCH.yaml without .yaml>)\n"
-     "  --cpus C          CPUs per task, workers per shard (default 4)\n"
-     "  --time HH:MM:SS   the tasks' time limit"},
+     "  -j, --cpus C      CPUs per task (--cpus-per-task), workers per shard (default 4)\n"
+     "  --time T          the tasks' time limit (default: estimated from the batch's run cost)\n"
+     "Prints the sbatch command, and the one that resubmits a failed task K (docs/cluster.md)."},
     {"plot", battswarm::cmd_plot, "plot DIR [--figure NAME|all] [--format png,svg,pdf]   figures",
-     "Figures of a batch folder (fig1 fig2 eta collected) or a run folder (resources energy\n"
-     "thresholds states), drawn from the recorded CSVs.\n"
+     "Figures of a batch folder (fig1 fig2 eta collected; sensitivity when the batch sweeps one key\n"
+     "besides method and size; fig1_fidelity when it sweeps swarm.fidelity) or a run folder\n"
+     "(resources energy thresholds states), drawn from the recorded CSVs.\n"
      "  --figure NAME     one figure, or all (default)\n"
      "  --format LIST     png,svg,pdf (default: all three)"},
-    {"report", battswarm::cmd_report, "report DIR                               Markdown report",
+    {"report", battswarm::cmd_report, "report DIR... [-o FILE]                  Markdown report",
      "Writes DIR/report.md: tables of a batch (or a run) and the paper's claims checked against\n"
-     "the measured numbers."},
+     "the measured numbers (docs/analysis.md), with a fidelity comparison when the batch sweeps\n"
+     "swarm.fidelity. Several batch folders, or a folder of batch folders, make one study report\n"
+     "(study.md in their parent folder, or FILE with -o)."},
     {"render", battswarm::cmd_render, "render RUN_DIR [camera=...] [key=value ...]   re-render a run",
      "Renders a recorded run (its trajectory.bin) again, without simulating: video and stills.\n"
      "  camera=top|overview|follow   the camera\n"

@@ -11,7 +11,6 @@
 #include "battswarm_version.h"
 
 namespace battswarm {
-namespace {
 
 const std::pair<const char*, const char*> kLibraries[] = {BATTSWARM_LIB_VERSIONS};
 
@@ -29,8 +28,6 @@ std::string json_escape(const std::string& s) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);

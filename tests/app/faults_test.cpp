@@ -144,10 +144,12 @@ TEST_F(Faults, SignalsStopABatchCleanlyAndItsResumeCommandFinishesIt) {
 }
 
 TEST_F(Faults, ASecondCtrlCStopsABatchAtOnce) {
-  // workers that ignore the batch's SIGTERM and would run for minutes: only the second Ctrl-C
-  // (SIGKILL to the workers) ends the batch before its 10 s grace
+  // workers that ignore the batch's SIGTERM and would run for a quarter of a minute or more (baseline
+  // robots that crawl on almost free energy: none is lost, none quits, few resources are found):
+  // only the second Ctrl-C (SIGKILL to the workers) ends the batch before its 10 s grace
   write_file(dir / "stubborn.sh", std::string("#!/bin/sh\ntrap '' TERM\nexec ") + BATTSWARM_BINARY +
-                                      " \"$@\" stop.time_limit_s=1000000\n");
+                                      " \"$@\" method=baseline stop.time_limit_s=1000000 robot.speed=0.001"
+                                      " energy.alpha_s=0.00001 energy.alpha_r=0.00001\n");
   fs::permissions(dir / "stubborn.sh", fs::perms::owner_all);
   ::setenv("BATTSWARM_WORKER", (dir / "stubborn.sh").c_str(), 1);
   Spawned batch({"batch", "tiny.yaml", "-j", "2", "-o", "out"}, dir.path(), dir / "batch.log");

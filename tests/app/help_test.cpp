@@ -28,8 +28,9 @@ TEST(Help, EveryVerbAnswersHelpWithItsUsageAndFlags) {
   // each flag a verb parses is in its help
   const std::pair<const char*, std::vector<const char*>> flags[] = {
       {"run", {"-o, --out DIR", "--force", "-q, --quiet"}},
-      {"batch", {"-j, --jobs N", "-o, --out DIR", "--resume", "--shard K/N", "130/143"}},
-      {"slurm", {"--array N", "--cpus C", "--time HH:MM:SS"}},
+      {"batch", {"-j, --jobs N", "-o, --out DIR", "--resume", "--shard K/N", "--reuse DIR...", "130/143"}},
+      {"slurm", {"--array N", "-j, --cpus C", "--time T"}},
+      {"report", {"-o FILE"}},
       {"plot", {"--figure NAME", "--format LIST"}},
       {"show", {"--keys"}},
       {"merge", {"-o, --out OUT"}}};
