@@ -22,9 +22,11 @@ RunConfig scenario_foraging(const std::string& method, int robots, Fidelity fide
   return c;
 }
 
-RunConfig scenario_constant_density(int robots, Fidelity fidelity, uint64_t seed) {
+namespace {
+
+// Random walkers scattered over the paper's arena grown by `scale` (the nest with it).
+RunConfig scattered_in_scaled_arena(int robots, Fidelity fidelity, uint64_t seed, double scale) {
   RunConfig c = scenario_arena(robots, fidelity, seed);
-  const double scale = std::sqrt(std::max(1.0, robots / 64.0));
   c.arena.size_x *= scale;
   c.arena.size_y *= scale;
   c.arena.nest_center = {c.arena.nest_center.x * scale, c.arena.nest_center.y * scale};
@@ -33,6 +35,18 @@ RunConfig scenario_constant_density(int robots, Fidelity fidelity, uint64_t seed
   c.swarm.scatter_min = {0.0, 0.0};
   c.swarm.scatter_max = {c.arena.size_x, c.arena.size_y};
   return c;
+}
+
+}  // namespace
+
+RunConfig scenario_constant_density(int robots, Fidelity fidelity, uint64_t seed) {
+  return scattered_in_scaled_arena(robots, fidelity, seed, std::sqrt(std::max(1.0, robots / 64.0)));
+}
+
+RunConfig scenario_density(int robots, Fidelity fidelity, uint64_t seed, double robots_per_m2) {
+  const RunConfig paper;
+  const double area = paper.arena.size_x * paper.arena.size_y;
+  return scattered_in_scaled_arena(robots, fidelity, seed, std::sqrt(std::max(1.0, robots / robots_per_m2 / area)));
 }
 
 }  // namespace battswarm

@@ -20,4 +20,9 @@ RunConfig scenario_foraging(const std::string& method, int robots, Fidelity fide
 // in the paper's 12 m x 6 m arena (the nest scales with it): for cost-versus-N benchmarks.
 RunConfig scenario_constant_density(int robots, Fidelity fidelity, uint64_t seed);
 
+// Random walkers scattered over an arena of the paper's 2:1 shape whose area gives `robots_per_m2`
+// (the nest scales with it; an arena never shrinks below the paper's): issue 9's scaling measure
+// at 0.25 robots/m2 (256 robots on 45 m x 23 m, 1024 on 91 m x 45 m).
+RunConfig scenario_density(int robots, Fidelity fidelity, uint64_t seed, double robots_per_m2);
+
 }  // namespace battswarm

@@ -154,9 +154,17 @@ TEST_F(Faults, ASecondCtrlCStopsABatchAtOnce) {
   ::setenv("BATTSWARM_WORKER", (dir / "stubborn.sh").c_str(), 1);
   Spawned batch({"batch", "tiny.yaml", "-j", "2", "-o", "out"}, dir.path(), dir / "batch.log");
   ::unsetenv("BATTSWARM_WORKER");
+  // both workers past their shell's trap: each has made its run's own temporary folder
+  // (runs/<id>.tmp-<batch pid>.tmp-<worker pid>); a SIGTERM before the trap would end the shell
   auto two_started = [&] {
-    const std::string log = read_file(dir / "out/jobs.log");
-    return std::count(log.begin(), log.end(), '\n') >= 3;  // "batch start" and two "start" lines
+    int running = 0;
+    if (fs::is_directory(dir / "out/runs"))
+      for (const auto& e : fs::directory_iterator(dir / "out/runs")) {
+        const std::string name = e.path().filename().string();
+        const size_t first = name.find(".tmp-");
+        running += e.is_directory() && first != std::string::npos && name.find(".tmp-", first + 1) != std::string::npos;
+      }
+    return running >= 2;
   };
   ASSERT_TRUE(wait_until(batch, two_started)) << log_of("batch.log");
   batch.signal_group(SIGINT);

@@ -14,8 +14,14 @@ void time_ticks(benchmark::State& state, const RunConfig& config, int warmup) {
   const Model model = make_model(config);
   World world = make_world(model);
   for (int t = 0; t < warmup; ++t) step(model, world);
+  const PhysicsStats before = world.physics->stats();
   for (auto _ : state) step(model, world);
+  const PhysicsStats after = world.physics->stats();
   state.counters["robots"] = model.robots;
+  // contact points per robot and physics substep (the full fidelity's solver load; planar: 0)
+  if (after.solves > before.solves)
+    state.counters["contacts_per_robot_substep"] =
+        double(after.contacts - before.contacts) / double(after.solves - before.solves) / model.robots;
   state.counters["ticks_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["robot_ticks_per_s"] =
       benchmark::Counter(double(state.iterations()) * model.robots, benchmark::Counter::kIsRate);
@@ -51,6 +57,13 @@ void BM_ScalingPlanar(benchmark::State& state) {
 }
 BENCHMARK(BM_ScalingPlanar)->Arg(64)->Arg(256)->Arg(1024)->Arg(4096)->Arg(10000)
     ->Unit(benchmark::kMillisecond);
+
+// Issue 9's scaling measure for the 3D s-bot: random walkers at 0.25 robots/m2; the cost per robot
+// at 1024 (robot_ticks_per_s at 256 over that at 1024) should be at most 1.3 times that at 256.
+void BM_ScalingFull(benchmark::State& state) {
+  time_ticks(state, scenario_density(int(state.range(0)), Fidelity::Full, 1, 0.25), 20);
+}
+BENCHMARK(BM_ScalingFull)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace battswarm
