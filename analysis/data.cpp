@@ -91,20 +91,38 @@ BatchData load_batch(const std::string& dir) {
   for (const auto& c : summary_columns())
     if (std::find(added_summary_columns().begin(), added_summary_columns().end(), c) == added_summary_columns().end())
       legacy.push_back(c);
+  // the manifest (if any) names the swept keys, which settles the one ambiguous header below
+  const std::string man_path = (fs::path(dir) / "manifest.csv").string();
+  std::optional<CsvTable> manifest;
+  if (fs::exists(man_path)) manifest = CsvTable::read(man_path);
+  std::set<std::string> manifest_keys;  // non-seed swept keys
+  if (manifest)
+    for (size_t i = 1; i < manifest->header().size(); ++i)
+      if (!is_seed_key(manifest->header()[i])) manifest_keys.insert(manifest->header()[i]);
   // header: run_id,status,<swept keys>,<summary columns in formats.md order>, where a summary
-  // column named like a swept key (method) may be left out, the swept column holding its value
+  // column named like a swept key (method) may be left out, the swept column holding its value.
+  // A batch that sweeps method alone writes run_id,status,method,swarm_size,...: the same header as
+  // a batch that sweeps nothing, so the manifest's keys decide (without one, nothing was swept).
   std::optional<size_t> first_summary;
   std::vector<std::string> sc;
   for (const std::vector<std::string>* cols : {&summary_columns(), static_cast<const std::vector<std::string>*>(&legacy)})
-    for (size_t k = 2; h.size() >= 2 && h[0] == "run_id" && h[1] == "status" && k <= h.size() && !first_summary; ++k) {
+    for (size_t k = 2; h.size() >= 2 && h[0] == "run_id" && h[1] == "status" && k <= h.size(); ++k) {
       const std::vector<std::string> swept(h.begin() + 2, h.begin() + long(k));
       std::vector<std::string> rest;
       for (const auto& c : *cols)
         if (std::find(swept.begin(), swept.end(), c) == swept.end()) rest.push_back(c);
       const std::vector<std::string> tail(h.begin() + long(k), h.end());
       if (tail == rest || tail == *cols) {
-        first_summary = k;
-        sc = *cols;
+        std::set<std::string> keys;
+        for (const auto& key : swept)
+          if (!is_seed_key(key)) keys.insert(key);
+        // the first reading that fits, unless a later one matches the manifest
+        if (!first_summary || (keys == manifest_keys && manifest)) {
+          const bool settled = first_summary.has_value();
+          first_summary = k;
+          sc = *cols;
+          if (settled) break;
+        }
       }
     }
   if (!first_summary)
@@ -184,9 +202,8 @@ BatchData load_batch(const std::string& dir) {
   }
 
   // runs in the manifest but absent from runs.csv are missing: counted, never filled
-  const std::string man_path = (fs::path(dir) / "manifest.csv").string();
-  if (fs::exists(man_path)) {
-    const CsvTable m = CsvTable::read(man_path);
+  if (manifest) {
+    const CsvTable& m = *manifest;
     if (m.header().empty() || m.header()[0] != "run_id")
       throw InputError(man_path + ":1: header must start with run_id");
     std::set<std::string> a, c;

@@ -156,6 +156,26 @@ TEST(LoadBatch, ReadsTheAddedColumnsAndOlderBatchesWithout) {
   EXPECT_TRUE(std::isnan(og.stats.at("energy_start").mean));
 }
 
+TEST(LoadBatch, ABatchThatSweepsMethodAloneReadsItsManifest) {
+  // `method` is both the swept key and a summary column, so runs.csv names it once:
+  // run_id,status,method,swarm_size,... is also the header of a batch that sweeps nothing
+  const std::string dir = temp_dir("method_only");
+  write_file(dir + "/runs.csv", "run_id,status," + kSummaryHeader + "\n" +
+                                    "\"method=baseline,seed=0\",ok," + summary_row("baseline", 4, 0, 2, 20) + "\n" +
+                                    "\"method=null,seed=0\",ok," + summary_row("null", 4, 0, 3, 30) + "\n");
+  write_file(dir + "/manifest.csv", "run_id,method,seed\n\"method=baseline,seed=0\",baseline,0\n"
+                                    "\"method=null,seed=0\",null,0\n");
+  const BatchData b = load_batch(dir);
+  EXPECT_EQ(b.swept_keys, std::vector<std::string>{"method"});
+  ASSERT_EQ(b.runs.size(), 2u);
+  EXPECT_EQ(b.runs[1].method, "null");
+  EXPECT_NEAR(b.runs[1].values.at("eta_prime"), 3, 1e-12);
+  EXPECT_EQ(b.manifest_runs, 2);
+  // the same runs.csv beside a seeds-only manifest: nothing swept
+  write_file(dir + "/manifest.csv", "run_id,seed\n\"seed=0\",0\n\"seed=1\",1\n");
+  EXPECT_EQ(load_batch(dir).swept_keys, std::vector<std::string>{});
+}
+
 TEST(LoadBatch, RefusesDifferingSchemas) {
   const std::string a = temp_dir("a"), b = temp_dir("b");
   write_file(a + "/runs.csv", kHead + row("a1", "null", 4, 1, 1, 100));
