@@ -4,11 +4,13 @@
 # its report and its figure (PNG and SVG, in media/); for the sensitivity study, each factor's
 # report and sensitivity figure and the study report, in the same layout as the study folder so
 # that their links hold. Folders that are absent are skipped with a note.
-#   scripts/publish-results.sh [OUT]     OUT: where main.sh paper / paper-full wrote (default out/main)
-#                                        and OUT/sensitivity the study (scripts/sensitivity.sh -o)
+#   scripts/publish-results.sh [OUT [STUDY]]   OUT: where main.sh paper / paper-full wrote (default
+#                                              out/main); STUDY: the study's folder (default
+#                                              out/sensitivity, as scripts/sensitivity.sh writes it)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 OUT=${1:-out/main}
+S=${2:-out/sensitivity}
 R=$ROOT/docs/results
 M=$ROOT/media
 mkdir -p "$R" "$M"
@@ -30,7 +32,6 @@ publish_batch paper_fig2 fig2
 publish_batch paper_fig1_full fig1
 publish_batch paper_fig2_full fig2
 publish_batch fidelity_fig1 fig1_fidelity
-S=$OUT/sensitivity
 if [ -f "$S/study.md" ]; then
   mkdir -p "$R/sensitivity"
   cp "$S/study.md" "$R/sensitivity/study.md"
