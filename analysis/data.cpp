@@ -7,6 +7,7 @@
 #include <set>
 
 #include "sim/formats.h"
+#include "sim/message_text.h"
 
 namespace battswarm::analysis {
 
@@ -128,13 +129,13 @@ BatchData load_batch(const std::string& dir) {
   if (!first_summary)
     throw InputError(runs_path + ":1: header is not run_id,status,<swept keys>," + join(summary_columns()) +
                      " (or without its last " + std::to_string(added_summary_columns().size()) +
-                     " columns, as older batches wrote it) (got " + join(h) + ")");
+                     " columns, as older batches wrote it) (got " + message_text(join(h), 400) + ")");
   b.has_added_columns = sc.size() == summary_columns().size();
   b.header = h;
   b.swept_keys.assign(h.begin() + 2, h.begin() + long(*first_summary));
   std::set<std::string> swept_set;
   for (const auto& k : b.swept_keys)
-    if (!swept_set.insert(k).second) throw InputError(runs_path + ":1: swept key '" + k + "' appears twice");
+    if (!swept_set.insert(k).second) throw InputError(runs_path + ":1: swept key '" + message_text(k) + "' appears twice");
   // each summary column's index: its own column, or the swept column that stands for it
   std::map<std::string, size_t> summary_index;
   for (size_t c = *first_summary; c < h.size(); ++c) summary_index[h[c]] = c;
@@ -159,7 +160,7 @@ BatchData load_batch(const std::string& dir) {
     row.status = t.str(r, 1);
     if (row.run_id.empty()) throw InputError(t.where(r, 0) + ": empty run_id");
     if (!ids.insert(row.run_id).second)
-      throw InputError(t.where(r, 0) + ": run_id '" + row.run_id + "' appears twice");
+      throw InputError(t.where(r, 0) + ": run_id '" + message_text(row.run_id) + "' appears twice");
     for (size_t c : extra_cols) row.extra.push_back(t.str(r, c));
     if (row.status == "ok") {
       row.method = t.str(r, summary_col("method"));
@@ -196,7 +197,7 @@ BatchData load_batch(const std::string& dir) {
       row.swarm_size = size_or_zero(size_col >= 0 ? t.str(r, size_t(size_col))
                                                   : t.str(r, summary_col("swarm_size")));
     } else {
-      throw InputError(t.where(r, 1) + ": status must be ok, failed or missing, got \"" + row.status + "\"");
+      throw InputError(t.where(r, 1) + ": status must be ok, failed or missing, got \"" + message_text(row.status) + "\"");
     }
     b.runs.push_back(std::move(row));
   }
@@ -212,8 +213,8 @@ BatchData load_batch(const std::string& dir) {
     for (size_t i = 1; i < m.header().size(); ++i)
       if (!is_seed_key(m.header()[i])) c.insert(m.header()[i]);
     if (a != c)
-      throw InputError(man_path + ":1: swept keys (" + join({c.begin(), c.end()}) + ") differ from " +
-                       runs_path + "'s (" + join({a.begin(), a.end()}) + ")");
+      throw InputError(man_path + ":1: swept keys (" + message_text(join({c.begin(), c.end()}), 200) + ") differ from " +
+                       runs_path + "'s (" + message_text(join({a.begin(), a.end()}), 200) + ")");
     b.manifest_runs = int(m.rows());
     for (size_t r = 0; r < m.rows(); ++r) {
       std::map<std::string, std::string> planned;
@@ -245,11 +246,11 @@ BatchData merge_batches(const std::vector<BatchData>& parts) {
     const BatchData& p = parts[i];
     if (p.header != out.header)
       throw InputError("refusing to merge: " + (fs::path(p.dir) / "runs.csv").string() + " has columns " +
-                       join(p.header) + " but " + (fs::path(out.dir) / "runs.csv").string() + " has " +
-                       join(out.header));
+                       message_text(join(p.header), 400) + " but " + (fs::path(out.dir) / "runs.csv").string() +
+                       " has " + message_text(join(out.header), 400));
     for (const auto& r : p.runs) {
       if (!ids.insert(r.run_id).second)
-        throw InputError("refusing to merge: run_id '" + r.run_id + "' is in both " + out.dir + " and " + p.dir);
+        throw InputError("refusing to merge: run_id '" + message_text(r.run_id) + "' is in both " + out.dir + " and " + p.dir);
       out.runs.push_back(r);
     }
     out.manifest.insert(out.manifest.end(), p.manifest.begin(), p.manifest.end());

@@ -88,6 +88,12 @@ TEST(LoadBatch, RefusesBadFiles) {
   EXPECT_NE(error_of([&] { load_batch(dir); }).find(dir + "/runs.csv: no such file"), std::string::npos);
   write_file(dir + "/runs.csv", "run_id,status,method\nx,ok,null\n");
   EXPECT_NE(error_of([&] { load_batch(dir); }).find(dir + "/runs.csv:1: header is not"), std::string::npos);
+  // a header cell quoted across lines is shown escaped: the message stays one line (a fuzz finding,
+  // tests/fuzz/corpus/csv/finding-header-quoted-newline.csv)
+  write_file(dir + "/runs.csv", "a,failed,\"multi\nline\",-7\r\n");
+  const std::string one = error_of([&] { load_batch(dir); });
+  EXPECT_EQ(one.find('\n'), std::string::npos) << one;
+  EXPECT_NE(one.find("(got a,failed,multi\\nline,-7)"), std::string::npos) << one;
   // a malformed number in an ok row names the file, its line and the column
   std::string bad = row("a", "null", 4, 1, 1, 100) + row("b", "null", 4, 2, 2, 110);
   bad.replace(bad.rfind(",0,1,12,"), 8, ",zz,1,12,");  // robots_lost of run b
