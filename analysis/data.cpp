@@ -105,6 +105,7 @@ BatchData load_batch(const std::string& dir) {
   // A batch that sweeps method alone writes run_id,status,method,swarm_size,...: the same header as
   // a batch that sweeps nothing, so the manifest's keys decide (without one, nothing was swept).
   std::optional<size_t> first_summary;
+  bool chosen_matches = false;  // the chosen reading's swept keys are the manifest's
   std::vector<std::string> sc;
   for (const std::vector<std::string>* cols : {&summary_columns(), static_cast<const std::vector<std::string>*>(&legacy)})
     for (size_t k = 2; h.size() >= 2 && h[0] == "run_id" && h[1] == "status" && k <= h.size(); ++k) {
@@ -118,11 +119,11 @@ BatchData load_batch(const std::string& dir) {
         for (const auto& key : swept)
           if (!is_seed_key(key)) keys.insert(key);
         // the first reading that fits, unless a later one matches the manifest
-        if (!first_summary || (keys == manifest_keys && manifest)) {
-          const bool settled = first_summary.has_value();
+        const bool matches = manifest && keys == manifest_keys;
+        if (!first_summary || (matches && !chosen_matches)) {
           first_summary = k;
           sc = *cols;
-          if (settled) break;
+          chosen_matches = matches;
         }
       }
     }
