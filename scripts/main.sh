@@ -43,8 +43,7 @@ case "${1:-quick}" in
     # are copies of paper_fig1_full's seeds 0-9: --reuse)
     batch_plot_report paper_fig1_full
     batch_plot_report paper_fig2_full
-    batch_plot_report fidelity_fig1 --reuse "$OUT/paper_fig1_full"
-    $BIN plot "$OUT/fidelity_fig1" --figure fig1_fidelity ;;
+    batch_plot_report fidelity_fig1 --reuse "$OUT/paper_fig1_full" ;;  # plot draws fig1_fidelity too
   quick)
     batch_plot_report quick ;;
   *)
