@@ -251,7 +251,10 @@ TEST_F(Faults, ARunRefusesAFolderThatHoldsAnythingUnlessForcedToReplaceARun) {
 TEST_F(Faults, SignalsStopARunAndKeepNothing) {
   for (int sig : {SIGINT, SIGTERM}) {
     const std::string log = "run" + std::to_string(sig) + ".log";
-    Spawned run({"run", "base.yaml", "-o", "long", "stop.time_limit_s=1000000"}, dir.path(), dir / log);
+    // a run that cannot end by itself within the test: resources never run out (4 baseline robots
+    // collect the paper's 125 in well under a second of wall time) and the time limit is far away
+    Spawned run({"run", "base.yaml", "-o", "long", "stop.time_limit_s=1000000", "resources.respawn_until=100000000"},
+                dir.path(), dir / log);
     ASSERT_TRUE(wait_until(run, [&] { return !temp_files(dir.path()).empty(); })) << log_of(log);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // into the ticks
     run.signal_group(sig);
