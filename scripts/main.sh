@@ -19,9 +19,8 @@ set_aside_other_build() {
   [ -f "$dir/version.yaml" ] || return 0
   commit=$(sed -n 's/^git_commit: //p' "$dir/version.yaml")
   dirty=$(sed -n 's/^git_dirty: //p' "$dir/version.yaml")
-  local want_dirty=false
-  case "$build_line" in *uncommitted*) want_dirty=true ;; esac
-  if [ "$commit" != "${build_line%% *}" ] || [ "$dirty" != "$want_dirty" ] || [ "$dirty" = true ]; then
+  # the same build only when both are the same clean commit: uncommitted changes cannot be compared
+  if [ "$commit" != "${build_line%% *}" ] || [ "$dirty" = true ] || [[ $build_line == *uncommitted* ]]; then
     local aside="$dir.build-${commit:0:7}-$(date -u +%Y%m%dT%H%M%S)"
     mv "$dir" "$aside"
     echo "main: $dir was made by another build (${commit:0:7}); kept as $aside"
