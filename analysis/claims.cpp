@@ -22,11 +22,39 @@ std::string missing_list(const PointTable& t, const std::vector<std::string>& me
   return s;
 }
 
-std::set<long long> sizes_of(const PointTable& t) {
-  std::set<long long> s;
-  for (const auto& [m, by] : t)
-    for (const auto& [size, g] : by) s.insert(size);
+// The points a claim compares: `t` holds the points where the measure has a value, `ran` every
+// point with an ok run. A comparison whose methods ran at a size but that has a side without a
+// value (at equal work: no run got to the count, which is what quitting looks like) is not
+// testable: it is listed, and a claim that needs it cannot hold.
+struct Points {
+  PointTable t, ran;
+  std::set<long long> sizes;  // every size with an ok run of any method
+  const Group* find(const std::string& method, long long size) const { return find_point(t, method, size); }
+  bool ran_at(const std::string& method, long long size) const { return find_point(ran, method, size) != nullptr; }
+  // "ill at 4 (no ill run has a value)" when either method ran at `size` and one of them has no value
+  std::string untestable(const std::vector<std::string>& methods, long long size, const std::string& label) const {
+    bool any_ran = false;
+    std::string without;
+    for (const auto& m : methods) {
+      any_ran = any_ran || ran_at(m, size);
+      if (!find(m, size)) without += (without.empty() ? "" : ", ") + m;
+    }
+    if (!any_ran || without.empty()) return "";
+    return label + " (no " + without + " run has a value)";
+  }
+};
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
   return s;
+}
+
+// "; not testable: 2 (ill at 4 (...), null at 4 (...))", or "" when every comparison was made
+std::string untestable_text(const std::vector<std::string>& untestable, const std::string& what) {
+  if (untestable.empty()) return "";
+  const std::string noun = untestable.size() == 1 ? what.substr(0, what.size() - 1) : what;  // "1 size"
+  return "; not testable: " + std::to_string(untestable.size()) + " " + noun + " (" + joined(untestable) + ")";
 }
 
 std::string at(const std::string& name, long long size) { return name + " at " + std::to_string(size); }
@@ -58,10 +86,16 @@ std::string comparison_row(const Comparison& c, const Group* a, const Group* b) 
 struct Pairwise {
   std::vector<Comparison> family;
   std::vector<std::pair<const Group*, const Group*>> points;
-  void add(const Group* a, const Group* b, const std::string& measure, const std::string& label) {
-    if (!a || !b) return;
-    family.push_back(compare(*a, *b, measure, label));
-    points.push_back({a, b});
+  std::vector<std::string> untestable;
+  void add(const Points& p, const std::string& a, const std::string& b, long long size, const std::string& measure,
+           const std::string& label) {
+    const Group *ga = p.find(a, size), *gb = p.find(b, size);
+    if (!ga || !gb) {
+      if (const std::string u = p.untestable({a, b}, size, label); !u.empty()) untestable.push_back(u);
+      return;
+    }
+    family.push_back(compare(*ga, *gb, measure, label));
+    points.push_back({ga, gb});
   }
   std::string table() const {
     std::string t = kComparisonHeader;
@@ -77,48 +111,55 @@ std::string disagreements(const Tally& t) {
          " differently" + (t.n_disagree <= 8 ? ": " + t.disagree_list : std::string(" (marked in the table)"));
 }
 
-// claims 1 and 4: every comparison of the family must be significantly for
+// claims 1 and 4: every comparison of the family must be made and significantly for
 void judge_all_for(Claim& c, Pairwise& pw, const std::string& missing) {
   correct_family(pw.family);
   c.comparisons = pw.family;
   c.counts = tally(pw.family);
+  c.untestable = pw.untestable;
   c.evidence = pw.table();
-  const std::string counts = c.counts.text() + disagreements(c.counts);
+  const std::string counts = c.counts.text() + disagreements(c.counts) + untestable_text(pw.untestable, "comparisons");
   if (!missing.empty()) {
     c.verdict = Verdict::CannotJudge;
     c.reason = "missing methods: " + missing + "; " + counts;
   } else if (pw.family.empty()) {
     c.verdict = Verdict::CannotJudge;
-    c.reason = "no swarm size has both methods of a comparison";
+    c.reason = "no swarm size has both methods of a comparison" + untestable_text(pw.untestable, "comparisons");
+  } else if (c.counts.n_for < c.counts.total()) {
+    c.verdict = Verdict::DoesNotHold;  // whatever the untestable ones would show
+    c.reason = counts;
   } else {
-    c.verdict = c.counts.n_for == c.counts.total() ? Verdict::Holds : Verdict::DoesNotHold;
+    c.verdict = pw.untestable.empty() ? Verdict::Holds : Verdict::CannotJudge;
     c.reason = counts;
   }
 }
 
-Claim claim1(const PointTable& t, const std::string& measure) {
+Claim claim1(const Points& p, const std::string& measure) {
   Claim c;
   c.id = 1;
   c.statement = "every adaptive variant (Well, Ill, Null) beats the baseline on η′ at each swarm size";
   Pairwise pw;
-  for (long long s : sizes_of(t))
-    for (const auto& v : kAdaptive) pw.add(find_point(t, v, s), find_point(t, "baseline", s), measure, at(v, s));
-  judge_all_for(c, pw, missing_list(t, {"baseline", "well", "ill", "null"}));
+  for (long long s : p.sizes)
+    for (const auto& v : kAdaptive) pw.add(p, v, "baseline", s, measure, at(v, s));
+  judge_all_for(c, pw, missing_list(p.t, {"baseline", "well", "ill", "null"}));
   return c;
 }
 
-Claim claim2(const PointTable& t, const std::string& measure) {
+Claim claim2(const Points& p, const std::string& measure) {
   Claim c;
   c.id = 2;
   c.statement = "Null-informed is the best adaptive variant on η′ at most swarm sizes";
   Pairwise pw;
   std::vector<long long> sizes;
-  for (long long s : sizes_of(t)) {
-    const Group *w = find_point(t, "well", s), *i = find_point(t, "ill", s), *n = find_point(t, "null", s);
-    if (!w || !i || !n) continue;
+  for (long long s : p.sizes) {
+    if (!p.find("well", s) || !p.find("ill", s) || !p.find("null", s)) {
+      // a size where a variant ran without a value counts among the sizes, but not for null
+      if (const std::string u = p.untestable(kAdaptive, s, std::to_string(s)); !u.empty()) c.untestable.push_back(u);
+      continue;
+    }
     sizes.push_back(s);
-    pw.add(n, w, measure, "null vs well at " + std::to_string(s));
-    pw.add(n, i, measure, "null vs ill at " + std::to_string(s));
+    pw.add(p, "null", "well", s, measure, "null vs well at " + std::to_string(s));
+    pw.add(p, "null", "ill", s, measure, "null vs ill at " + std::to_string(s));
   }
   correct_family(pw.family);
   c.comparisons = pw.family;
@@ -138,20 +179,26 @@ Claim claim2(const PointTable& t, const std::string& measure) {
       c.counts.add(Direction::None, label);
     }
   }
-  const std::string miss = missing_list(t, kAdaptive);
+  const std::string miss = missing_list(p.t, kAdaptive);
   if (!miss.empty() || sizes.empty()) {
     c.verdict = Verdict::CannotJudge;
-    c.reason = miss.empty() ? "no swarm size has all three variants" : "missing methods: " + miss;
+    c.reason = (miss.empty() ? "no swarm size has all three variants" : "missing methods: " + miss) +
+               untestable_text(c.untestable, "sizes");
     return c;
   }
   const Tally comparisons = tally(pw.family);
-  c.verdict = 2 * c.counts.n_for > int(sizes.size()) ? Verdict::Holds : Verdict::DoesNotHold;
+  // "most sizes" counts the untestable sizes too; a majority of the tested ones alone is not enough
+  const int all_sizes = int(sizes.size() + c.untestable.size());
+  c.verdict = 2 * c.counts.n_for > all_sizes             ? Verdict::Holds
+              : 2 * c.counts.n_for > int(sizes.size()) ? Verdict::CannotJudge
+                                                       : Verdict::DoesNotHold;
   c.reason = "null significantly best (above both others) at " + std::to_string(c.counts.n_for) + " of " +
-             std::to_string(sizes.size()) + " sizes" +
+             std::to_string(all_sizes) + " sizes" +
              (c.counts.for_list.empty() ? "" : " (" + c.counts.for_list + ")") + "; not distinguishable from the best at " +
              std::to_string(c.counts.n_none) + (c.counts.none_list.empty() ? "" : " (" + c.counts.none_list + ")") +
              "; significantly beaten at " + std::to_string(c.counts.n_against) +
-             (beaten.empty() ? "" : " (" + beaten + ")") + disagreements(comparisons);
+             (beaten.empty() ? "" : " (" + beaten + ")") + disagreements(comparisons) +
+             untestable_text(c.untestable, "sizes");
   return c;
 }
 
@@ -164,7 +211,7 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
   return sxx > 0 ? sxy / sxx : kNaN;
 }
 
-Claim claim3(const PointTable& t, const std::string& measure) {
+Claim claim3(const Points& p, const std::string& measure) {
   Claim c;
   c.id = 3;
   c.statement = "the gain over the baseline shrinks as the swarm grows but stays 2-3x";
@@ -174,15 +221,20 @@ Claim claim3(const PointTable& t, const std::string& measure) {
     std::string who;
   };
   std::vector<Point> points;
-  for (long long s : sizes_of(t)) {
-    const Group* b = find_point(t, "baseline", s);
+  for (long long s : p.sizes) {
+    const Group* b = p.find("baseline", s);
     const Group* best = nullptr;
     std::string who;
     // the best variant by mean: choosing it favours the claim, so "does not hold" stays safe
     for (const auto& v : kAdaptive)
-      if (const Group* g = find_point(t, v, s); g && (!best || g->stats.at(measure).mean > best->stats.at(measure).mean))
+      if (const Group* g = p.find(v, s); g && (!best || g->stats.at(measure).mean > best->stats.at(measure).mean))
         best = g, who = v;
-    if (b && best) points.push_back({s, best, b, who});
+    if (b && best)
+      points.push_back({s, best, b, who});
+    else if (const std::string u = p.untestable(b ? kAdaptive : std::vector<std::string>{"baseline"}, s,
+                                                std::to_string(s));
+             !u.empty())
+      c.untestable.push_back(u);
   }
   std::vector<Comparison> family;
   for (const Point& p : points) {
@@ -224,7 +276,7 @@ Claim claim3(const PointTable& t, const std::string& measure) {
   ev << "\nTrend: slope of the gain per doubling of the swarm " << f4(sl) << " [95% BCa CI " << f4(ci.low) << ", "
      << f4(ci.high) << "]: " << (shrinks ? "shrinks" : (grows ? "grows" : "no detectable trend")) << ".\n";
   c.evidence = ev.str();
-  const std::string miss = missing_list(t, {"baseline", "well", "ill", "null"});
+  const std::string miss = missing_list(p.t, {"baseline", "well", "ill", "null"});
   const std::string counts = "gain in [2, 3] at " + std::to_string(c.counts.n_for) + " of " +
                              std::to_string(points.size()) + " sizes; not shown at " + std::to_string(c.counts.n_none) +
                              (c.counts.none_list.empty() ? "" : " (" + c.counts.none_list + ")") +
@@ -232,29 +284,31 @@ Claim claim3(const PointTable& t, const std::string& measure) {
                              (c.counts.against_list.empty() ? "" : " (" + c.counts.against_list + ")") +
                              "; slope per doubling " + f4(sl) + " [" + f4(ci.low) + ", " + f4(ci.high) + "] (" +
                              (shrinks ? "shrinks" : (grows ? "grows" : "no detectable trend")) + ")" +
-                             disagreements(tally(family));
-  if (!t.count("baseline") || points.size() < 2) {
+                             disagreements(tally(family)) + untestable_text(c.untestable, "sizes");
+  if (!p.t.count("baseline") || points.size() < 2) {
     c.verdict = Verdict::CannotJudge;
     c.reason = miss.empty() ? "fewer than two swarm sizes with a gain" : "missing methods: " + miss;
   } else if (!miss.empty()) {
     c.verdict = Verdict::CannotJudge;
     c.reason = "missing methods: " + miss + "; " + counts;
   } else {
-    c.verdict = c.counts.n_for == int(points.size()) && shrinks ? Verdict::Holds : Verdict::DoesNotHold;
+    const bool holds_where_tested = c.counts.n_for == int(points.size()) && shrinks;
+    c.verdict = !holds_where_tested ? Verdict::DoesNotHold
+                : c.untestable.empty() ? Verdict::Holds
+                                       : Verdict::CannotJudge;
     c.reason = counts;
   }
   return c;
 }
 
-Claim claim4(const PointTable& t, const std::string& measure) {
+Claim claim4(const Points& p, const std::string& measure) {
   Claim c;
   c.id = 4;
   c.statement = "with the method, Labella and Liu beat themselves without it (labella+null > labella, liu+null > liu)";
   Pairwise pw;
-  for (long long s : sizes_of(t))
-    for (const std::string base : {"labella", "liu"})
-      pw.add(find_point(t, base + "+null", s), find_point(t, base, s), measure, at(base, s));
-  judge_all_for(c, pw, missing_list(t, {"labella", "labella+null", "liu", "liu+null"}));
+  for (long long s : p.sizes)
+    for (const std::string base : {"labella", "liu"}) pw.add(p, base + "+null", base, s, measure, at(base, s));
+  judge_all_for(c, pw, missing_list(p.t, {"labella", "labella+null", "liu", "liu+null"}));
   return c;
 }
 
@@ -273,8 +327,10 @@ std::vector<Claim> evaluate_claims(const std::vector<Group>& groups, const std::
   std::vector<Group> with;  // points where the measure was recorded at least once
   for (const auto& g : groups)
     if (g.stats.at(measure).n > 0) with.push_back(g);
-  const PointTable t = point_table(with);
-  return {claim1(t, measure), claim2(t, measure), claim3(t, measure), claim4(t, measure)};
+  Points p{point_table(with), point_table(groups), {}};
+  for (const auto& [m, by] : p.ran)
+    for (const auto& [size, g] : by) p.sizes.insert(size);
+  return {claim1(p, measure), claim2(p, measure), claim3(p, measure), claim4(p, measure)};
 }
 
 }  // namespace battswarm::analysis

@@ -22,6 +22,9 @@ struct Claim {
   std::string evidence;  // Markdown table of the comparisons
   std::vector<Comparison> comparisons;  // the claim's family, Holm-corrected together
   Tally counts;          // comparisons (claims 1, 4) or sizes (claims 2, 3) in the three groups
+  // comparisons (claims 1, 4) or sizes (claims 2, 3) that could not be made: the methods ran at
+  // that size, but a side has no value of the measure (at equal work: no run reached the count)
+  std::vector<std::string> untestable;
 };
 
 // The four claims on `measure` (eta_prime; eta_prime_equal_work for the equal-work view), over
@@ -37,6 +40,8 @@ struct Claim {
 // 4 labella+null beats labella and liu+null beats liu at each size where both ran: every
 //   comparison significantly for.
 // A claim missing a method it needs is "cannot be judged"; its comparisons are still made.
+// A claim that would hold on the comparisons it could make but has untestable ones (listed in
+// its reason) is "cannot be judged" too; one that fails on the tested ones does not hold.
 std::vector<Claim> evaluate_claims(const std::vector<Group>& groups, const std::string& measure = "eta_prime");
 
 }  // namespace battswarm::analysis

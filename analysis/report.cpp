@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "analysis/csv.h"
@@ -19,7 +20,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kEqualWorkCount = 100;  // resources: the equal-work view's count (issue 10)
+// The equal-work view's count (output.equal_work_resources, 100 by default), as the runs recorded
+// it: eta_prime_equal_work = count / equal_work_energy_in. "100, 30" if runs differ; 100 when no
+// run reached its count.
+std::string equal_work_count(const BatchData& batch) {
+  std::set<long long> counts;
+  for (const auto& r : batch.runs) {
+    const auto ew = r.values.find("eta_prime_equal_work"), e = r.values.find("equal_work_energy_in");
+    if (ew != r.values.end() && e != r.values.end()) counts.insert(std::llround(ew->second * e->second));
+  }
+  if (counts.empty()) return "100";
+  std::string s;
+  for (long long c : counts) s += (s.empty() ? "" : ", ") + std::to_string(c);
+  return s;
+}
 
 void point_columns(std::ostringstream& md, const BatchData& batch, const Group& g) {
   md << "| " << g.key.method << " |";
@@ -97,12 +111,12 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
           "equal_work_energy_in, eta_prime_equal_work) existed.\n\n";
     return;
   }
-  md << "η′ up to the time each run collected its first " << kEqualWorkCount
-     << " resources (100 / the energy put in by then), beside the full run's η′, so that efficiency can be "
+  const std::string count = equal_work_count(batch);
+  md << "η′ up to the time each run collected its first " << count << " resources (" << count
+     << " / the energy put in by then), beside the full run's η′, so that efficiency can be "
         "told from quitting. Only the runs that reached the count enter the equal-work columns.\n\n";
-  table_head(md, batch, {"runs", "reached " + std::to_string(kEqualWorkCount), "η′ full run [95% CI]",
-                         "η′ equal work [95% CI]", "time to " + std::to_string(kEqualWorkCount) + " (s)",
-                         "E_in to " + std::to_string(kEqualWorkCount)});
+  table_head(md, batch, {"runs", "reached " + count, "η′ full run [95% CI]", "η′ equal work [95% CI]",
+                         "time to " + count + " (s)", "E_in to " + count});
   int runs = 0, reached = 0;
   for (const auto& g : groups) {
     if (g.n_ok == 0) continue;
@@ -114,7 +128,7 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
        << (ew.n ? mean_ci(ew) : "–") << " | " << f4(g.stats.at("equal_work_seconds").mean) << " | "
        << f4(g.stats.at("equal_work_energy_in").mean) << " |\n";
   }
-  md << "\n" << reached << " of " << runs << " ok runs reached " << kEqualWorkCount << " resources.\n\n";
+  md << "\n" << reached << " of " << runs << " ok runs reached " << count << " resources.\n\n";
 }
 
 std::vector<std::vector<std::string>> extras_combos(const std::vector<Group>& groups) {
@@ -140,10 +154,13 @@ void claims_section(std::ostringstream& md, const BatchData& batch, const std::v
         "Holm-corrected across the claim's family. The Holm-corrected Welch p decides at 0.05: a comparison is "
         "significantly for the claim, not detectably different, or significantly against it; \"MWU/Wilcoxon "
         "differ\" marks a comparison the other tests classify differently. With few runs the rank tests have a "
-        "floor: the smallest two-sided p of the signed-rank test with n pairs is 2 / 2^n (0.031 with 6 pairs, "
-        "0.002 with 10), and of Mann-Whitney U with n and m runs 2 / C(n + m, n), so after Holm over a large "
-        "family they may not reach 0.05 where Welch does. Cells: mean η′ [95% t CI], r/125. A claim is "
-        "\"cannot be judged\" when a method it needs is absent.\n\n";
+        "floor: the smallest two-sided p of the exact signed-rank test with n pairs is 2 / 2^n (0.031 with 6 "
+        "pairs, 0.002 with 10), and of the exact Mann-Whitney U test (at most 8 runs on a side) 2 / C(n + m, n); "
+        "with more runs U takes the normal approximation (smallest p 1.8e-4 for 10 against 10). So after Holm "
+        "over a large family they may not reach 0.05 where Welch does. Cells: mean η′ [95% t CI], r/125. A claim "
+        "is \"cannot be judged\" when a method it needs is absent, or when it would hold on the comparisons "
+        "made but some could not be made (listed as not testable: the methods ran at that size, but a side "
+        "has no value, as at equal work when no run reached the count).\n\n";
   for (const auto& combo : extras_combos(groups)) {
     if (!batch.extra_keys.empty()) md << "### " << extras_label(batch.extra_keys, combo) << "\n\n";
     for (const Claim& c : evaluate_claims(with_extras(groups, combo)))
@@ -155,7 +172,7 @@ void claims_section(std::ostringstream& md, const BatchData& batch, const std::v
     md << "Not recorded (the batch has no equal-work columns).\n\n";
     return;
   }
-  md << "The same tests on η′ up to each run's " << kEqualWorkCount
+  md << "The same tests on η′ up to each run's " << equal_work_count(batch)
      << "th resource, over the runs that reached it (a run that never did is left out, which favours "
         "methods that quit early less than the full-run η′ does).\n\n";
   for (const auto& combo : extras_combos(groups)) {

@@ -169,6 +169,53 @@ TEST(Claims, MissingMethodsCannotBeJudged) {
   EXPECT_TRUE(has(cs[3].reason, "8 comparisons: 8 significantly for")) << cs[3].reason;
 }
 
+// At equal work a point whose runs never reached the count has no value: the comparisons it
+// would enter are listed as not testable, and a claim that needs them cannot hold.
+TEST(Claims, ComparisonsThatCannotBeMadeAreListedAndKeepAClaimFromHolding) {
+  testing::BatchSpec spec = paper_spec();
+  spec.resources = [](const std::string& m, int s, const std::vector<std::string>&) {
+    const bool quits = s == 4 && (m == "well" || m == "ill" || m == "null");
+    return quits ? 60.0 : 118.0;  // +- 10: below 100 at every seed, or at least 108
+  };
+  const std::string dir = testing::temp_dir("untestable");
+  write_batch(dir, spec);
+  const auto groups = aggregate(load_batch(dir));
+  const auto full = evaluate_claims(groups);
+  for (const Claim& c : full) EXPECT_TRUE(c.untestable.empty()) << c.id << ": " << c.reason;
+  const auto ew = evaluate_claims(groups, "eta_prime_equal_work");
+  // claim 1: 21 comparisons made, the three adaptive variants at 4 robots not
+  EXPECT_EQ(ew[0].comparisons.size(), 21u);
+  EXPECT_EQ(ew[0].untestable, (std::vector<std::string>{"well at 4 (no well run has a value)",
+                                                       "ill at 4 (no ill run has a value)",
+                                                       "null at 4 (no null run has a value)"}));
+  EXPECT_TRUE(has(ew[0].reason, "; not testable: 3 comparisons (well at 4 (no well run has a value), ill at 4"))
+      << ew[0].reason;
+  EXPECT_NE(ew[0].verdict, Verdict::Holds);
+  // ...and had every comparison made been for, the verdict is "cannot be judged", not "holds"
+  EXPECT_EQ(ew[0].verdict, ew[0].counts.n_for == ew[0].counts.total() ? Verdict::CannotJudge : Verdict::DoesNotHold)
+      << ew[0].reason;
+  // claim 2: the size counts among "most sizes" but cannot be counted for null
+  EXPECT_EQ(ew[1].untestable, std::vector<std::string>{"4 (no well, ill, null run has a value)"});
+  EXPECT_TRUE(has(ew[1].reason, " of 8 sizes")) << ew[1].reason;
+  // claim 3: no adaptive variant has a value at 4
+  EXPECT_EQ(ew[2].untestable, std::vector<std::string>{"4 (no well, ill, null run has a value)"});
+  // claim 4 does not involve the adaptive variants alone: all of its comparisons are made
+  EXPECT_TRUE(ew[3].untestable.empty()) << ew[3].reason;
+  EXPECT_EQ(ew[3].comparisons.size(), 16u);
+
+  // the rule on its own: claim 4 holds on the full run; drop labella's values at 2 robots and it
+  // can no longer hold, though every comparison made is still for
+  ASSERT_EQ(full[3].verdict, Verdict::Holds) << full[3].reason;
+  std::vector<Group> thinned = groups;
+  for (Group& g : thinned)
+    if (g.key.method == "labella" && g.key.swarm_size == 2) g.stats.at("eta_prime").n = 0;
+  const Claim c4 = evaluate_claims(thinned)[3];
+  EXPECT_EQ(c4.verdict, Verdict::CannotJudge) << c4.reason;
+  EXPECT_EQ(c4.counts.n_for, 15);
+  EXPECT_TRUE(has(c4.reason, "15 comparisons: 15 significantly for")) << c4.reason;
+  EXPECT_TRUE(has(c4.reason, "not testable: 1 comparison (labella at 2 (no labella run has a value))")) << c4.reason;
+}
+
 TEST(Report, BatchReportCarriesNumbersAndCounts) {
   const std::string dir = testing::temp_dir("report");
   testing::BatchSpec spec = paper_spec();
