@@ -506,7 +506,11 @@ YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, i
   doc.line_ = line;
   doc.col_offset_ = col_offset;
   try {
-    doc.root_ = YAML::Load(text);
+    // one config per file: a second document (after ---) would be read by nobody
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      config_fail(doc.pos(docs[1].Mark()), "", "a second YAML document (expected one config per file)");
+    if (!docs.empty()) doc.root_ = docs[0];
   } catch (const YAML::DeepRecursion& e) {
     config_fail(doc.pos(e.mark), "", "YAML nested too deeply (got more than " + std::to_string(e.depth()) +
                                          " levels, expected a config a few levels deep)");
@@ -845,6 +849,9 @@ void ConfigBuilder::validate() const {
   if (rn.dir.size() > kMaxDirBytes)
     fail({"render.dir"}, "folder name too long (got " + std::to_string(rn.dir.size()) +
                              " bytes, expected at most " + std::to_string(kMaxDirBytes) + ")");
+  // a NUL would cut the folder's name short, and control bytes do not survive the config as run
+  if (std::any_of(rn.dir.begin(), rn.dir.end(), [](unsigned char ch) { return ch < 0x20 || ch == 0x7f; }))
+    fail({"render.dir"}, "expected a folder name without control characters (got \"" + message_text(rn.dir) + "\")");
   for (size_t i = 0; i < rn.frames_at_s.size(); ++i)
     if (rn.frames_at_s[i] > c.stop.time_limit_s)
       fail({"stop.time_limit_s", "render.frames_at_s"},
