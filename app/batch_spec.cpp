@@ -2,6 +2,8 @@
 #include "app/batch_spec.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -203,12 +205,21 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
   }
   BatchSpec spec;
   spec.path = path;
+  // the name goes into messages, folder names and a Slurm job name (#SBATCH --job-name=...):
+  // letters, digits and _ . + - only; a file name's other characters become _
+  const auto name_char = [](unsigned char ch) { return std::isalnum(ch) || std::strchr("_.+-", ch); };
   spec.name = fs::path(path).stem().string();
+  for (char& ch : spec.name)
+    if (!name_char(static_cast<unsigned char>(ch))) ch = '_';
   if (top.count("name")) {
     const YAML::Node& n = top["name"].value;
     if (!n.IsScalar() || n.Scalar().empty())
       config_fail(doc.pos(n), "name", "expected a non-empty string (got " + describe_node(doc, n) + ")");
-    spec.name = n.Scalar();
+    const std::string& given = n.Scalar();
+    if (given.size() > 100 || !std::all_of(given.begin(), given.end(), [&](char ch) { return name_char(ch); }))
+      config_fail(doc.pos(n), "name",
+                  "expected at most 100 letters, digits, _ . + or - (got " + describe_node(doc, n) + ")");
+    spec.name = given;
   }
 
   // the base config: a file relative to the batch file, then the inline run config on top

@@ -187,6 +187,7 @@ class Runner {
     sigemptyset(&stops);
     sigaddset(&stops, SIGINT);
     sigaddset(&stops, SIGTERM);
+    sigaddset(&stops, SIGHUP);
     ::sigprocmask(SIG_BLOCK, &stops, &old);
     const pid_t pid = ::fork();
     if (pid == 0) {

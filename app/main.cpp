@@ -31,7 +31,7 @@ const Verb kVerbs[] = {
      "                 complete; the old files are deleted then, none of them is kept)\n"
      "  -q, --quiet    no progress line and no closing summary\n"
      "Exit: 0 done, 1 the run or its output failed (a physics monitor, a full disk), 2 bad input,\n"
-     "130/143 stopped by SIGINT/SIGTERM (nothing kept)."},
+     "130/143/129 stopped by SIGINT/SIGTERM/SIGHUP (nothing kept); a closed output pipe stops nothing."},
     {"check", battswarm::cmd_check, "check CONFIG.yaml [key=value ...]        validate only",
      "Validates a run or batch config (and overrides) without running anything.\n"
      "  key=value      overrides (run configs only)\n"
@@ -54,7 +54,7 @@ const Verb kVerbs[] = {
      "Ctrl-C or SIGTERM stops the workers, removes their temporary files and prints what was done\n"
      "and the command that resumes; a second Ctrl-C stops at once.\n"
      "Exit: 0 all ok, 1 some runs failed (runs/<id>.failed) or the batch could not go on, 2 bad\n"
-     "input, 130/143 stopped by SIGINT/SIGTERM."},
+     "input, 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP; a closed output pipe stops nothing."},
     {"merge", battswarm::cmd_merge, "merge [-o OUT] DIR...                    combine shard folders",
      "Combines the shard folders of one batch into one batch folder, with the runs.csv an unsharded\n"
      "batch would have written.\n"

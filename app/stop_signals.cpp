@@ -17,6 +17,7 @@ extern "C" void on_stop_signal(int sig) {
     dfl.sa_handler = SIG_DFL;
     sigaction(SIGINT, &dfl, nullptr);
     sigaction(SIGTERM, &dfl, nullptr);
+    sigaction(SIGHUP, &dfl, nullptr);
   }
 }
 
@@ -36,6 +37,12 @@ void install(int sig) {
 void install_stop_handlers() {
   install(SIGINT);
   install(SIGTERM);
+  install(SIGHUP);  // the terminal went away: stop as cleanly as for SIGTERM
+  // a closed pipe on stdout or stderr (`battswarm batch ... | head`) must not kill the work
+  // with nothing cleaned up: writes to it fail instead, and the results go on into files
+  struct sigaction ign {};
+  ign.sa_handler = SIG_IGN;
+  sigaction(SIGPIPE, &ign, nullptr);
 }
 
 void reset_stop_signals_for_worker() {
@@ -44,6 +51,7 @@ void reset_stop_signals_for_worker() {
   struct sigaction sa {};
   sa.sa_handler = SIG_IGN;
   sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);  // a hangup reaches the whole group too
   sa.sa_handler = SIG_DFL;
   sigaction(SIGTERM, &sa, nullptr);
 }
@@ -55,6 +63,7 @@ const char* signal_name(int sig) {
   switch (sig) {
     case SIGINT: return "SIGINT";
     case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
     default: return "a signal";
   }
 }

@@ -1,4 +1,4 @@
-// SIGINT and SIGTERM as a request to stop, polled by the long loops (a run's ticks, a batch's
+// SIGINT, SIGTERM and SIGHUP as a request to stop, polled by the long loops (a run's ticks, a batch's
 // workers) so that they end cleanly: temporary folders removed, nothing half-written left.
 // The first signal asks; a second one ends at once (the loops poll stop_count() for it); a third
 // meets the default action. A signal ignored when the process started stays ignored (a batch
@@ -7,13 +7,14 @@
 
 namespace battswarm {
 
-// Installs the handlers (again after a fork is harmless).
+// Installs the handlers (again after a fork is harmless), and ignores SIGPIPE: a closed output
+// pipe makes writes fail rather than end the process before it cleans up.
 void install_stop_handlers();
-// In a batch's forked worker, before it runs: SIGINT ignored (a Ctrl-C reaches the whole
-// process group, and the batch decides), SIGTERM default until the run installs its handler,
+// In a batch's forked worker, before it runs: SIGINT and SIGHUP ignored (a Ctrl-C or a hangup
+// reaches the whole process group, and the batch decides), SIGTERM default until the run installs its handler,
 // and no signal counted yet.
 void reset_stop_signals_for_worker();
-// The first stop signal received (SIGINT or SIGTERM), or 0.
+// The first stop signal received (SIGINT, SIGTERM or SIGHUP), or 0.
 int stop_signal();
 // How many stop signals arrived so far.
 int stop_count();

@@ -99,11 +99,11 @@ class Faults : public ::testing::Test {
 TEST_F(Faults, SignalsStopABatchCleanlyAndItsResumeCommandFinishesIt) {
   ASSERT_EQ(run_battswarm({"batch", "tiny.yaml", "-j", "2", "-o", "clean"}, dir.path()).exit_code, 0);
   // four stops of one batch: SIGINT while it prepares, SIGTERM after 2 runs, SIGINT after 4,
-  // SIGTERM after 6; each time the printed command goes on from where it stopped
+  // SIGHUP (the terminal closed) after 6; each time the printed command goes on from where it stopped
   struct Moment {
     int sig, after_runs;
   };
-  const Moment moments[] = {{SIGINT, 0}, {SIGTERM, 2}, {SIGINT, 4}, {SIGTERM, 6}};
+  const Moment moments[] = {{SIGINT, 0}, {SIGTERM, 2}, {SIGINT, 4}, {SIGHUP, 6}};
   std::vector<std::string> args = {"batch", "tiny.yaml", "-j", "2", "-o", "stopped"};
   int mid_run = 0;
   for (size_t k = 0; k < std::size(moments); ++k) {
@@ -120,7 +120,7 @@ TEST_F(Faults, SignalsStopABatchCleanlyAndItsResumeCommandFinishesIt) {
     const int code = batch.wait();
     const std::string out = log_of(log);
     EXPECT_EQ(code, 128 + m.sig) << out;
-    const std::string name = m.sig == SIGINT ? "SIGINT" : "SIGTERM";
+    const std::string name = m.sig == SIGINT ? "SIGINT" : (m.sig == SIGTERM ? "SIGTERM" : "SIGHUP");
     EXPECT_NE(out.find("batch tiny: stopped by " + name + ". Done: " + std::to_string(finished_runs(dir / "stopped")) +
                        " of 8 runs"),
               std::string::npos)
@@ -249,7 +249,7 @@ TEST_F(Faults, ARunRefusesAFolderThatHoldsAnythingUnlessForcedToReplaceARun) {
 }
 
 TEST_F(Faults, SignalsStopARunAndKeepNothing) {
-  for (int sig : {SIGINT, SIGTERM}) {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
     const std::string log = "run" + std::to_string(sig) + ".log";
     // a run that cannot end by itself within the test: resources never run out (4 baseline robots
     // collect the paper's 125 in well under a second of wall time) and the time limit is far away
@@ -260,13 +260,27 @@ TEST_F(Faults, SignalsStopARunAndKeepNothing) {
     run.signal_group(sig);
     EXPECT_EQ(run.wait(), 128 + sig);
     const std::string out = log_of(log);
-    EXPECT_NE(out.find(std::string("battswarm run: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") +
-                       "; the run is not kept (long left as it was)"),
+    const std::string name = sig == SIGINT ? "SIGINT" : (sig == SIGTERM ? "SIGTERM" : "SIGHUP");
+    EXPECT_NE(out.find("battswarm run: interrupted by " + name + "; the run is not kept (long left as it was)"),
               std::string::npos)
         << out;
     EXPECT_FALSE(fs::exists(dir / "long"));
     EXPECT_EQ(temp_files(dir.path()), std::vector<std::string>{});
   }
+}
+
+// A batch whose output pipe closes (`| head`) goes on and finishes: SIGPIPE does not kill it
+// with its temporary files left behind.
+TEST_F(Faults, AClosedOutputPipeDoesNotStopABatch) {
+  ASSERT_EQ(run_battswarm({"batch", "tiny.yaml", "-j", "2", "-o", "clean"}, dir.path()).exit_code, 0);
+  // head reads one byte and exits; the shell waits for the whole pipeline, the batch included
+  const std::string cmd = "cd '" + dir.path().string() + "' && ('" + BATTSWARM_BINARY +
+                          "' batch tiny.yaml -j 2 -o piped 2>&1; echo $? > piped.rc) | head -c 1 > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  EXPECT_EQ(log_of("piped.rc"), "0\n") << "the batch's own exit status";
+  EXPECT_EQ(read_file(dir / "piped/runs.csv"), read_file(dir / "clean/runs.csv"));
+  EXPECT_TRUE(same_files(dir / "piped", dir / "clean"));
+  EXPECT_EQ(temp_files(dir / "piped"), std::vector<std::string>{});
 }
 
 // A physics monitor fails a run loudly, and a batch counts it among its failures.

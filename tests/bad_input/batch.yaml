@@ -14,6 +14,15 @@ cases:
     files: {x.yaml: "base: base.yaml\nsweep:\n  zip: {adaptive.EL_init: [0.2, 0.3], adaptive.C_init: [0.5, 0.4, 0.3]}\n"}
     run: [batch, x.yaml, -o, out]
     message: "x.yaml:3:56: sweep.zip.adaptive.C_init: zipped lists differ in length (got 3, expected 2"
+  - name: name_with_a_newline  # it would end the Slurm script's #SBATCH line and run as a command
+    files: {x.yaml: "name: \"x\\ntouch pwned\"\nbase: base.yaml\n"}
+    run: [slurm, x.yaml, --array, "1", -o, out]
+    message: "x.yaml:1:7: name: expected at most 100 letters, digits, _ . + or - (got \"x\\ntouch pwned\")"
+    absent: [out, pwned]
+  - name: name_with_a_space
+    files: {x.yaml: "name: my sweep\nbase: base.yaml\n"}
+    run: [batch, x.yaml, -o, out]
+    message: "x.yaml:1:7: name: expected at most 100 letters, digits, _ . + or - (got \"my sweep\")"
   - name: bad_seeds
     files: {x.yaml: "base: base.yaml\nseeds: -1\n"}
     run: [batch, x.yaml, -o, out]
