@@ -193,6 +193,22 @@ Manifest parse_manifest(const std::string& csv_text) {
   return m;
 }
 
+std::string finished_run_problem(const fs::path& run_dir) {
+  const fs::path file = run_dir / "summary.csv";
+  std::string text, what;
+  if (!read_text_if_exists(file, text)) {
+    what = "missing";
+  } else if (text.empty() || text.back() != '\n') {
+    what = "cut short (no newline at the end)";
+  } else if (const std::vector<std::string> lines = split_lines(text); lines.size() != 2) {
+    what = "expected a header and one row (got " + std::to_string(lines.size()) + " lines)";
+  } else if (const size_t names = csv_split(lines[0]).size(), cells = csv_split(lines[1]).size(); cells != names) {
+    what = "line 2: " + std::to_string(cells) + " cells, expected " + std::to_string(names);
+  }
+  if (what.empty()) return "";
+  return file.string() + ": " + what + "; delete " + run_dir.string() + " to run it again";
+}
+
 RunsTable runs_csv(const fs::path& dir, const Manifest& manifest,
                    const std::function<bool(int)>& include) {
   RunsTable t;
@@ -216,10 +232,11 @@ RunsTable runs_csv(const fs::path& dir, const Manifest& manifest,
     std::vector<std::string> summary(cols.size());
     std::string text;
     std::error_code ec;
-    if (fs::is_directory(dir / "runs" / id, ec) &&
-        read_text_if_exists(dir / "runs" / id / "summary.csv", text)) {
+    if (fs::is_directory(dir / "runs" / id, ec)) {
+      if (const std::string problem = finished_run_problem(dir / "runs" / id); !problem.empty())
+        throw std::runtime_error(problem);
+      read_text_if_exists(dir / "runs" / id / "summary.csv", text);
       const std::vector<std::string> lines = split_lines(text);
-      if (lines.size() < 2) throw std::runtime_error((dir / "runs" / id / "summary.csv").string() + ": no data row");
       const std::vector<std::string> names = csv_split(lines[0]), cells = csv_split(lines[1]);
       std::map<std::string, std::string> by_name;
       for (size_t c = 0; c < names.size() && c < cells.size(); ++c) by_name[names[c]] = cells[c];

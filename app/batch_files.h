@@ -53,4 +53,10 @@ struct RunsTable {
 RunsTable runs_csv(const std::filesystem::path& batch_dir, const Manifest& manifest,
                    const std::function<bool(int)>& include);
 
+// What is wrong with a finished run's folder runs/<id> (its summary.csv missing, cut short, or
+// not a header and one full row), as "FILE: what; delete DIR to run it again", or "" when it is
+// whole. A run folder appears only once complete (renamed into place), so this is damage done
+// afterwards; runs_csv throws it, and `batch` refuses to resume over it.
+std::string finished_run_problem(const std::filesystem::path& run_dir);
+
 }  // namespace battswarm

@@ -410,6 +410,14 @@ int run_batch(const BatchOptions& o, const Args& args) {
   std::vector<const BatchRun*> todo;
   try {
     std::error_code ec;
+    // a batch goes on in its own folder only: never into a run's, or one with other things in it
+    if (fs::is_directory(o.out, ec) && !fs::is_empty(o.out, ec)) {
+      bool batch_folder = false;
+      for (const char* mark : {"batch.yaml", "version.yaml", "manifest.csv", "runs", "configs"})
+        batch_folder = batch_folder || fs::exists(o.out / mark, ec);
+      if (!batch_folder)
+        throw UsageError(o.out.string() + ": the folder is not empty and holds no batch (an earlier run?); give a new folder");
+    }
     fs::create_directories(o.out / "runs", ec);
     if (!ec) fs::create_directories(o.out / "configs", ec);
     if (ec) throw std::runtime_error("cannot create the output folder " + o.out.string() + ": " + ec.message());
@@ -428,7 +436,10 @@ int run_batch(const BatchOptions& o, const Args& args) {
                   "run " + r->id + "'s resolved config changed since the batch was started (did its base change?)",
                   false);
     for (const BatchRun* r : mine)
-      if (!fs::is_directory(o.out / "runs" / r->id)) todo.push_back(r);
+      if (!fs::is_directory(o.out / "runs" / r->id))
+        todo.push_back(r);
+      else if (const std::string problem = finished_run_problem(o.out / "runs" / r->id); !problem.empty())
+        throw UsageError(problem);  // refused before anything is written: runs.csv stays as it was
     if (reuse)
       todo = reuse_runs(*reuse, todo, o.out, [&](const std::string& l) { append_line(o.out / "jobs.log", utc_now() + " " + l); });
     write_provenance(prov, o.out);
@@ -510,8 +521,12 @@ int run_batch(const BatchOptions& o, const Args& args) {
     }
     progress->finish(runner.ok() + runner.failed(), runner.failed());
 
-    const RunsTable table = runs_csv(o.out, parse_manifest(manifest),
-                                     [&](int i) { return o.shard.contains(i); });
+    // this shard's runs, and any other finished run the folder holds (an earlier batch of another
+    // shard, or unsharded, into the same folder): runs.csv never drops a result it could list
+    const RunsTable table = runs_csv(o.out, parse_manifest(manifest), [&](int i) {
+      std::error_code ec;
+      return o.shard.contains(i) || fs::is_directory(o.out / "runs" / spec.runs[size_t(i)].id, ec);
+    });
     write_text_atomic(o.out / "runs.csv", table.csv);
     runner.log_line("batch end: " + std::to_string(table.ok) + " ok, " + std::to_string(table.failed) + " failed");
     prov.ended_at = utc_now();

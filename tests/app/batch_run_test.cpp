@@ -175,6 +175,52 @@ TEST_F(BatchRun, FoldersOfAnotherBatchOrAChangedBaseAreRefused) {
   EXPECT_NE(b.output.find("resolved config changed"), std::string::npos) << b.output;
 }
 
+// A shard run into a folder that holds other runs (unsharded, or another shard) lists them too:
+// runs.csv never drops a finished run.
+TEST_F(BatchRun, AShardIntoAFolderWithOtherRunsKeepsThemInRunsCsv) {
+  ASSERT_EQ(batch({"-j", "2", "-o", "all"}).exit_code, 0);
+  const std::string complete = read_file(dir / "all/runs.csv");
+  const Result again = batch({"-o", "all", "--shard", "1/2"});
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(read_file(dir / "all/runs.csv"), complete);
+  // two shards into one folder: the second's runs.csv lists both, as the unsharded batch does
+  ASSERT_EQ(batch({"-o", "both", "--shard", "0/2"}).exit_code, 0);
+  ASSERT_EQ(batch({"-o", "both", "--shard", "1/2"}).exit_code, 0);
+  EXPECT_EQ(read_file(dir / "both/runs.csv"), complete);
+}
+
+// A finished run damaged afterwards (its summary.csv cut short) is not taken as done: the resume
+// is refused before anything is written, naming the file.
+TEST_F(BatchRun, AResumeOverADamagedRunIsRefusedAndChangesNothing) {
+  ASSERT_EQ(batch({"-j", "2", "-o", "done"}).exit_code, 0);
+  const fs::path summary = dir / "done/runs" / "method=null,swarm.size=2,seed=0" / "summary.csv";
+  ASSERT_TRUE(fs::exists(summary)) << "run ids changed?";
+  fs::resize_file(summary, fs::file_size(summary) - 5);
+  const std::string runs = read_file(dir / "done/runs.csv");
+  const Result r = batch({"-o", "done", "--resume"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.output, "battswarm batch: done/runs/method=null,swarm.size=2,seed=0/summary.csv: cut short (no newline "
+                      "at the end); delete done/runs/method=null,swarm.size=2,seed=0 to run it again\n");
+  EXPECT_EQ(read_file(dir / "done/runs.csv"), runs);
+  // deleted, it runs again and the batch is whole
+  fs::remove_all(dir / "done/runs/method=null,swarm.size=2,seed=0");
+  const Result fixed = batch({"-o", "done", "--resume"});
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.output;
+  EXPECT_EQ(read_file(dir / "done/runs.csv"), runs);
+}
+
+// `batch -o` into a run's folder (or any folder with other things in it) is refused, as `run -o`
+// refuses a folder that is not empty.
+TEST_F(BatchRun, ABatchIntoARunsFolderIsRefused) {
+  ASSERT_EQ(run_battswarm({"run", "base.yaml", "-o", "r", "--quiet"}, dir.path()).exit_code, 0);
+  const std::string provenance = read_file(dir / "r/provenance.json");
+  const Result b = batch({"-o", "r"});
+  EXPECT_EQ(b.exit_code, 2) << b.output;
+  EXPECT_EQ(b.output, "battswarm batch: r: the folder is not empty and holds no batch (an earlier run?); give a new folder\n");
+  EXPECT_EQ(read_file(dir / "r/provenance.json"), provenance);
+  EXPECT_FALSE(fs::exists(dir / "r/runs"));
+}
+
 TEST_F(BatchRun, AnUnwritableOutputFolderIsAClearError) {
   const Result r = batch({"-o", "/proc/forbidden"});
   EXPECT_EQ(r.exit_code, 1) << r.output;
