@@ -1,11 +1,14 @@
 // battswarm render RUN_DIR [key=value ...]: re-renders a recorded run from RUN_DIR/config.yaml
 // and RUN_DIR/trajectory.bin, without simulating. Bare render keys are shorthand: camera=top
-// means render.camera=top.
+// means render.camera=top. The video and stills replace an earlier render's only when all of
+// them are whole (see LiveRenderer's temp_tag).
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "app/commands.h"
 #include "render/live_renderer.h"
@@ -69,38 +72,41 @@ int cmd_render(const Args& args) {
     return 2;
   }
 
-  // stream the trajectory into the renderer; a bad record still leaves a playable video
-  int exit_code = 0;
+  // the new files are staged under temporary names and replace the earlier render only once
+  // all of them are whole: a bad trajectory or a full disk leaves the earlier one as it was
+  const fs::path out_dir = render_output_dir(cfg, run_dir);
   int samples = 0;
-  LiveRenderer live(cfg, run_dir);
   try {
-    TrajectoryReader reader(traj_file);
+    TrajectoryReader reader(traj_file);  // a bad header fails before any file is created
     if (cfg.render.stride_s < reader.header().stride_s - 1e-9)
       std::fprintf(stderr,
                    "battswarm render: render.stride_s=%g is finer than the trajectory's %g s: one "
                    "frame per recorded sample\n",
                    cfg.render.stride_s, reader.header().stride_s);
+    LiveRenderer live(cfg, run_dir, ".tmp-" + std::to_string(::getpid()));
     Snapshot snap;
     while (reader.next(snap)) {
       ++samples;
       if (live.due(snap.time_s)) live.add(snap);
     }
+    if (samples == 0) throw TrajectoryError(traj_file.string() + ": no samples");
+    live.finish();
+    if (cfg.render.video) live.verify_video();
+    live.commit();
+    if (cfg.render.video)
+      std::printf("%s: %d frames from %d samples (%s, %dx%d, %g fps)\n", live.video_path().c_str(),
+                  live.frames_written(), samples, cfg.render.camera.c_str(), cfg.render.width,
+                  cfg.render.height, cfg.render.fps);
+    if (live.stills_written() > 0)
+      std::printf("%s: %d stills\n", live.out_dir().c_str(), live.stills_written());
   } catch (const TrajectoryError& e) {
-    std::fprintf(stderr, "battswarm render: %s\n", e.what());
-    exit_code = 2;
+    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
+    return 1;
   }
-  live.finish();
-  if (cfg.render.video)
-    std::printf("%s: %d frames from %d samples (%s, %dx%d, %g fps)\n", live.video_path().c_str(),
-                live.frames_written(), samples, cfg.render.camera.c_str(), cfg.render.width,
-                cfg.render.height, cfg.render.fps);
-  if (live.stills_written() > 0)
-    std::printf("%s: %d stills\n", live.out_dir().c_str(), live.stills_written());
-  if (samples == 0 && exit_code == 0) {
-    std::fprintf(stderr, "battswarm render: %s: no samples\n", traj_file.c_str());
-    exit_code = 1;
-  }
-  return exit_code;
+  return 0;
 }
 
 }  // namespace battswarm

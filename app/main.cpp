@@ -80,6 +80,7 @@ const Verb kVerbs[] = {
      "(study.md in their parent folder, or FILE with -o)."},
     {"render", battswarm::cmd_render, "render RUN_DIR [camera=...] [key=value ...]   re-render a run",
      "Renders a recorded run (its trajectory.bin) again, without simulating: video and stills.\n"
+     "The new files replace an earlier render only once all of them are whole.\n"
      "  camera=top|overview|follow   the camera\n"
      "  key=value                    render.* overrides (render.dir, render.width, ...)"},
 };

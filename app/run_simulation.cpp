@@ -4,11 +4,6 @@
 #include <memory>
 #include <optional>
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <opencv2/videoio.hpp>
-
 #include "app/progress.h"
 #include "app/provenance.h"
 #include "app/stop_signals.h"
@@ -26,28 +21,6 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   if (!f) throw std::runtime_error(file.string() + ": cannot open for writing");
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error(file.string() + ": write failed (disk full?)");
-}
-
-// OpenCV's writer reports no write errors (a full disk leaves a video without its index): read
-// the file back and count its frames.
-void verify_video(const LiveRenderer& renderer) {
-  const std::filesystem::path file = renderer.video_path();
-  // FFmpeg logs a broken file to stderr itself; our one line says it better
-  std::fflush(stderr);
-  const int saved = ::dup(2), null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-  if (null_fd >= 0) ::dup2(null_fd, 2);
-  int frames = -1;
-  {
-    cv::VideoCapture check(file.string(), cv::CAP_FFMPEG);
-    if (check.isOpened()) frames = int(check.get(cv::CAP_PROP_FRAME_COUNT));
-  }
-  if (saved >= 0) ::dup2(saved, 2);
-  for (int fd : {saved, null_fd})
-    if (fd >= 0) ::close(fd);
-  if (frames != renderer.frames_written())
-    throw std::runtime_error(file.string() + ": the video is incomplete (" + std::to_string(renderer.frames_written()) +
-                             " frames written, " + (frames < 0 ? std::string("unreadable") : std::to_string(frames) + " readable") +
-                             "; disk full?)");
 }
 
 }  // namespace
@@ -104,7 +77,7 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   if (trajectory) trajectory->close();
   if (renderer) {
     renderer->finish();
-    if (config.render.video) verify_video(*renderer);
+    if (config.render.video) renderer->verify_video();
   }
   const RunSummary summary = recorder.finish(world);
   prov.ended_at = utc_now();

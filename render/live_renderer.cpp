@@ -8,6 +8,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <opencv2/imgcodecs.hpp>
 
 namespace battswarm {
@@ -18,14 +21,35 @@ std::filesystem::path render_output_dir(const RunConfig& cfg, const std::filesys
   return d.is_absolute() ? d : run_dir / d;
 }
 
+namespace {
+
+// cv::imwrite does not report a short write (a full disk leaves a truncated PNG): encode in
+// memory, write with checks.
+void write_png(const std::filesystem::path& file, const std::filesystem::path& named, const cv::Mat& frame) {
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", frame, png)) throw std::runtime_error(named.string() + ": cannot encode PNG");
+  std::FILE* f = std::fopen(file.c_str(), "wb");
+  if (!f) throw std::runtime_error(named.string() + ": cannot write PNG");
+  const bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(named.string() + ": cannot write PNG (disk full?)");
+}
+
+}  // namespace
+
 std::string LiveRenderer::still_name(double time_s) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "frame_%09.2f.png", time_s);
   return buf;
 }
 
-LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir)
-    : cfg_(cfg), out_dir_(render_output_dir(cfg, run_dir)), stills_at_(cfg.render.frames_at_s) {
+std::filesystem::path LiveRenderer::staged(const std::filesystem::path& file) const {
+  if (temp_tag_.empty()) return file;
+  // the tag goes before the extension: FFmpeg picks the container by it
+  return file.parent_path() / (file.stem().string() + temp_tag_ + file.extension().string());
+}
+
+LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir, const std::string& temp_tag)
+    : cfg_(cfg), out_dir_(render_output_dir(cfg, run_dir)), temp_tag_(temp_tag), stills_at_(cfg.render.frames_at_s) {
   parse_camera(cfg.render.camera);  // throws on an unknown camera before any work is done
   std::sort(stills_at_.begin(), stills_at_.end());
   std::error_code ec;
@@ -33,15 +57,20 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
   if (ec) throw std::runtime_error(out_dir_.string() + ": cannot create folder: " + ec.message());
   if (cfg.render.video) {
     const cv::Size size(cfg.render.width, cfg.render.height);
+    const std::filesystem::path file = staged(video_path());
     for (const char* cc : {"avc1", "mp4v"}) {
       fourcc_ = cv::VideoWriter::fourcc(cc[0], cc[1], cc[2], cc[3]);
-      if (video_.open(video_path().string(), cv::CAP_FFMPEG, fourcc_, cfg.render.fps, size, true))
+      if (video_.open(file.string(), cv::CAP_FFMPEG, fourcc_, cfg.render.fps, size, true))
         break;
       std::fprintf(stderr, "render: %s: codec %s unavailable%s\n", video_path().c_str(), cc,
                    cc[0] == 'a' ? ", trying mp4v" : "");
     }
-    if (!video_.isOpened())
+    if (!video_.isOpened()) {
+      std::error_code ec;
+      if (!temp_tag_.empty()) std::filesystem::remove(file, ec);
       throw std::runtime_error(video_path().string() + ": cannot open a video writer");
+    }
+    if (!temp_tag_.empty()) staged_.push_back(video_path());
     for (cv::Mat& m : slots_) m.create(size, CV_8UC3);
     encoder_ = std::thread(&LiveRenderer::encode_loop, this);
   }
@@ -74,6 +103,9 @@ LiveRenderer::~LiveRenderer() {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render: %s: %s\n", video_path().c_str(), e.what());
   }
+  // not committed: the earlier files stay, the unfinished ones go
+  std::error_code ec;
+  for (const std::filesystem::path& f : staged_) std::filesystem::remove(staged(f), ec);
 }
 
 bool LiveRenderer::video_due(double t) const {
@@ -106,7 +138,8 @@ void LiveRenderer::add(const Snapshot& snap) {
   }
   while (still_due(t)) {
     const std::filesystem::path png = out_dir_ / still_name(stills_at_[next_still_]);
-    if (!cv::imwrite(png.string(), frame)) throw std::runtime_error(png.string() + ": cannot write PNG");
+    if (!temp_tag_.empty()) staged_.push_back(png);  // before writing: a partial file goes too
+    write_png(staged(png), png, frame);
     ++stills_;
     ++next_still_;
   }
@@ -123,6 +156,37 @@ void LiveRenderer::finish() {
   }
   if (video_.isOpened()) video_.release();
   if (encode_error_) std::rethrow_exception(std::exchange(encode_error_, nullptr));
+}
+
+void LiveRenderer::verify_video() const {
+  const std::filesystem::path file = staged(video_path());
+  // FFmpeg logs a broken file to stderr itself; our one line says it better
+  std::fflush(stderr);
+  const int saved = ::dup(2), null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null_fd >= 0) ::dup2(null_fd, 2);
+  int frames = -1;
+  {
+    cv::VideoCapture check(file.string(), cv::CAP_FFMPEG);
+    if (check.isOpened()) frames = int(check.get(cv::CAP_PROP_FRAME_COUNT));
+  }
+  if (saved >= 0) ::dup2(saved, 2);
+  for (int fd : {saved, null_fd})
+    if (fd >= 0) ::close(fd);
+  if (frames != frames_)
+    throw std::runtime_error(video_path().string() + ": the video is incomplete (" + std::to_string(frames_) +
+                             " frames written, " + (frames < 0 ? std::string("unreadable") : std::to_string(frames) + " readable") +
+                             "; disk full?)");
+}
+
+void LiveRenderer::commit() {
+  // newest first, so the video (staged at construction) moves last; a rename needs no room
+  while (!staged_.empty()) {
+    const std::filesystem::path f = staged_.back();
+    std::error_code ec;
+    std::filesystem::rename(staged(f), f, ec);
+    if (ec) throw std::runtime_error(f.string() + ": cannot move " + staged(f).filename().string() + " into place: " + ec.message());
+    staged_.pop_back();
+  }
 }
 
 }  // namespace battswarm

@@ -1,6 +1,8 @@
 // What the run loop (and `battswarm render`) calls: renders snapshots to video.mp4 at
 // render.stride_s and to PNG stills at render.frames_at_s, straight from memory (no frame
 // folder, never /tmp). Output folder: render.dir relative to the run folder, or the run folder.
+// `battswarm render` writes into a folder that may hold an earlier render, so it stages its
+// files under temporary names and moves them into place only once all of them are whole.
 #pragma once
 
 #include <condition_variable>
@@ -23,8 +25,11 @@ namespace battswarm {
 class LiveRenderer {
  public:
   // Checks the camera name, creates the output folder and opens the video (H.264 "avc1",
-  // falling back to "mp4v"). Throws std::runtime_error naming the file on failure.
-  LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir);
+  // falling back to "mp4v"). Throws std::runtime_error naming the file on failure. With a
+  // non-empty `temp_tag` (".tmp-PID"), every file is written under a temporary name
+  // (video.tmp-PID.mp4, frame_....tmp-PID.png) until commit(); the destructor removes the
+  // temporaries commit() did not move.
+  LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir, const std::string& temp_tag = "");
   ~LiveRenderer();
   LiveRenderer(const LiveRenderer&) = delete;
   LiveRenderer& operator=(const LiveRenderer&) = delete;
@@ -37,6 +42,13 @@ class LiveRenderer {
   // Waits for the encoder, closes the video. Called by the destructor too. Throws if encoding
   // failed.
   void finish();
+  // After finish(): reads the video back and throws std::runtime_error ("<video>: the video is
+  // incomplete (...; disk full?)") unless it holds every frame written, since OpenCV's writer
+  // reports no write errors (a full disk leaves a video without its index).
+  void verify_video() const;
+  // After finish() (and verify_video()): renames the temporary files onto their final names.
+  // Throws std::runtime_error on a failed rename. Does nothing without a temp_tag.
+  void commit();
 
   const std::filesystem::path& out_dir() const { return out_dir_; }
   std::filesystem::path video_path() const { return out_dir_ / "video.mp4"; }
@@ -48,12 +60,16 @@ class LiveRenderer {
   static std::string still_name(double time_s);
 
  private:
+  // Where a file with final name `file` is written until commit().
+  std::filesystem::path staged(const std::filesystem::path& file) const;
   bool video_due(double t) const;
   bool still_due(double t) const;
   void encode_loop();
 
   RunConfig cfg_;
   std::filesystem::path out_dir_;
+  std::string temp_tag_;
+  std::vector<std::filesystem::path> staged_;  // final names of the files still under temporary ones
   std::unique_ptr<GlRenderer> gl_;  // created at the first frame (a run may never need one)
   Scene scene_;
   cv::VideoWriter video_;

@@ -1,12 +1,16 @@
 // Faults survived with nothing lost, through the real binary: SIGINT and SIGTERM on a batch at
 // several moments, kill -9 at a dozen, a run into a folder that holds something, full and
-// read-only disks (real tmpfs mounts), and physics monitors failing runs and batches.
+// read-only disks (real tmpfs mounts), physics monitors failing runs and batches, and renders
+// from bad trajectories or onto a full disk.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <csignal>
 #include <cstring>
 #include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <sys/mount.h>
 #include <sys/resource.h>
@@ -371,6 +375,86 @@ TEST_F(Faults, AVideoCutShortByAFullDiskFailsTheRun) {
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "disk/v"));
   EXPECT_EQ(temp_files(dir / "disk"), std::vector<std::string>{});
+}
+
+// A recorded 20 s run of 4 robots with its live video (41 frames) and a still at 5 s.
+std::vector<std::string> recorded_run(const fs::path& out) {
+  return run_args(out, {"stop.time_limit_s=20", "output.trajectory=true", "render.video=true", "render.width=160",
+                        "render.height=120", "render.frames_at_s=[5]"});
+}
+
+int video_frames(const fs::path& file) {
+  cv::VideoCapture v(file.string(), cv::CAP_FFMPEG);
+  return v.isOpened() ? int(v.get(cv::CAP_PROP_FRAME_COUNT)) : -1;
+}
+
+TEST_F(Faults, ABadTrajectoryFailsARenderAndLeavesTheEarlierOneAsItWas) {
+  ASSERT_EQ(run_battswarm(recorded_run("tr"), dir.path()).exit_code, 0);
+  ASSERT_EQ(video_frames(dir / "tr/video.mp4"), 41);
+  const std::string traj = read_file(dir / "tr/trajectory.bin");
+  const size_t first_record = traj.find("SNAP");
+  ASSERT_NE(first_record, std::string::npos);
+  struct Bad {
+    const char* name;
+    std::string bytes, says;
+  };
+  const Bad bad[] = {
+      {"truncated", traj.substr(0, traj.size() - 7), "record 40 at byte "},
+      {"bad magic", "XXXXXXXX" + traj.substr(8), "not a battswarm trajectory (bad magic)"},
+      {"empty", "", "truncated header"},
+      {"header only", traj.substr(0, first_record), "no samples"},
+  };
+  for (const Bad& b : bad) {
+    SCOPED_TRACE(b.name);
+    fs::remove_all(dir / "tr2");
+    fs::copy(dir / "tr", dir / "tr2", fs::copy_options::recursive);
+    write_file(dir / "tr2/trajectory.bin", b.bytes);
+    const auto before = tree_files(dir / "tr2", {});
+    // another size and a second still: every file would change if anything were written
+    const Result r = run_battswarm({"render", "tr2", "width=320", "height=240", "frames_at_s=[5,10]"}, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_EQ(r.output.rfind("battswarm render: tr2/trajectory.bin: ", 0), 0u) << r.output;
+    EXPECT_NE(r.output.find(b.says), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("nothing rendered (tr2 left as it was)"), std::string::npos) << r.output;
+    EXPECT_TRUE(tree_files(dir / "tr2", {}) == before) << "the earlier video and still must stay as they were";
+    EXPECT_EQ(temp_files(dir / "tr2"), std::vector<std::string>{});
+  }
+  // a good trajectory replaces them: the whole video, both stills, no temporaries left
+  const Result ok = run_battswarm({"render", "tr", "width=320", "height=240", "frames_at_s=[5,10]"}, dir.path());
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_EQ(ok.output, "tr/video.mp4: 41 frames from 41 samples (overview, 320x240, 30 fps)\ntr: 2 stills\n");
+  cv::VideoCapture v((dir / "tr/video.mp4").string(), cv::CAP_FFMPEG);
+  EXPECT_EQ(int(v.get(cv::CAP_PROP_FRAME_COUNT)), 41);
+  EXPECT_EQ(int(v.get(cv::CAP_PROP_FRAME_WIDTH)), 320);
+  EXPECT_EQ(cv::imread((dir / "tr/frame_000005.00.png").string()).cols, 320);
+  EXPECT_EQ(cv::imread((dir / "tr/frame_000010.00.png").string()).cols, 320);
+  EXPECT_EQ(temp_files(dir / "tr"), std::vector<std::string>{});
+}
+
+TEST_F(Faults, ARenderCutShortByAFullDiskFailsAndLeavesTheEarlierOneAsItWas) {
+  ASSERT_EQ(run_battswarm(recorded_run("tr"), dir.path()).exit_code, 0);
+  Tmpfs disk(dir / "disk", "size=400k");
+  if (!disk.mounted()) GTEST_SKIP() << disk.reason;
+  fs::copy(dir / "tr", dir / "disk/tr", fs::copy_options::recursive);
+  const auto before = tree_files(dir / "disk/tr", {});
+  fill_until(dir / "disk", 8 * 1024);
+  // 41 frames at 640x480 need far more than the 8 kB left; without stills the video is what
+  // fails (read back: OpenCV reports no write error), with the still at 5 s the PNG does first
+  const std::pair<std::string, std::string> cases[] = {
+      {"frames_at_s=[]", "battswarm render: disk/tr/video.mp4: the video is incomplete (41 frames written, "},
+      {"frames_at_s=[5]", "battswarm render: disk/tr/frame_000005.00.png: cannot write PNG (disk full?)"}};
+  for (const auto& [stills, says] : cases) {
+    SCOPED_TRACE(stills);
+    const Result r = run_battswarm({"render", "disk/tr", "width=640", "height=480", stills}, dir.path());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_EQ(r.output.rfind(says, 0), 0u) << r.output;
+    EXPECT_NE(r.output.find("nothing rendered (disk/tr left as it was)"), std::string::npos) << r.output;
+    EXPECT_TRUE(tree_files(dir / "disk/tr", {}) == before) << "the earlier video and still must stay as they were";
+    EXPECT_EQ(video_frames(dir / "disk/tr/video.mp4"), 41);
+    EXPECT_EQ(temp_files(dir / "disk"), std::vector<std::string>{});
+  }
 }
 
 TEST_F(Faults, AFileSizeLimitFailsARunCleanlyToo) {
