@@ -241,10 +241,14 @@ std::optional<double> CsvTable::num_opt(size_t r, size_t c) const {
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || s.find_first_of(" \t") != std::string::npos)
+  // the recorders print decimals only: strtod's hexadecimal floats are garbage here
+  if (end != s.c_str() + s.size() || s.find_first_of(" \txX") != std::string::npos)
     throw InputError(where(r, c) + ": expected a number, got \"" + message_text(s) + "\"");
   if (errno == ERANGE && std::isinf(v))
     throw InputError(where(r, c) + ": number out of range \"" + message_text(s) + "\"");
+  // nan and inf are never recorded (a run that produced one fails its physics monitor)
+  if (!std::isfinite(v))
+    throw InputError(where(r, c) + ": expected a finite number, got \"" + message_text(s) + "\"");
   return v;
 }
 
@@ -260,9 +264,32 @@ long long CsvTable::integer(size_t r, size_t c) const {
   errno = 0;
   char* end = nullptr;
   const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (end != s.c_str() + s.size() || errno == ERANGE)
+  if (end != s.c_str() + s.size() || errno == ERANGE || s.find_first_of(" \t") != std::string::npos)
     throw InputError(where(r, c) + ": expected an integer, got \"" + message_text(s) + "\"");
   return v;
+}
+
+uint64_t CsvTable::id(size_t r, size_t c) const {
+  const std::string& s = cells_[r][c];
+  if (s.empty()) throw InputError(where(r, c) + ": empty cell where a non-negative integer is required");
+  // digits only: strtoull would take a sign (and wrap "-7"), spaces and a leading "+"
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+  if (s.find_first_not_of("0123456789") != std::string::npos || end != s.c_str() + s.size())
+    throw InputError(where(r, c) + ": expected a non-negative integer, got \"" + message_text(s) + "\"");
+  if (errno == ERANGE)
+    throw InputError(where(r, c) + ": integer out of range \"" + message_text(s) + "\" (at most 18446744073709551615)");
+  return v;
+}
+
+void CsvTable::require_ascending(size_t c) const {
+  for (size_t r = 1; r < rows(); ++r) {
+    const double prev = num(r - 1, c), cur = num(r, c);
+    if (cur < prev)
+      throw InputError(where(r, c) + ": " + message_text(cells_[r][c]) + " is before the previous row's " +
+                       message_text(cells_[r - 1][c]) + " (the column must not go backwards)");
+  }
 }
 
 void write_csv(const std::string& path, const std::vector<std::string>& header,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -49,12 +50,20 @@ class CsvTable {
   void require(const std::vector<std::string>& names) const;
 
   const std::string& str(size_t r, size_t c) const { return cells_[r][c]; }
-  // A number; throws InputError "file:line: column 'x': ..." on an empty or malformed cell.
+  // A finite number; throws InputError "file:line: column 'x': ..." on an empty or malformed cell
+  // and on nan or inf.
   double num(size_t r, size_t c) const;
-  // A number, or nullopt for an empty cell ("not applicable"); malformed cells throw.
+  // A finite number, or nullopt for an empty cell ("not applicable"); malformed cells, nan and
+  // inf throw.
   std::optional<double> num_opt(size_t r, size_t c) const;
   // An integer (e.g. counts, swarm sizes); throws on an empty, malformed or fractional cell.
   long long integer(size_t r, size_t c) const;
+  // An id, seed or tick: digits only, up to 2^64 - 1; throws on an empty cell, a sign (a negative
+  // id), a fraction or anything else.
+  uint64_t id(size_t r, size_t c) const;
+  // Throws "file:line: column 'x': ..." at the first row whose number in column c is less than the
+  // row before's (a time column that goes backwards), or whose cell is not a number.
+  void require_ascending(size_t c) const;
   // "file:line: column 'name'" for row r, column c: the prefix of every cell error.
   std::string where(size_t r, size_t c) const;
 

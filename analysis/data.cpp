@@ -62,6 +62,11 @@ namespace {
 bool is_method_key(const std::string& k) { return k == "method"; }
 bool is_size_key(const std::string& k) { return k == "swarm.size" || k == "swarm_size"; }
 bool is_seed_key(const std::string& k) { return k == "seed"; }
+// summary columns the simulation writes as whole counts (%d, %lld, %llu): digits only
+bool is_count(const std::string& k) {
+  return k == "seed" || k == "ticks" || k == "resources_collected" || k == "robots_lost" || k == "robots_retired" ||
+         k == "rounds";
+}
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -180,6 +185,8 @@ BatchData load_batch(const std::string& dir) {
         if (is_ew) {
           v = t.num_opt(r, summary_col(name));
           ew_empty += !v;
+        } else if (is_count(name)) {
+          v = double(t.id(r, summary_col(name)));
         } else {
           v = t.num(r, summary_col(name));
         }
@@ -189,7 +196,8 @@ BatchData load_batch(const std::string& dir) {
       if (b.has_added_columns && ew_empty != 0 && ew_empty != int(ew.size()))
         throw InputError(t.where(r, summary_col(ew.front())) + ": the equal-work cells (" + join(ew) +
                          ") must be all empty (the count was never reached) or all filled");
-      row.seed = t.integer(r, summary_col("seed"));
+      // a seed is a uint64 (config.seed); kept as its bit pattern, which only pairs runs by equality
+      row.seed = static_cast<long long>(t.id(r, summary_col("seed")));
       if (row.values.at("resources_collected") > 0)
         row.values["energy_per_resource"] = row.values.at("energy_used") / row.values.at("resources_collected");
     } else if (row.status == "failed" || row.status == "missing") {

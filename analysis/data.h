@@ -32,7 +32,7 @@ struct RunRow {
   std::string status;              // ok | failed | missing (so in runs.csv, or in manifest.csv only)
   std::string method;              // from the summary; for failed/missing runs from a swept key
   long long swarm_size = 0;        // robots; 0 when a failed run's size is unknown
-  long long seed = -1;             // the run's seed (its summary); -1 for failed/missing runs
+  long long seed = -1;             // the run's seed (its summary, a uint64's bits); -1 for failed/missing runs
   std::vector<std::string> extra;  // values of BatchData::extra_keys
   // measure_names() -> value, ok runs only; a measure the run lacks (not recorded, or an
   // equal-work count never reached, or energy per resource with r = 0) is absent

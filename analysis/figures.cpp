@@ -14,6 +14,7 @@
 #include "analysis/data.h"
 #include "analysis/factors.h"
 #include "analysis/sensitivity.h"
+#include "sim/message_text.h"
 
 namespace battswarm::analysis {
 
@@ -253,6 +254,44 @@ std::optional<Figure> sensitivity_figure(const BatchData& batch, const std::vect
 
 // ---- run figures ----
 
+// timeseries.csv with every cell of its columns a finite number, ticks counts, and neither tick
+// nor time_s going back from row to row (one row per simulated second, in time order)
+CsvTable read_timeseries(const std::string& path) {
+  CsvTable ts = CsvTable::read(path);
+  const std::vector<std::string> cols = {"tick", "time_s", "searching", "collecting", "retreating", "charging",
+                                         "resting", "retired", "lost", "resources_collected", "energy_in",
+                                         "energy_used", "energy_left"};
+  ts.require(cols);
+  for (const auto& name : cols)
+    for (size_t r = 0, c = ts.col(name); r < ts.rows(); ++r) ts.num(r, c);
+  const size_t tick = ts.col("tick");
+  for (size_t r = 0; r < ts.rows(); ++r) ts.id(r, tick);
+  ts.require_ascending(tick);
+  ts.require_ascending(ts.col("time_s"));
+  return ts;
+}
+
+// rounds.csv with the columns the thresholds figure reads checked in every robot's rows (not only
+// the ones drawn): finite numbers, robot and round ids, and no round that returns before it leaves
+CsvTable read_rounds(const std::string& path) {
+  CsvTable rd = CsvTable::read(path);
+  const std::vector<std::string> cols = {"robot", "round", "t_leave_s", "t_return_s", "EL_before", "C_before",
+                                         "EL_after", "EU_after"};
+  rd.require(cols);
+  for (const auto& name : cols)
+    for (size_t r = 0, c = rd.col(name); r < rd.rows(); ++r) rd.num(r, c);
+  const size_t c_robot = rd.col("robot"), c_round = rd.col("round"), c_leave = rd.col("t_leave_s"),
+               c_ret = rd.col("t_return_s");
+  for (size_t r = 0; r < rd.rows(); ++r) {
+    rd.id(r, c_robot);
+    rd.id(r, c_round);
+    if (rd.num(r, c_ret) < rd.num(r, c_leave))
+      throw InputError(rd.where(r, c_ret) + ": " + message_text(rd.str(r, c_ret)) + " is before t_leave_s " +
+                       message_text(rd.str(r, c_leave)) + " (time must not go backwards)");
+  }
+  return rd;
+}
+
 Figure resources_figure(const CsvTable& ts) {
   Figure fig;
   fig.chart.xlabel = "time (s)";
@@ -314,8 +353,8 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
                c_ret = rd.col("t_return_s"), c_elb = rd.col("EL_before"), c_cb = rd.col("C_before"),
                c_ela = rd.col("EL_after"), c_eua = rd.col("EU_after");
   // rounds per robot, in round order; the first kMaxThresholdRobots robot ids are shown
-  std::map<long long, std::vector<size_t>> by_robot;
-  for (size_t i = 0; i < rd.rows(); ++i) by_robot[rd.integer(i, c_robot)].push_back(i);
+  std::map<uint64_t, std::vector<size_t>> by_robot;
+  for (size_t i = 0; i < rd.rows(); ++i) by_robot[rd.id(i, c_robot)].push_back(i);
   if (int(by_robot.size()) > kMaxThresholdRobots)
     notes.push_back("thresholds: showing the first " + std::to_string(kMaxThresholdRobots) + " of " +
                     std::to_string(by_robot.size()) + " robots");
@@ -327,7 +366,7 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
   int shown = 0;
   for (auto& [robot, rows] : by_robot) {
     if (shown++ >= kMaxThresholdRobots) break;
-    std::sort(rows.begin(), rows.end(), [&](size_t a, size_t b) { return rd.integer(a, c_round) < rd.integer(b, c_round); });
+    std::sort(rows.begin(), rows.end(), [&](size_t a, size_t b) { return rd.id(a, c_round) < rd.id(b, c_round); });
     Series lo, up;
     lo.color = oi::kBlue;
     up.color = oi::kVermillion;
@@ -496,36 +535,29 @@ PlotResult plot_dir(const std::string& dir, const std::string& figure, const std
     }
     return res;
   }
+  // every file a figure needs is read and checked before the first figure is written
   const std::string ts_path = (fs::path(dir) / "timeseries.csv").string();
-  const std::string rd_path = (fs::path(dir) / "rounds.csv").string();
-  std::optional<CsvTable> ts;
-  auto timeseries = [&]() -> const CsvTable& {
-    if (!ts) {
-      ts = CsvTable::read(ts_path);
-      ts->require({"tick", "time_s", "searching", "collecting", "retreating", "charging", "resting", "retired",
-                   "lost", "resources_collected", "energy_in", "energy_used", "energy_left"});
-    }
-    return *ts;
-  };
+  std::optional<CsvTable> ts, rd;
+  if (wanted("resources") || wanted("energy") || wanted("states")) ts = read_timeseries(ts_path);
+  double t_end = kNaN;
+  if (wanted("thresholds")) {
+    rd = read_rounds((fs::path(dir) / "rounds.csv").string());
+    const CsvTable summary = CsvTable::read((fs::path(dir) / "summary.csv").string());
+    if (summary.rows() == 1) t_end = summary.num(0, summary.col("sim_seconds"));
+  }
   for (const char* name : {"resources", "energy"}) {
     if (!wanted(name)) continue;
-    if (timeseries().rows() == 0) {
+    if (ts->rows() == 0) {
       res.notes.push_back(std::string(name) + ": skipped, " + ts_path + " has no rows");
       continue;
     }
-    emit(std::string(name) == "resources" ? resources_figure(timeseries()) : energy_figure(timeseries()), dir, name,
-         formats, res);
+    emit(std::string(name) == "resources" ? resources_figure(*ts) : energy_figure(*ts), dir, name, formats, res);
   }
-  if (wanted("thresholds")) {
-    const CsvTable rd = CsvTable::read(rd_path);
-    rd.require({"robot", "round", "t_leave_s", "t_return_s", "EL_before", "C_before", "EL_after", "EU_after"});
-    const CsvTable summary = CsvTable::read((fs::path(dir) / "summary.csv").string());
-    const double t_end = summary.rows() == 1 ? summary.num(0, summary.col("sim_seconds")) : kNaN;
-    if (auto fig = thresholds_figure(rd, t_end, res.notes)) emit(*fig, dir, "thresholds", formats, res);
-  }
-  if (wanted("states") && timeseries().rows() == 0) res.notes.push_back("states: skipped, " + ts_path + " has no rows");
+  if (rd)
+    if (auto fig = thresholds_figure(*rd, t_end, res.notes)) emit(*fig, dir, "thresholds", formats, res);
+  if (wanted("states") && ts->rows() == 0) res.notes.push_back("states: skipped, " + ts_path + " has no rows");
   else if (wanted("states"))
-    if (auto fig = states_figure(timeseries(), res.notes)) emit(*fig, dir, "states", formats, res);
+    if (auto fig = states_figure(*ts, res.notes)) emit(*fig, dir, "states", formats, res);
   return res;
 }
 

@@ -237,6 +237,13 @@ std::string run_report(const std::string& dir) {
       needed.push_back(c);
   t.require(needed);
   if (t.rows() != 1) throw InputError(path + ": expected one row, got " + std::to_string(t.rows()));
+  // the table shows the cells as written, so each must be what its column holds (nan and inf never are)
+  for (const auto& c : summary_columns()) {
+    if (!t.has(c) || c == "method" || c == "stop_reason") continue;
+    const bool ew = std::find(equal_work_columns().begin(), equal_work_columns().end(), c) != equal_work_columns().end();
+    if (!ew) t.num(0, t.col(c));
+    else t.num_opt(0, t.col(c));
+  }
   std::ostringstream md;
   md << "# battswarm report: " << dir << " (one run)\n\n| key | value |\n| --- | --- |\n";
   for (const auto& c : summary_columns())

@@ -54,6 +54,45 @@ TEST(Csv, MalformedCellNamesColumn) {
   EXPECT_NE(frac.find("m.csv:5: column 'eta': expected an integer"), std::string::npos) << frac;
 }
 
+TEST(Csv, NonFiniteAndHexNumbersAreRefused) {
+  const CsvTable t = CsvTable::parse("eta\nnan\ninf\n-Infinity\nNAN(1)\n0x1p3\n1e999\n1e308\n1.7976931348623157e308\n4.9e-324\n",
+                                     "n.csv");
+  for (size_t r : {0u, 1u, 2u, 3u}) {
+    const std::string e = error_of([&] { t.num_opt(r, 0); });
+    EXPECT_EQ(e, "n.csv:" + std::to_string(r + 2) + ": column 'eta': expected a finite number, got \"" + t.str(r, 0) + "\"");
+  }
+  EXPECT_EQ(error_of([&] { t.num(4, 0); }), "n.csv:6: column 'eta': expected a number, got \"0x1p3\"");
+  EXPECT_EQ(error_of([&] { t.num(5, 0); }), "n.csv:7: column 'eta': number out of range \"1e999\"");
+  // huge and tiny finite numbers are numbers
+  EXPECT_DOUBLE_EQ(t.num(6, 0), 1e308);
+  EXPECT_DOUBLE_EQ(t.num(7, 0), 1.7976931348623157e308);
+  EXPECT_GT(t.num(8, 0), 0);
+}
+
+TEST(Csv, IdsAreDigitsOnly) {
+  const CsvTable t = CsvTable::parse("robot\n0\n18446744073709551615\n-7\n+3\n 3\n2.0\n18446744073709551616\n", "i.csv");
+  EXPECT_EQ(t.id(0, 0), 0u);
+  EXPECT_EQ(t.id(1, 0), 18446744073709551615ull);  // the largest seed a config may hold
+  EXPECT_EQ(error_of([&] { t.id(2, 0); }), "i.csv:4: column 'robot': expected a non-negative integer, got \"-7\"");
+  EXPECT_NE(error_of([&] { t.id(3, 0); }).find("i.csv:5: column 'robot': expected a non-negative integer"), std::string::npos);
+  EXPECT_NE(error_of([&] { t.id(4, 0); }).find("i.csv:6: column 'robot': expected a non-negative integer"), std::string::npos);
+  EXPECT_NE(error_of([&] { t.id(5, 0); }).find("i.csv:7: column 'robot': expected a non-negative integer"), std::string::npos);
+  EXPECT_NE(error_of([&] { t.id(6, 0); }).find("i.csv:8: column 'robot': integer out of range"), std::string::npos);
+  EXPECT_NE(error_of([] { CsvTable::parse("a,robot\n1,\n", "e.csv").id(0, 1); }).find("e.csv:2: column 'robot': empty cell"),
+            std::string::npos);
+  // integer() refuses a leading space as it does a trailing one
+  EXPECT_NE(error_of([&] { t.integer(4, 0); }).find("i.csv:6: column 'robot': expected an integer"), std::string::npos);
+}
+
+TEST(Csv, AscendingColumnNamesTheRowThatGoesBack) {
+  EXPECT_NO_THROW(CsvTable::parse("t\n0\n1\n1\n2.5\n", "a.csv").require_ascending(0));
+  EXPECT_EQ(error_of([] { CsvTable::parse("t\n0\n2\n1.5\n3\n", "a.csv").require_ascending(0); }),
+            "a.csv:4: column 't': 1.5 is before the previous row's 2 (the column must not go backwards)");
+  EXPECT_NE(error_of([] { CsvTable::parse("t\n0\nnan\n", "a.csv").require_ascending(0); })
+                .find("a.csv:3: column 't': expected a finite number"),
+            std::string::npos);
+}
+
 TEST(Csv, BadHeadersAndLines) {
   EXPECT_NE(error_of([] { CsvTable::parse("", "e.csv"); }).find("e.csv: empty file"), std::string::npos);
   EXPECT_NE(error_of([] { CsvTable::parse("a,a\n1,2\n", "d.csv"); }).find("d.csv:1: header names column 'a' twice"),

@@ -3,6 +3,7 @@
 #include "analysis/data.h"
 
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -115,6 +116,37 @@ TEST(LoadBatch, RefusesBadFiles) {
   hole.replace(hole.find(",100,"), 5, ",,");
   write_file(dir + "/runs.csv", kHead + hole);
   EXPECT_NE(error_of([&] { load_batch(dir); }).find("column 'resources_collected': empty cell"), std::string::npos);
+}
+
+TEST(LoadBatch, RefusesNonFiniteAndFractionalCounts) {
+  const std::string dir = temp_dir("nonfinite");
+  const std::string good = row("a", "null", 4, 1, 1, 100);
+  // the summary cells after the swept ones, by name: ticks is the 4th, eta the 11th, eta_prime the 12th
+  const auto with = [&](int cell, const std::string& text) {
+    std::string r = good;
+    size_t at = 0;
+    for (int k = 0; k < 5 + cell - 1; ++k) at = r.find(',', at) + 1;
+    r.replace(at, r.find(',', at) - at, text);
+    return r;
+  };
+  const std::vector<std::tuple<int, std::string, std::string>> bad = {
+      {4, "nan", "column 'ticks': expected a non-negative integer, got \"nan\""},
+      {4, "12.5", "column 'ticks': expected a non-negative integer, got \"12.5\""},
+      {3, "-7", "column 'seed': expected a non-negative integer, got \"-7\""},
+      {11, "inf", "column 'eta': expected a finite number, got \"inf\""},
+      {12, "nan", "column 'eta_prime': expected a finite number, got \"nan\""},
+      {12, "-inf", "column 'eta_prime': expected a finite number, got \"-inf\""},
+      {19, "nan", "column 'equal_work_energy_in': expected a finite number, got \"nan\""}};
+  for (const auto& [cell, text, what] : bad) {
+    write_file(dir + "/runs.csv", kHead + with(cell, text));
+    EXPECT_EQ(error_of([&] { load_batch(dir); }), dir + "/runs.csv:2: " + what) << text;
+  }
+  // what the simulation can write loads: the largest seed (a uint64) and a huge but finite number
+  write_file(dir + "/runs.csv", kHead + with(3, "18446744073709551615") + with(12, "1.7976931348623157e308").replace(0, 1, "b"));
+  const BatchData b = load_batch(dir);
+  ASSERT_EQ(b.runs.size(), 2u);
+  EXPECT_EQ(uint64_t(b.runs[0].seed), 18446744073709551615ull);
+  EXPECT_DOUBLE_EQ(b.runs[1].values.at("eta_prime"), 1.7976931348623157e308);
 }
 
 TEST(LoadBatch, ReadsTheAddedColumnsAndOlderBatchesWithout) {

@@ -197,6 +197,59 @@ TEST(RunFigures, MalformedTimeseriesNamesFileAndLine) {
   EXPECT_NO_THROW(plot_dir(dir, "thresholds", {"png"}));
 }
 
+TEST(RunFigures, GarbledTimesAndIdsAreLocated) {
+  const std::string dir = testing::temp_dir("garbled");
+  testing::write_run(dir, 4, 2, 10);
+  const std::string ts = read_file(dir + "/timeseries.csv"), rd = read_file(dir + "/rounds.csv");
+  // text with cell `c` (0-based) of line `n` (1-based) replaced by `cell`
+  const auto with_cell = [](std::string text, int n, int c, const std::string& cell) {
+    size_t at = 0;
+    for (int k = 1; k < n; ++k) at = text.find('\n', at) + 1;
+    for (int k = 0; k < c; ++k) at = text.find_first_of(",\n", at) + 1;
+    text.replace(at, text.find_first_of(",\n", at) - at, cell);
+    return text;
+  };
+  const auto error = [&](const std::string& figure) {
+    try {
+      plot_dir(dir, figure, {"png"});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // lines 4 and 5 of timeseries.csv start "10,2," and "15,3,"
+  testing::write_file(dir + "/timeseries.csv", with_cell(ts, 5, 1, "1.5"));
+  EXPECT_EQ(error("resources"), dir + "/timeseries.csv:5: column 'time_s': 1.5 is before the previous row's 2 "
+                                      "(the column must not go backwards)");
+  testing::write_file(dir + "/timeseries.csv", with_cell(ts, 5, 0, "9"));
+  EXPECT_EQ(error("energy"), dir + "/timeseries.csv:5: column 'tick': 9 is before the previous row's 10 "
+                                   "(the column must not go backwards)");
+  testing::write_file(dir + "/timeseries.csv", with_cell(ts, 5, 0, "-15"));
+  EXPECT_EQ(error("energy"), dir + "/timeseries.csv:5: column 'tick': expected a non-negative integer, got \"-15\"");
+  testing::write_file(dir + "/timeseries.csv", with_cell(ts, 5, 1, "nan"));
+  EXPECT_EQ(error("states"), dir + "/timeseries.csv:5: column 'time_s': expected a finite number, got \"nan\"");
+  testing::write_file(dir + "/timeseries.csv", with_cell(ts, 5, 11, "inf"));
+  EXPECT_EQ(error("energy"), dir + "/timeseries.csv:5: column 'energy_used': expected a finite number, got \"inf\"");
+  // a huge but finite energy is a number: it plots
+  testing::write_file(dir + "/timeseries.csv", with_cell(ts, 12, 12, "1e308"));
+  EXPECT_EQ(error("energy"), "no error");
+  testing::write_file(dir + "/timeseries.csv", ts);
+  // line 2 of rounds.csv is robot 0's first round, "0,1,5,95,"
+  testing::write_file(dir + "/rounds.csv", with_cell(rd, 2, 1, "-7"));
+  EXPECT_EQ(error("thresholds"), dir + "/rounds.csv:2: column 'round': expected a non-negative integer, got \"-7\"");
+  testing::write_file(dir + "/rounds.csv", with_cell(rd, 2, 0, "99999999999999999999"));
+  EXPECT_NE(error("thresholds").find(dir + "/rounds.csv:2: column 'robot': integer out of range"), std::string::npos);
+  testing::write_file(dir + "/rounds.csv", with_cell(rd, 2, 0, "1.5"));
+  EXPECT_EQ(error("thresholds"), dir + "/rounds.csv:2: column 'robot': expected a non-negative integer, got \"1.5\"");
+  testing::write_file(dir + "/rounds.csv", with_cell(rd, 2, 2, "96"));
+  EXPECT_EQ(error("thresholds"), dir + "/rounds.csv:2: column 't_return_s': 95 is before t_leave_s 96 "
+                                       "(time must not go backwards)");
+  testing::write_file(dir + "/rounds.csv", with_cell(rd, 2, 7, "nan"));
+  EXPECT_EQ(error("thresholds"), dir + "/rounds.csv:2: column 'EL_before': expected a finite number, got \"nan\"");
+  testing::write_file(dir + "/rounds.csv", rd);
+  EXPECT_EQ(error("all"), "no error");
+}
+
 TEST(RunFigures, EmptyFilesSkipWithNotes) {
   const std::string dir = testing::temp_dir("emptyrun");
   testing::write_run(dir, 4, 0, 10);  // no rounds

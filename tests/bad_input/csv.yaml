@@ -97,3 +97,70 @@ cases:
     run: [report, r]
     regex: "^battswarm report: r/summary\\.csv"
     absent: [r/report.md]
+  # numbers that are not what the simulation writes: nan and inf, fractional or negative counts
+  # and ids, times that go backwards; each a located line, and nothing written
+  - name: runs_nan_ticks
+    files: {done/runs.csv: "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\nseed=0,ok,baseline,2,0,nan,2,time_limit,0,0.005,1.995,2,0,0,0,0,0\n"}
+    message: "battswarm report: done/runs.csv:2: column 'ticks': expected a non-negative integer, got \"nan\""
+  - name: runs_inf_eta
+    files: {done/runs.csv: "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\nseed=0,ok,baseline,2,0,10,2,time_limit,0,0.005,1.995,2,inf,0,0,0,0\n"}
+    message: "battswarm report: done/runs.csv:2: column 'eta': expected a finite number, got \"inf\""
+  - name: runs_nan_eta_prime
+    files: {done/runs.csv: "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\nseed=0,ok,baseline,2,0,10,2,time_limit,0,0.005,1.995,2,0,NaN,0,0,0\n"}
+    message: "battswarm report: done/runs.csv:2: column 'eta_prime': expected a finite number, got \"NaN\""
+  - name: plot_runs_negative_seed
+    files: {done/runs.csv: "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\nseed=0,ok,baseline,2,-1,10,2,time_limit,0,0.005,1.995,2,0,0,0,0,0\n"}
+    run: [plot, done]
+    message: "battswarm plot: done/runs.csv:2: column 'seed': expected a non-negative integer, got \"-1\""
+  - name: runs_largest_seed_and_huge_number_report  # legitimately written values load
+    files: {done/runs.csv: "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\nseed=0,ok,baseline,2,18446744073709551615,10,2,time_limit,0,0.005,1.995,2,0,1.7976931348623157e308,0,0,0\nseed=1,ok,baseline,2,1,10,2,time_limit,0,0.005,1.995,2,0,0,0,0,0\n"}
+    exit: 0
+    message: "wrote done/report.md"
+    absent: []
+  - name: run_timeseries_nan_time
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/timeseries.csv: "tick,time_s,searching,collecting,retreating,charging,resting,retired,lost,resources_collected,energy_in,energy_used,energy_left\n0,0.000000,2,0,0,0,0,0,0,0,2,0,2\n5,nan,2,0,0,0,0,0,0,0,2,0.001,1.999\n"}
+    run: [plot, r, --format, png]
+    message: "battswarm plot: r/timeseries.csv:3: column 'time_s': expected a finite number, got \"nan\""
+    absent: [r/figures]
+  - name: run_timeseries_backwards
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/timeseries.csv: "tick,time_s,searching,collecting,retreating,charging,resting,retired,lost,resources_collected,energy_in,energy_used,energy_left\n10,2.000000,2,0,0,0,0,0,0,0,2,0.002,1.998\n5,1.000000,2,0,0,0,0,0,0,0,2,0.001,1.999\n"}
+    run: [plot, r, --format, png]
+    message: "battswarm plot: r/timeseries.csv:3: column 'tick': 5 is before the previous row's 10 (the column must not go backwards)"
+    absent: [r/figures]
+  - name: run_timeseries_inf_energy
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/timeseries.csv: "tick,time_s,searching,collecting,retreating,charging,resting,retired,lost,resources_collected,energy_in,energy_used,energy_left\n0,0.000000,2,0,0,0,0,0,0,0,2,0,2\n5,1.000000,2,0,0,0,0,0,0,0,2,-inf,1.999\n"}
+    run: [plot, r, --format, png]
+    message: "battswarm plot: r/timeseries.csv:3: column 'energy_used': expected a finite number, got \"-inf\""
+    absent: [r/figures]
+  - name: run_timeseries_huge_energy_plots  # a huge but finite number is a number
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/timeseries.csv: "tick,time_s,searching,collecting,retreating,charging,resting,retired,lost,resources_collected,energy_in,energy_used,energy_left\n0,0.000000,2,0,0,0,0,0,0,0,2,0,2\n5,1.000000,2,0,0,0,0,0,0,0,1e308,0.001,1.999\n"}
+    run: [plot, r, --figure, energy, --format, png]
+    exit: 0
+    message: "wrote r/figures/energy.png"
+    lines: 3
+    absent: []
+  - name: run_rounds_negative_round
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/rounds.csv: "robot,round,t_leave_s,t_return_s,f,v,dE,EL_before,C_before,EL_after,C_after,EU_after,eee,nest_delay_s\n0,-7,0.2,1.4,0,0,0.01,0.3,0.7,0.3,0.7,1,0,0\n"}
+    run: [plot, r, --format, png]
+    message: "battswarm plot: r/rounds.csv:2: column 'round': expected a non-negative integer, got \"-7\""
+  - name: run_rounds_robot_out_of_range
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/rounds.csv: "robot,round,t_leave_s,t_return_s,f,v,dE,EL_before,C_before,EL_after,C_after,EU_after,eee,nest_delay_s\n99999999999999999999,0,0.2,1.4,0,0,0.01,0.3,0.7,0.3,0.7,1,0,0\n"}
+    run: [plot, r, --format, png]
+    message: "battswarm plot: r/rounds.csv:2: column 'robot': integer out of range \"99999999999999999999\""
+  - name: run_rounds_return_before_leave
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/rounds.csv: "robot,round,t_leave_s,t_return_s,f,v,dE,EL_before,C_before,EL_after,C_after,EU_after,eee,nest_delay_s\n0,0,1.4,0.2,0,0,0.01,0.3,0.7,0.3,0.7,1,0,0\n"}
+    run: [plot, r, --format, png]
+    message: "battswarm plot: r/rounds.csv:2: column 't_return_s': 0.2 is before t_leave_s 1.4 (time must not go backwards)"
+  - name: run_summary_nan_eta
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/summary.csv: "method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\nbaseline,2,0,10,2,time_limit,0,0.005,1.995,2,nan,0,0,0,0\n"}
+    run: [report, r]
+    message: "battswarm report: r/summary.csv:2: column 'eta': expected a finite number, got \"nan\""
+    absent: [r/report.md]
