@@ -15,12 +15,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const std::vector<std::string> kAdaptive = {"well", "ill", "null"};
 
-std::string missing_list(const PointTable& t, const std::vector<std::string>& methods) {
-  std::string s;
-  for (const auto& m : methods)
-    if (!t.count(m)) s += (s.empty() ? "" : ", ") + m;
-  return s;
-}
 
 // The points a claim compares: `t` holds the points where the measure has a value, `ran` every
 // point with an ok run. A comparison whose methods ran at a size but that has a side without a
@@ -31,13 +25,26 @@ struct Points {
   std::set<long long> sizes;  // every size with an ok run of any method
   const Group* find(const std::string& method, long long size) const { return find_point(t, method, size); }
   bool ran_at(const std::string& method, long long size) const { return find_point(ran, method, size) != nullptr; }
+  // "missing methods: a, b" (no ok run anywhere) and "no run with a value: c" (ran, but never has
+  // the measure: at equal work, no run of c reached the count), or "" when all have values
+  std::string missing(const std::vector<std::string>& methods) const {
+    std::string absent, valueless;
+    for (const auto& m : methods) {
+      if (t.count(m)) continue;
+      std::string& list = ran.count(m) ? valueless : absent;
+      list += (list.empty() ? "" : ", ") + m;
+    }
+    std::string s = absent.empty() ? "" : "missing methods: " + absent;
+    if (!valueless.empty()) s += (s.empty() ? "" : "; ") + std::string("no run with a value: ") + valueless;
+    return s;
+  }
   // "ill at 4 (no ill run has a value)" when either method ran at `size` and one of them has no value
   std::string untestable(const std::vector<std::string>& methods, long long size, const std::string& label) const {
     bool any_ran = false;
     std::string without;
     for (const auto& m : methods) {
       any_ran = any_ran || ran_at(m, size);
-      if (!find(m, size)) without += (without.empty() ? "" : ", ") + m;
+      if (!find(m, size) && t.count(m)) without += (without.empty() ? "" : ", ") + m;
     }
     if (!any_ran || without.empty()) return "";
     return label + " (no " + without + " run has a value)";
@@ -121,7 +128,7 @@ void judge_all_for(Claim& c, Pairwise& pw, const std::string& missing) {
   const std::string counts = c.counts.text() + disagreements(c.counts) + untestable_text(pw.untestable, "comparisons");
   if (!missing.empty()) {
     c.verdict = Verdict::CannotJudge;
-    c.reason = "missing methods: " + missing + "; " + counts;
+    c.reason = missing + "; " + counts;
   } else if (pw.family.empty()) {
     c.verdict = Verdict::CannotJudge;
     c.reason = "no swarm size has both methods of a comparison" + untestable_text(pw.untestable, "comparisons");
@@ -141,7 +148,7 @@ Claim claim1(const Points& p, const std::string& measure) {
   Pairwise pw;
   for (long long s : p.sizes)
     for (const auto& v : kAdaptive) pw.add(p, v, "baseline", s, measure, at(v, s));
-  judge_all_for(c, pw, missing_list(p.t, {"baseline", "well", "ill", "null"}));
+  judge_all_for(c, pw, p.missing({"baseline", "well", "ill", "null"}));
   return c;
 }
 
@@ -179,10 +186,10 @@ Claim claim2(const Points& p, const std::string& measure) {
       c.counts.add(Direction::None, label);
     }
   }
-  const std::string miss = missing_list(p.t, kAdaptive);
+  const std::string miss = p.missing(kAdaptive);
   if (!miss.empty() || sizes.empty()) {
     c.verdict = Verdict::CannotJudge;
-    c.reason = (miss.empty() ? "no swarm size has all three variants" : "missing methods: " + miss) +
+    c.reason = (miss.empty() ? "no swarm size has all three variants" : miss) +
                untestable_text(c.untestable, "sizes");
     return c;
   }
@@ -276,7 +283,7 @@ Claim claim3(const Points& p, const std::string& measure) {
   ev << "\nTrend: slope of the gain per doubling of the swarm " << f4(sl) << " [95% BCa CI " << f4(ci.low) << ", "
      << f4(ci.high) << "]: " << (shrinks ? "shrinks" : (grows ? "grows" : "no detectable trend")) << ".\n";
   c.evidence = ev.str();
-  const std::string miss = missing_list(p.t, {"baseline", "well", "ill", "null"});
+  const std::string miss = p.missing({"baseline", "well", "ill", "null"});
   const std::string counts = "gain in [2, 3] at " + std::to_string(c.counts.n_for) + " of " +
                              std::to_string(points.size()) + " sizes; not shown at " + std::to_string(c.counts.n_none) +
                              (c.counts.none_list.empty() ? "" : " (" + c.counts.none_list + ")") +
@@ -287,10 +294,10 @@ Claim claim3(const Points& p, const std::string& measure) {
                              disagreements(tally(family)) + untestable_text(c.untestable, "sizes");
   if (!p.t.count("baseline") || points.size() < 2) {
     c.verdict = Verdict::CannotJudge;
-    c.reason = miss.empty() ? "fewer than two swarm sizes with a gain" : "missing methods: " + miss;
+    c.reason = miss.empty() ? "fewer than two swarm sizes with a gain" : miss;
   } else if (!miss.empty()) {
     c.verdict = Verdict::CannotJudge;
-    c.reason = "missing methods: " + miss + "; " + counts;
+    c.reason = miss + "; " + counts;
   } else {
     const bool holds_where_tested = c.counts.n_for == int(points.size()) && shrinks;
     c.verdict = !holds_where_tested ? Verdict::DoesNotHold
@@ -308,7 +315,7 @@ Claim claim4(const Points& p, const std::string& measure) {
   Pairwise pw;
   for (long long s : p.sizes)
     for (const std::string base : {"labella", "liu"}) pw.add(p, base + "+null", base, s, measure, at(base, s));
-  judge_all_for(c, pw, missing_list(p.t, {"labella", "labella+null", "liu", "liu+null"}));
+  judge_all_for(c, pw, p.missing({"labella", "labella+null", "liu", "liu+null"}));
   return c;
 }
 

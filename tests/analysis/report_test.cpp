@@ -214,6 +214,13 @@ TEST(Claims, ComparisonsThatCannotBeMadeAreListedAndKeepAClaimFromHolding) {
   EXPECT_EQ(c4.counts.n_for, 15);
   EXPECT_TRUE(has(c4.reason, "15 comparisons: 15 significantly for")) << c4.reason;
   EXPECT_TRUE(has(c4.reason, "not testable: 1 comparison (labella at 2 (no labella run has a value))")) << c4.reason;
+  // a method with no value at any size is named once, not at every size
+  for (Group& g : thinned)
+    if (g.key.method == "liu") g.stats.at("eta_prime").n = 0;
+  const Claim none = evaluate_claims(thinned)[3];
+  EXPECT_EQ(none.verdict, Verdict::CannotJudge) << none.reason;
+  EXPECT_EQ(none.reason.rfind("no run with a value: liu; 7 comparisons: 7 significantly for", 0), 0u) << none.reason;
+  EXPECT_EQ(none.untestable, std::vector<std::string>{"labella at 2 (no labella run has a value)"}) << none.reason;
 }
 
 TEST(Report, BatchReportCarriesNumbersAndCounts) {
