@@ -505,12 +505,34 @@ YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, i
   doc.lines_ = split_lines(text);
   doc.line_ = line;
   doc.col_offset_ = col_offset;
+  // One config per file: YAML::Load reads the first document and drops the rest, so a second
+  // one (after ---) or text after the end marker (...) is refused here. Document markers are
+  // only ever at the start of a line, even inside scalars, so a scan of the lines finds them
+  // (parsing every document instead would let a later one cost what the first is denied).
+  bool started = false, ended = false;
+  for (size_t i = 0; i < doc.lines_.size(); ++i) {
+    const std::string& l = doc.lines_[i];
+    const auto marker = [&](const char* m) {
+      return l.compare(0, 3, m) == 0 && (l.size() == 3 || std::isspace(static_cast<unsigned char>(l[3])));
+    };
+    YAML::Mark at;
+    at.line = static_cast<int>(i);
+    if (marker("---")) {
+      if (started || ended) config_fail(doc.pos(at), "", "a second YAML document (expected one config per file)");
+      started = true;
+      continue;
+    }
+    if (marker("...")) {
+      ended = true;
+      continue;
+    }
+    const size_t first = l.find_first_not_of(" \t\r");
+    if (first == std::string::npos || l[first] == '#' || (!started && l[0] == '%')) continue;
+    if (ended) config_fail(doc.pos(at), "", "text after the end of the YAML document (...; expected one config per file)");
+    started = true;
+  }
   try {
-    // one config per file: a second document (after ---) would be read by nobody
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      config_fail(doc.pos(docs[1].Mark()), "", "a second YAML document (expected one config per file)");
-    if (!docs.empty()) doc.root_ = docs[0];
+    doc.root_ = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     config_fail(doc.pos(e.mark), "", "YAML nested too deeply (got more than " + std::to_string(e.depth()) +
                                          " levels, expected a config a few levels deep)");

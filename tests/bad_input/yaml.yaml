@@ -20,10 +20,10 @@ cases:
     regex: "^x\\.yaml:1:\\d+: YAML syntax error"
   - name: second_document  # a second config after --- would be ignored
     files: {x.yaml: "swarm: {size: 4}\n---\nswarm: {size: 8}\n"}
-    message: "x.yaml:3:1: a second YAML document (expected one config per file)"
+    message: "x.yaml:2:1: a second YAML document (expected one config per file)"
   - name: text_after_document_end
     files: {x.yaml: "swarm: {size: 4}\n...\ngarbage: [\n"}
-    regex: "^x\\.yaml:\\d+:\\d+: YAML syntax error"
+    message: "x.yaml:3:1: text after the end of the YAML document (...; expected one config per file)"
   - name: control_character_in_string  # a NUL would cut the folder's name short
     files: {x.yaml: "render: {dir: \"a\\x00b\"}\n"}
     message: "x.yaml:1:15: render.dir: expected a folder name without control characters (got \"a\\x00b\")"
