@@ -43,14 +43,19 @@ int usage() {
 int cmd_render(const Args& args) {
   if (args.empty() || args[0] == "-h" || args[0] == "--help") return usage();
   const fs::path run_dir = args[0];
-  std::vector<std::string> overrides = {"render.video=true"};  // a later render.video=false wins
+  std::vector<std::string> overrides;
+  bool video_given = false;
   for (size_t i = 1; i < args.size(); ++i) {
     if (args[i].find('=') == std::string::npos) {
       std::fprintf(stderr, "battswarm render: unexpected argument '%s' (expected key=value)\n", args[i].c_str());
       return usage();
     }
     overrides.push_back(expand_shorthand(args[i]));
+    video_given = video_given || overrides.back().rfind("render.video=", 0) == 0;
   }
+  // a video unless render.video=false is given; added last, so that errors number the user's
+  // overrides as given (<override>:1 is the first after RUN_DIR)
+  if (!video_given) overrides.push_back("render.video=true");
   const fs::path config_file = run_dir / "config.yaml";
   const fs::path traj_file = run_dir / "trajectory.bin";
   if (!fs::exists(config_file)) {

@@ -66,6 +66,12 @@ cases:
   - name: missing_batch
     run: [batch, nope.yaml, -o, out]
     message: "nope.yaml:1:1: cannot open the file (No such file or directory)"
+  - name: render_override_numbered_as_given  # the first key=value after RUN_DIR is <override>:1
+    setup: [[run, base.yaml, -o, r, --quiet, stop.time_limit_s=2, output.trajectory=true]]
+    run: [render, r, render.width=320, camera=sideways]
+    message: "render.camera: unknown name (got \"sideways\""
+    regex: "^battswarm render: <override>:2:\\d+: render\\.camera: "
+    unchanged: [r]
   - name: render_missing_folder
     run: [render, nowhere]
     exit: 2
