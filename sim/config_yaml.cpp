@@ -832,11 +832,19 @@ void ConfigBuilder::validate() const {
              std::to_string(static_cast<long long>(kMaxPlacementCells)) + ")");
   const double per_robot = std::numbers::pi * std::pow(c.robot.radius + kPackingMargin, 2);
   const int max_robots = static_cast<int>(std::floor(0.5 * free_area / per_robot));
-  if (sw.size > max_robots)
-    fail({"robot.radius", "arena.size_x", "arena.size_y", "swarm.size"},
-         "more robots than fit in the arena (got " + std::to_string(sw.size) +
+  if (sw.size > max_robots) {
+    // the placement area is the arena's, or the scatter box's when robots are scattered
+    std::vector<std::string> keys = {"robot.radius", "swarm.size"};
+    if (sw.placement == "scatter")
+      keys.insert(keys.end(), {"swarm.placement", "swarm.scatter_min", "swarm.scatter_max"});
+    else
+      keys.insert(keys.end(), {"arena.size_x", "arena.size_y"});
+    fail(keys,
+         std::string("more robots than fit in the ") + (sw.placement == "scatter" ? "scatter box" : "arena") +
+             " (got " + std::to_string(sw.size) +
              ", expected at most " + std::to_string(max_robots) +
              ": N*pi*(radius+0.05 m)^2 <= half of the " + f(free_area) + " m^2 placement area)");
+  }
 
   if (c.robot.speed > c.robot.max_wheel_speed)
     fail({"robot.max_wheel_speed", "robot.speed"},

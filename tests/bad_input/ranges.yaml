@@ -65,6 +65,10 @@ cases:
   - name: too_many_robots
     files: {x.yaml: "swarm: {size: 3000}\n"}
     message: "x.yaml:1:15: swarm.size: more robots than fit in the arena"
+  - name: scatter_box_too_small_blames_the_override  # the override shrank the box, not the base's size
+    files: {x.yaml: "swarm: {size: 4}\n"}
+    run: [check, x.yaml, swarm.placement=scatter, "swarm.scatter_max={x: 1.1, y: 1.1}"]
+    message: "<override>:2:19: swarm.scatter_max: more robots than fit in the scatter box (got 4, expected at most 0"
   - name: arena_too_large_for_robots  # placement would lay out 10^8 spots
     files: {x.yaml: "arena: {size_x: 1000, size_y: 1000}\n"}
     message: "x.yaml:1:31: arena.size_y: arena too large for the robot size (got 1000 x 1000 m = 74316290 squares of one robot diameter 0.116 m, expected at most 10000000)"
