@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -17,6 +18,8 @@
 #include "sim/message_text.h"
 
 namespace battswarm::analysis {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -292,17 +295,39 @@ void CsvTable::require_ascending(size_t c) const {
   }
 }
 
+void write_text_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error(path + ": cannot write file (disk full or no permission?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error(path + ": cannot write file: " + ec.message());
+  }
+}
+
 void write_csv(const std::string& path, const std::vector<std::string>& header,
                const std::vector<std::vector<std::string>>& rows) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path + ": cannot write file");
+  std::string text;
   auto line = [&](const std::vector<std::string>& cells) {
-    for (size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << formats::csv_cell(cells[i]);
-    out << '\n';
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i) text += ',';
+      text += formats::csv_cell(cells[i]);
+    }
+    text += '\n';
   };
   line(header);
   for (const auto& r : rows) line(r);
-  if (!out) throw std::runtime_error(path + ": write failed");
+  write_text_atomic(path, text);
 }
 
 std::string fmt_num(double v) {

@@ -77,7 +77,12 @@ class CsvTable {
   std::vector<int> lines_;
 };
 
-// Writes rows of cells as CSV, quoting cells that need it; throws std::runtime_error on I/O failure.
+// Writes `text` to `path` through a temporary file (path.tmp) renamed over it, so a failed write
+// (a full disk) leaves any earlier file whole and no part-written one; throws std::runtime_error
+// naming the file.
+void write_text_atomic(const std::string& path, const std::string& text);
+
+// Writes rows of cells as CSV, quoting cells that need it, atomically (write_text_atomic).
 void write_csv(const std::string& path, const std::vector<std::string>& header,
                const std::vector<std::vector<std::string>>& rows);
 

@@ -15,6 +15,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "analysis/csv.h"
 namespace battswarm::analysis {
 
 namespace {
@@ -557,12 +558,12 @@ void write_formats(const std::string& base, const std::vector<std::string>& form
       const cairo_status_t st = cairo_surface_write_to_png_stream(surf, append_bytes, &bytes);
       cairo_surface_destroy(surf);
       if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(path + ": " + cairo_status_to_string(st));
-      std::ofstream out(path, std::ios::binary);
-      out << with_dpi(bytes, kPngDpi);
-      if (!out) throw std::runtime_error(path + ": cannot write file");
+      write_text_atomic(path, with_dpi(bytes, kPngDpi));
     } else if (fmt == "svg" || fmt == "pdf") {
-      cairo_surface_t* surf = fmt == "svg" ? cairo_svg_surface_create(path.c_str(), w, h)
-                                           : cairo_pdf_surface_create(path.c_str(), w, h);
+      // drawn into memory, then written whole: a full disk leaves any earlier figure as it was
+      std::string bytes;
+      cairo_surface_t* surf = fmt == "svg" ? cairo_svg_surface_create_for_stream(append_bytes, &bytes, w, h)
+                                           : cairo_pdf_surface_create_for_stream(append_bytes, &bytes, w, h);
       check(surf, path);
       cairo_t* cr = cairo_create(surf);
       draw(cr);
@@ -571,6 +572,7 @@ void write_formats(const std::string& base, const std::vector<std::string>& form
       const cairo_status_t st = cairo_surface_status(surf);
       cairo_surface_destroy(surf);
       if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(path + ": " + cairo_status_to_string(st));
+      write_text_atomic(path, bytes);
     } else {
       throw std::invalid_argument("unknown figure format '" + fmt + "'");
     }

@@ -17,10 +17,6 @@ std::string run_report(const std::string& dir);
 // Writes DIR/report.md for a batch or run folder; returns its path. Throws InputError on bad input.
 std::string write_report(const std::string& dir);
 
-// Writes `text` to `path` through a temporary file renamed over it, so a failed write (a full
-// disk) leaves any earlier file whole; throws std::runtime_error naming the file.
-void write_text_atomic(const std::string& path, const std::string& text);
-
 // The fidelity section of a batch that sweeps swarm.fidelity ("" when it does not).
 std::string fidelity_section(const BatchData& batch, const std::vector<Group>& groups);
 

@@ -374,6 +374,28 @@ TEST_F(Faults, AFullDiskFailsARunAndLosesNothingWrittenBefore) {
   }
 }
 
+// `plot` and `report` on a full disk: each file is written whole or not at all, so the earlier
+// figures and report stay as they were and no part-written file is left.
+TEST_F(Faults, AFullDiskFailsAPlotOrReportAndLeavesTheEarlierFiles) {
+  Tmpfs disk(dir / "disk", "size=1m");
+  if (!disk.mounted()) GTEST_SKIP() << disk.reason;
+  ASSERT_EQ(run_battswarm(run_args("disk/r", {"stop.time_limit_s=200"}), dir.path()).exit_code, 0);
+  const Result first = run_battswarm({"plot", "disk/r", "--format", "png,svg,pdf"}, dir.path());
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  ASSERT_EQ(run_battswarm({"report", "disk/r"}, dir.path()).exit_code, 0);
+  const auto earlier = tree_files(dir / "disk/r", {});
+  fill_until(dir / "disk", 0);
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"plot", "disk/r", "--format", "png,svg,pdf"},
+                                               std::vector<std::string>{"report", "disk/r"}}) {
+    const Result r = run_battswarm(args, dir.path());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("cannot write file"), std::string::npos) << r.output;
+    EXPECT_TRUE(tree_files(dir / "disk/r", {}) == earlier) << args[0] << ": the earlier files must stay as they were";
+  }
+  for (const auto& e : fs::recursive_directory_iterator(dir / "disk"))
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+}
+
 TEST_F(Faults, AVideoCutShortByAFullDiskFailsTheRun) {
   // OpenCV's writer does not report write errors: the run reads the video back
   Tmpfs disk(dir / "disk", "size=60k");
