@@ -252,6 +252,9 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
     for (const YamlEntry& e : mapping_entries(doc, n, "sweep")) {
       if (e.key == "zip") {
         if (e.value.IsSequence()) {
+          if (e.value.size() == 0)  // as `zip: {}` is: a zip that sweeps nothing is a mistake
+            config_fail(doc.pos(e.value), "sweep.zip",
+                        "expected a mapping of key paths to equal-length lists, or a list of them (got an empty list)");
           for (size_t i = 0; i < e.value.size(); ++i) dims.push_back(read_zip_group(doc, base, e.value[i]));
         } else {
           dims.push_back(read_zip_group(doc, base, e.value));

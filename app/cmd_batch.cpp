@@ -61,6 +61,7 @@ BatchOptions parse_options(const Args& args) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
       if (i + 1 >= args.size()) throw UsageError(a + ": expected a value after it");
+      if (args[i + 1].empty()) throw UsageError(a + ": expected a value after it (got an empty one)");
       return args[++i];
     };
     if (a == "-j" || a == "--jobs") o.jobs = parse_jobs(value());

@@ -99,7 +99,7 @@ int cmd_merge(const Args& args) {
   std::vector<fs::path> dirs;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "-o" || args[i] == "--out") {
-      if (i + 1 >= args.size()) {
+      if (i + 1 >= args.size() || args[i + 1].empty()) {
         std::fprintf(stderr, "battswarm merge: -o: expected a folder after it\n");
         return 2;
       }

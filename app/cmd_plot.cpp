@@ -19,7 +19,7 @@ constexpr const char* kUsage =
     "a folder of batch folders: each of them)";
 
 int bad(const std::string& msg) {
-  std::fprintf(stderr, "battswarm plot: %s\n%s\n", msg.c_str(), kUsage);
+  std::fprintf(stderr, "battswarm plot: %s (see battswarm plot --help)\n", msg.c_str());
   return 2;
 }
 

@@ -76,6 +76,10 @@ int cmd_render(const Args& args) {
     std::fprintf(stderr, "battswarm render: %s\n", e.what());
     return 2;
   }
+  if (!cfg.render.video && cfg.render.frames_at_s.empty()) {
+    std::fprintf(stderr, "battswarm render: nothing to render (render.video=false and no render.frames_at_s)\n");
+    return 2;
+  }
 
   // the new files are staged under temporary names and replace the earlier render only once
   // all of them are whole: a bad trajectory or a full disk leaves the earlier one as it was

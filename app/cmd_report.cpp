@@ -21,7 +21,7 @@ constexpr const char* kUsage =
     "FILE, default study.md in their parent)";
 
 int bad(const std::string& msg) {
-  std::fprintf(stderr, "battswarm report: %s\n%s\n", msg.c_str(), kUsage);
+  std::fprintf(stderr, "battswarm report: %s (see battswarm report --help)\n", msg.c_str());
   return 2;
 }
 

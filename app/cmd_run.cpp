@@ -115,7 +115,7 @@ int cmd_run(const Args& args) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--out") {
-      if (i + 1 >= args.size()) {
+      if (i + 1 >= args.size() || args[i + 1].empty()) {  // an empty name would mean the default folder
         std::fprintf(stderr, "battswarm run: -o needs a folder\n");
         return 2;
       }

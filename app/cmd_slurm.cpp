@@ -30,7 +30,7 @@ int cmd_slurm(const Args& args) {
   int array = 0, cpus = 4;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    const bool has_value = i + 1 < args.size();
+    const bool has_value = i + 1 < args.size() && !args[i + 1].empty();  // "" would mean the default
     // -j as in `battswarm batch`; --cpus is its older name
     if ((a == "--array" || a == "--cpus" || a == "-j" || a == "--jobs") && has_value) {
       int& target = a == "--array" ? array : cpus;

@@ -90,6 +90,13 @@ void usage(FILE* out) {
   for (const Verb& v : kVerbs) std::fprintf(out, "  battswarm %s\n", v.usage);
 }
 
+// "run, check, show, ...": the verbs, for a one-line error
+std::string verb_names() {
+  std::string s;
+  for (const Verb& v : kVerbs) s += (s.empty() ? "" : ", ") + std::string(v.name);
+  return s;
+}
+
 const Verb* find_verb(const std::string& name) {
   for (const Verb& v : kVerbs)
     if (name == v.name) return &v;
@@ -117,8 +124,7 @@ int main(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "help") || is_help(argv[1])) {
     if (argc >= 3 && !std::strcmp(argv[1], "help")) {
       if (const Verb* v = find_verb(argv[2])) return help(*v);
-      std::fprintf(stderr, "battswarm help: unknown verb '%s'\n", argv[2]);
-      usage(stderr);
+      std::fprintf(stderr, "battswarm help: unknown verb '%s' (expected one of %s)\n", argv[2], verb_names().c_str());
       return 2;
     }
     usage(argc < 2 ? stderr : stdout);
@@ -126,8 +132,8 @@ int main(int argc, char** argv) {
   }
   const Verb* v = find_verb(argv[1]);
   if (!v) {
-    std::fprintf(stderr, "battswarm: unknown verb '%s'\n", argv[1]);
-    usage(stderr);
+    std::fprintf(stderr, "battswarm: unknown verb '%s' (expected one of %s; battswarm --help)\n", argv[1],
+                 verb_names().c_str());
     return 2;
   }
   for (int i = 2; i < argc; ++i)

@@ -41,7 +41,8 @@ TEST(CmdPlot, ExitCodes) {
   for (const Args& bad : std::vector<Args>{{}, {dir, "--figure"}, {dir, "--bogus"}, {dir, dir}}) {
     const auto [rc, err] = run(cmd_plot, bad);
     EXPECT_EQ(rc, 2) << (bad.empty() ? "" : bad.back());
-    EXPECT_NE(err.find("usage: battswarm plot DIR"), std::string::npos) << err;
+    EXPECT_NE(err.find(" (see battswarm plot --help)\n"), std::string::npos) << err;
+    EXPECT_EQ(err.find('\n'), err.size() - 1) << "one line: " << err;
   }
   for (const Args& bad : std::vector<Args>{{dir, "--figure", "states"}, {dir, "--figure", "nope"},
                                            {dir, "--format", "gif"}, {dir + "/missing"}}) {

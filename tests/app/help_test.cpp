@@ -1,6 +1,7 @@
 // `battswarm VERB --help`, `battswarm help VERB` and `battswarm --version` through the binary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "app_test_util.h"
@@ -38,7 +39,13 @@ TEST(Help, EveryVerbAnswersHelpWithItsUsageAndFlags) {
     for (const char* f : names) EXPECT_NE(help[verb].find(f), std::string::npos) << verb << " " << f;
   const Result unknown = run_battswarm({"help", "fly"});
   EXPECT_EQ(unknown.exit_code, 2);
-  EXPECT_EQ(unknown.output.rfind("battswarm help: unknown verb 'fly'\n", 0), 0u) << unknown.output;
+  EXPECT_EQ(unknown.output.rfind("battswarm help: unknown verb 'fly' (expected one of run, check, show, batch,", 0), 0u)
+      << unknown.output;
+  EXPECT_EQ(std::count(unknown.output.begin(), unknown.output.end(), '\n'), 1) << unknown.output;
+  const Result verb = run_battswarm({"fly"});
+  EXPECT_EQ(verb.exit_code, 2);
+  EXPECT_EQ(std::count(verb.output.begin(), verb.output.end(), '\n'), 1) << verb.output;
+  EXPECT_NE(verb.output.find("battswarm: unknown verb 'fly' (expected one of run, "), std::string::npos) << verb.output;
   const Result all = run_battswarm({"--help"});
   EXPECT_EQ(all.exit_code, 0);
   for (const char* verb : kVerbs) EXPECT_NE(all.output.find(std::string("  battswarm ") + verb + " "), std::string::npos);

@@ -10,6 +10,10 @@ cases:
     files: {x.yaml: "base: base.yaml\nsweep:\n  swarm.sizes: [2, 4]\n"}
     run: [batch, x.yaml, -o, out]
     message: "x.yaml:3:3: swarm.sizes: unknown key"
+  - name: zip_empty_list
+    files: {x.yaml: "base: base.yaml\nsweep:\n  zip: []\n"}
+    run: [batch, x.yaml, -o, out]
+    message: "x.yaml:3:8: sweep.zip: expected a mapping of key paths to equal-length lists, or a list of them (got an empty list)"
   - name: zip_mismatch
     files: {x.yaml: "base: base.yaml\nsweep:\n  zip: {adaptive.EL_init: [0.2, 0.3], adaptive.C_init: [0.5, 0.4, 0.3]}\n"}
     run: [batch, x.yaml, -o, out]

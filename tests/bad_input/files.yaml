@@ -72,6 +72,18 @@ cases:
     message: "render.camera: unknown name (got \"sideways\""
     regex: "^battswarm render: <override>:2:\\d+: render\\.camera: "
     unchanged: [r]
+  - name: run_empty_out  # not the default folder: an empty -o is a mistake
+    run: [run, base.yaml, -o, ""]
+    message: "battswarm run: -o needs a folder"
+  - name: batch_empty_out
+    files: {tiny.yaml: "base: base.yaml\nseeds: 1\n"}
+    run: [batch, tiny.yaml, -o, ""]
+    message: "battswarm batch: -o: expected a value after it (got an empty one)"
+  - name: render_nothing_to_render
+    setup: [[run, base.yaml, -o, r, --quiet, stop.time_limit_s=2, output.trajectory=true]]
+    run: [render, r, render.video=false]
+    message: "battswarm render: nothing to render (render.video=false and no render.frames_at_s)"
+    unchanged: [r]
   - name: render_missing_folder
     run: [render, nowhere]
     exit: 2
