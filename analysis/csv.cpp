@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "sim/formats.h"
+#include "sim/input_stop.h"
 #include "sim/message_text.h"
 
 namespace battswarm::analysis {
@@ -171,7 +172,10 @@ CsvTable CsvTable::read(const std::string& path, bool allow_duplicate_names) {
   std::vector<char> buf(1 << 16);
   while (true) {
     const ssize_t n = ::read(fd, buf.data(), buf.size());
-    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno == EINTR) {
+      if (const int sig = input_stop_signal()) throw InputInterrupted(path, sig);  // not retried for ever
+      continue;
+    }
     if (n < 0) throw InputError(path + ": cannot read file (" + std::strerror(errno) + ")");
     if (n == 0) break;
     split.feed(buf.data(), static_cast<size_t>(n));

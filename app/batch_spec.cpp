@@ -180,8 +180,9 @@ std::string make_run_id(const std::vector<std::string>& keys,
   return id;
 }
 
-bool is_batch_file(const std::string& path) {
-  const YamlDoc doc = YamlDoc::from_file(path);
+bool is_batch_file(const std::string& path) { return is_batch(YamlDoc::from_file(path)); }
+
+bool is_batch(const YamlDoc& doc) {
   if (!doc.root().IsMap()) return false;
   for (auto it = doc.root().begin(); it != doc.root().end(); ++it) {
     const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
@@ -191,7 +192,11 @@ bool is_batch_file(const std::string& path) {
 }
 
 BatchSpec load_batch(const std::string& path, size_t max_runs) {
-  const YamlDoc doc = YamlDoc::from_file(path);
+  return load_batch(YamlDoc::from_file(path), max_runs);
+}
+
+BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
+  const std::string& path = doc.source();
   if (!doc.root().IsMap())
     config_fail(doc.pos(doc.root()), "", "expected a batch mapping with base/run, sweep, seeds (got " +
                                              describe_node(doc, doc.root()) + ")");
@@ -205,6 +210,7 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
   }
   BatchSpec spec;
   spec.path = path;
+  spec.text = doc.text();
   // the name goes into messages, folder names and a Slurm job name (#SBATCH --job-name=...):
   // letters, digits and _ . + - only; a file name's other characters become _
   const auto name_char = [](unsigned char ch) { return std::isalnum(ch) || std::strchr("_.+-", ch); };

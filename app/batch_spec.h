@@ -10,6 +10,8 @@
 
 namespace battswarm {
 
+class YamlDoc;
+
 struct BatchRun {
   int index = 0;                    // position in the manifest (grid order, seeds innermost)
   std::string id;                   // "method=null,swarm.size=16,seed=3", filesystem-safe
@@ -20,6 +22,7 @@ struct BatchRun {
 
 struct BatchSpec {
   std::string path;                     // the batch file as given
+  std::string text;                     // its bytes as read (once: a FIFO gives them only once)
   std::string name;                     // `name:` or the file stem
   std::vector<std::string> swept_keys;  // in sweep order, zip groups in place
   std::vector<BatchRun> runs;           // manifest order
@@ -34,9 +37,12 @@ inline constexpr size_t kMaxVideoSelectors = 1000;
 // Loads, expands and validates every run; throws ConfigError (FILE:LINE:COL: key: ...).
 // `max_runs` lowers the run limit (the fuzz target keeps each input fast under ASan with it).
 BatchSpec load_batch(const std::string& path, size_t max_runs = kMaxBatchRuns);
+// The same from a file already read and parsed (YamlDoc::from_file).
+BatchSpec load_batch(const YamlDoc& doc, size_t max_runs = kMaxBatchRuns);
 
 // True when a parsed YAML file is a batch (has a top-level base, run, sweep or seeds key).
 bool is_batch_file(const std::string& path);
+bool is_batch(const YamlDoc& doc);
 
 // The id of one run: "key=value" per swept key then "seed=N", unsafe characters as '_'.
 std::string make_run_id(const std::vector<std::string>& keys,

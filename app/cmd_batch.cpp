@@ -422,7 +422,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
     fs::create_directories(o.out / "runs", ec);
     if (!ec) fs::create_directories(o.out / "configs", ec);
     if (ec) throw std::runtime_error("cannot create the output folder " + o.out.string() + ": " + ec.message());
-    const std::string given = read_text(o.batch_path);
+    const std::string& given = spec.text;  // the bytes loaded: the file is not read twice
     // runs left half-done by a killed batch start again from scratch; so do half-written files
     for (const fs::path& dir : {o.out / "runs", o.out / "configs", o.out})
       for (const auto& e : fs::directory_iterator(dir))

@@ -20,13 +20,13 @@ bool parse(const char* verb, const Args& args, ConfigArgs& out) {
   for (const std::string& a : args) {
     if (a == "--keys" && std::string(verb) == "show") out.keys = true;
     else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "battswarm %s: unknown option '%s'\n", verb, a.c_str());
+      std::fprintf(stderr, "battswarm %s: unknown option '%s'\n", verb, message_text(a).c_str());
       return false;
     } else if (a.find('=') != std::string::npos) out.overrides.push_back(a);
     else if (out.path.empty()) out.path = a;
     else {
       std::fprintf(stderr, "battswarm %s: unexpected argument '%s' (overrides look like key.path=value)\n",
-                   verb, a.c_str());
+                   verb, message_text(a).c_str());
       return false;
     }
   }
@@ -49,21 +49,24 @@ void print_keys() {
 
 }  // namespace
 
+// The file read once (a FIFO or <(...) gives its bytes only once), then loaded as a batch or a
+// run config; overrides apply to run configs only.
 int cmd_check(const Args& args) {
   ConfigArgs a;
   if (!parse("check", args, a)) return 2;
   try {
-    if (is_batch_file(a.path)) {
+    const YamlDoc doc = YamlDoc::from_file(a.path);
+    if (is_batch(doc)) {
       if (!a.overrides.empty()) {
         std::fprintf(stderr, "battswarm check: overrides apply to run configs, not to a batch (%s)\n",
-                     a.path.c_str());
+                     message_text(a.path).c_str());
         return 2;
       }
-      const BatchSpec spec = load_batch(a.path);
+      const BatchSpec spec = load_batch(doc);
       std::printf("ok: %s (batch of %zu runs)\n", a.path.c_str(), spec.runs.size());
       return 0;
     }
-    load_run_config(a.path, a.overrides);
+    load_run_config(doc, a.overrides);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
@@ -80,17 +83,18 @@ int cmd_show(const Args& args) {
     return 0;
   }
   try {
-    if (is_batch_file(a.path)) {
+    const YamlDoc doc = YamlDoc::from_file(a.path);
+    if (is_batch(doc)) {
       // a batch shows its manifest: one line per run
       if (!a.overrides.empty()) {
         std::fprintf(stderr, "battswarm show: overrides apply to run configs, not to a batch (%s)\n",
-                     a.path.c_str());
+                     message_text(a.path).c_str());
         return 2;
       }
-      std::fputs(manifest_csv(load_batch(a.path)).c_str(), stdout);
+      std::fputs(manifest_csv(load_batch(doc)).c_str(), stdout);
       return 0;
     }
-    std::fputs(dump_run_config(load_run_config(a.path, a.overrides)).c_str(), stdout);
+    std::fputs(dump_run_config(load_run_config(doc, a.overrides)).c_str(), stdout);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -27,6 +27,9 @@ inline constexpr double kMaxMetres = 1000.0;  // m, any arena side or position
 inline constexpr double kMaxControlHz = 1000.0;
 inline constexpr Range kSeconds{0.0, kMaxSeconds};
 inline constexpr Range kPosition{0.0, kMaxMetres};
+// Items in any list-valued key (render.frames_at_s: PNG stills per run), refused at load
+// before any is read, so the reader's memory is bounded by the limit, not by the file.
+inline constexpr size_t kMaxListItems = 10000;
 // a run has at most kMaxSeconds * kMaxControlHz = 1e9 ticks: int64 with 9e9 times to spare
 static_assert(kMaxSeconds * kMaxControlHz <= 1e9);
 

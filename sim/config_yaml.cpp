@@ -3,6 +3,8 @@
 #include "sim/config_yaml.h"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -11,10 +13,13 @@
 #include <cstring>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <set>
+#include <sstream>
 #include <type_traits>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -135,9 +140,16 @@ template <class S> std::vector<std::string> names_of() {
 struct Reader {
   ConfigBuilder& b;
   const YamlDoc& doc;
+  std::optional<YAML::Mark> key_mark = std::nullopt;  // the key of the value being read, if any
 
+  // An empty value (`swarm:`) has no text of its own: yaml-cpp marks the token after it, on
+  // the next line, so its key is named instead.
+  SourcePos where(const YAML::Node& n) const {
+    if (key_mark && n.IsNull() && doc.scalar_text(n).empty()) return doc.pos(*key_mark);
+    return doc.pos(n);
+  }
   [[noreturn]] void bad(const YAML::Node& n, const std::string& path, const std::string& expected) {
-    config_fail(doc.pos(n), path, "expected " + expected + " (got " + describe_node(doc, n) + ")");
+    config_fail(where(n), path, "expected " + expected + " (got " + describe_node(doc, n) + ")");
   }
   std::string plain_scalar(const YAML::Node& n, const std::string& path,
                            const std::string& expected) {
@@ -150,7 +162,7 @@ struct Reader {
       config_fail(doc.pos(n), path,
                   "out of range (got " + message_text(n.Scalar()) + ", expected " + expected_in(r) + ")");
   }
-  void mark(const YAML::Node& n, const std::string& path) { b.mark(path, doc.pos(n)); }
+  void mark(const YAML::Node& n, const std::string& path) { b.mark(path, where(n)); }
 
   void read(const YAML::Node& n, const std::string& path, int& v, const Range& r) {
     const std::string s = plain_scalar(n, path, "an integer");
@@ -215,6 +227,9 @@ struct Reader {
   }
   void read(const YAML::Node& n, const std::string& path, std::vector<double>& v, const Range& r) {
     if (!n.IsSequence()) bad(n, path, "a list of numbers");
+    if (n.size() > kMaxListItems)
+      config_fail(doc.pos(n), path, "too many items (got " + std::to_string(n.size()) + ", expected at most " +
+                                        std::to_string(kMaxListItems) + ")");
     std::vector<double> out;
     for (size_t i = 0; i < n.size(); ++i)
       out.push_back(number(n[i], path + "[" + std::to_string(i) + "]", r));
@@ -228,27 +243,34 @@ struct Reader {
 struct LoadVisitor {
   Reader& rd;
   std::string prefix;
-  std::map<std::string, YAML::Node> values;
+  std::map<std::string, YamlEntry> values;
   template <class T> void operator()(const char* key, T& v, Range r = kAny) {
     const auto it = values.find(key);
-    if (it != values.end()) rd.read(it->second, join(prefix, key), v, r);
+    if (it == values.end()) return;
+    rd.key_mark = it->second.key_node.Mark();
+    rd.read(it->second.value, join(prefix, key), v, r);
+    rd.key_mark.reset();
   }
   template <class S> void section(const char* key, S& s) {
     const auto it = values.find(key);
-    if (it != values.end()) rd.read_section(it->second, join(prefix, key), s);
+    if (it == values.end()) return;
+    rd.key_mark = it->second.key_node.Mark();
+    rd.read_section(it->second.value, join(prefix, key), s);
+    rd.key_mark.reset();
   }
 };
 
 template <class S> void Reader::read_section(const YAML::Node& n, const std::string& path, S& s) {
-  if (n.IsNull() && doc.scalar_text(n).empty()) return;  // `arena:` with nothing under it
+  // `swarm:` with nothing under it, `swarm=` and `swarm: {}` set nothing: a slip, not a choice
   if (!n.IsMap()) bad(n, path, "a mapping");
+  if (n.size() == 0) config_fail(doc.pos(n), path, "expected a mapping of keys (got an empty mapping)");
   const std::vector<std::string> names = names_of<S>();
   LoadVisitor lv{*this, path, {}};
   for (const YamlEntry& e : mapping_entries(doc, n, path)) {
     if (std::find(names.begin(), names.end(), e.key) == names.end())
       config_fail(doc.pos(e.key_node), join(path, e.key),
                   "unknown key (expected one of " + join_list(names) + ")");
-    lv.values[e.key] = e.value;
+    lv.values[e.key] = e;
   }
   visit_fields(lv, s);
 }
@@ -344,6 +366,7 @@ struct KeysVisitor {
     const std::string path = join(prefix, key);
     std::string range = range_text(r);
     if constexpr (std::is_same_v<T, uint64_t>) range = "[0, 18446744073709551615]";  // the type's own
+    if constexpr (std::is_same_v<T, std::vector<double>>) range += ", at most " + std::to_string(kMaxListItems) + " items";
     keys.push_back({path, type_text<T>(), value_text(v), range, false});
     if constexpr (std::is_same_v<T, Vec2>) {
       keys.push_back({path + ".x", "number", format_double(v.x), range_text(r), false});
@@ -375,6 +398,9 @@ struct RangeVisitor {
                   std::is_same_v<T, uint64_t>) {
       check(path, static_cast<double>(v), r);
     } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      if (v.size() > kMaxListItems)
+        config_fail(b.where(path), path, "too many items (got " + std::to_string(v.size()) +
+                                             ", expected at most " + std::to_string(kMaxListItems) + ")");
       for (size_t i = 0; i < v.size(); ++i) check(path + "[" + std::to_string(i) + "]", v[i], r);
     } else if constexpr (std::is_same_v<T, Vec2>) {
       check(path + ".x", v.x, r);
@@ -454,8 +480,21 @@ std::string size_text(uintmax_t bytes) {
   return buf;
 }
 
-// The whole file, refused before parsing when larger than kMaxConfigBytes.
-std::string read_config_text(const std::string& path) {
+// Waits until fd (a pipe, FIFO or terminal) has data or its writer has gone, looking at the
+// stop request between short waits: a FIFO that never delivers must not outlast a Ctrl-C.
+void wait_readable(int fd, const std::string& path) {
+  while (true) {
+    if (const int sig = input_stop_signal()) throw InputInterrupted(path, sig);
+    pollfd p{fd, POLLIN, 0};
+    const int r = ::poll(&p, 1, 250);
+    if (r > 0) return;
+    if (r < 0 && errno != EINTR) config_fail({path, 1, 1}, "", std::string("cannot read the file (") + std::strerror(errno) + ")");
+  }
+}
+
+}  // namespace
+
+std::string read_input_file(const std::string& path) {
   const auto fail = [&](const std::string& what) { config_fail({path, 1, 1}, "", what); };
   // O_NONBLOCK: a FIFO with no writer must not hang the open
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
@@ -471,28 +510,143 @@ std::string read_config_text(const std::string& path) {
     fail("file too large (got " + got + ", expected at most " + std::to_string(kMaxConfigBytes) +
          " bytes = 1 MiB; a config is a few kB)");
   };
-  if (S_ISREG(st.st_mode) && static_cast<uintmax_t>(st.st_size) > kMaxConfigBytes)
+  const bool regular = S_ISREG(st.st_mode);
+  if (regular && static_cast<uintmax_t>(st.st_size) > kMaxConfigBytes)
     too_large(size_text(static_cast<uintmax_t>(st.st_size)));
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-  // pipes and devices have no size: read one byte past the limit to tell
-  std::string text(kMaxConfigBytes + 1, '\0');
-  size_t got = 0;
-  while (got < text.size()) {
-    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail(std::string("cannot read the file (") + std::strerror(errno) + ")");
+  // pipes and devices have no size: read one byte past the limit to tell; they stay
+  // non-blocking and are waited for (a FIFO's read() says end of file before a writer came)
+  std::string text;
+  char buf[1 << 16];
+  while (text.size() <= kMaxConfigBytes) {
+    if (!regular) wait_readable(fd, path);
+    const ssize_t n = ::read(fd, buf, std::min(sizeof buf, kMaxConfigBytes + 1 - text.size()));
+    if (n > 0) {
+      text.append(buf, static_cast<size_t>(n));
+      continue;
+    }
     if (n == 0) break;
-    got += static_cast<size_t>(n);
+    if (errno == EAGAIN || errno == EWOULDBLOCK) continue;
+    if (errno == EINTR) {
+      if (const int sig = input_stop_signal()) throw InputInterrupted(path, sig);
+      continue;
+    }
+    fail(std::string("cannot read the file (") + std::strerror(errno) + ")");
   }
-  if (got > kMaxConfigBytes) too_large("more than " + std::to_string(kMaxConfigBytes) + " bytes");
-  text.resize(got);
+  if (text.size() > kMaxConfigBytes) too_large("more than " + std::to_string(kMaxConfigBytes) + " bytes");
   return text;
 }
+
+namespace {
+
+// The first character YAML text may not hold, as (byte offset, what is wrong), or npos. A NUL
+// made yaml-cpp say "unknown escape character", it breaks lines at a lone CR, NEL, U+2028 and
+// U+2029 where these messages count none, and it copies bytes that are not UTF-8 into values.
+std::pair<size_t, std::string> bad_character(const std::string& text) {
+  for (size_t i = 0; i < text.size();) {
+    uint32_t cp = 0;
+    const size_t len = utf8_sequence(text, i, &cp);
+    const auto got = [&] { return message_text(text.substr(i, std::max<size_t>(len, 1))); };
+    if (len == 0) return {i, "not UTF-8 text (got byte " + got() + ", expected a config in UTF-8)"};
+    if (cp == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))
+      return {i, "a carriage return without a newline (got \\r, expected \\n or \\r\\n line ends)"};
+    if (cp == 0x85 || cp == 0x2028 || cp == 0x2029)
+      return {i, "a Unicode line break (got " + got() + ", expected \\n or \\r\\n line ends)"};
+    if ((cp < 0x20 && cp != '\t' && cp != '\n' && cp != '\r') || (cp >= 0x7f && cp < 0xa0))
+      return {i, "a control character in the text (got " + got() +
+                     ", expected printable UTF-8; write it as an escape in a double-quoted string)"};
+    i += len;
+  }
+  return {std::string::npos, ""};
+}
+
+// "!!str" for yaml-cpp's "tag:yaml.org,2002:str": the tag as the user wrote it.
+std::string tag_text(const std::string& tag) {
+  const std::string core = "tag:yaml.org,2002:";
+  return tag.rfind(core, 0) == 0 ? "!!" + tag.substr(core.size()) : tag;
+}
+
+// Refuses every explicitly tagged node, keys included, by one pass over the parser's events
+// (aliases are not expanded, so the pass is linear in the text). A tag would override the
+// key's type: `!!str 4` read as a size, `!!binary`, `!custom` taken silently.
+struct TagFinder : YAML::EventHandler {
+  const YamlDoc& doc;
+  const std::vector<std::string>& lines;
+  struct Frame {
+    bool map;
+    bool want_key = true;
+    std::string key;  // a mapping's current key
+    size_t index = 0;  // a list's current item
+  };
+  std::vector<Frame> stack;
+
+  TagFinder(const YamlDoc& d, const std::vector<std::string>& l) : doc(d), lines(l) {}
+
+  // yaml-cpp gives a quoted or block scalar the tag "!" too: only the text tells `! 4` from "4"
+  bool written_tag(const YAML::Mark& m) const {
+    size_t line = static_cast<size_t>(std::max(m.line, 0)), col = static_cast<size_t>(std::max(m.column, 0));
+    if (line < lines.size() && col < lines[line].size() && lines[line][col] == '&')
+      while (col < lines[line].size() && !std::isspace(static_cast<unsigned char>(lines[line][col]))) ++col;
+    while (line < lines.size()) {
+      const std::string& l = lines[line];
+      while (col < l.size() && (l[col] == ' ' || l[col] == '\t' || l[col] == '\r')) ++col;
+      if (col < l.size() && l[col] != '#') return l[col] == '!';
+      ++line;
+      col = 0;
+    }
+    return false;
+  }
+  std::string path() const {
+    std::string out;
+    for (size_t i = 0; i < stack.size(); ++i) {
+      const Frame& f = stack[i];
+      if (!f.map) out += "[" + std::to_string(f.index) + "]";
+      else if (!f.want_key) out += (out.empty() ? "" : ".") + f.key;
+    }
+    return out;
+  }
+  void check(const YAML::Mark& m, const std::string& tag, bool scalar) {
+    if (tag.empty() || tag == "?" || (tag == "!" && scalar && !written_tag(m))) return;
+    config_fail(doc.pos(m), path(), "a YAML tag (got " + message_text(tag_text(tag)) +
+                                        ", expected a value without a tag: the key's type says how it is read)");
+  }
+  // a node ended: what follows is its value, the mapping's next key or the list's next item
+  void next(const std::string& key) {
+    if (stack.empty()) return;
+    Frame& f = stack.back();
+    if (!f.map) ++f.index;
+    else if (f.want_key) f.key = key, f.want_key = false;
+    else f.want_key = true;
+  }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { next("null"); }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { next("*"); }
+  void OnScalar(const YAML::Mark& m, const std::string& tag, YAML::anchor_t, const std::string& value) override {
+    check(m, tag, true);
+    next(value);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string& tag, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    check(m, tag, false);
+    stack.push_back(Frame{false, true, "", 0});
+  }
+  void OnSequenceEnd() override {
+    stack.pop_back();
+    next("?");
+  }
+  void OnMapStart(const YAML::Mark& m, const std::string& tag, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    check(m, tag, false);
+    stack.push_back(Frame{true, true, "", 0});
+  }
+  void OnMapEnd() override {
+    stack.pop_back();
+    next("?");
+  }
+};
 
 }  // namespace
 
 YamlDoc YamlDoc::from_file(const std::string& path) {
-  YamlDoc doc = from_text(read_config_text(path), path);
+  YamlDoc doc = from_text(read_input_file(path), path);
   if (doc.root_.IsNull() && doc.scalar_text(doc.root_).empty())
     config_fail({path, 1, 1}, "", "the file is empty (expected a mapping of config keys)");
   return doc;
@@ -502,9 +656,16 @@ YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, i
                            int col_offset) {
   YamlDoc doc;
   doc.source_ = source;
+  doc.text_ = text;
   doc.lines_ = split_lines(text);
   doc.line_ = line;
   doc.col_offset_ = col_offset;
+  if (const auto [at, what] = bad_character(text); at != std::string::npos) {
+    YAML::Mark m;
+    m.line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    m.column = static_cast<int>(at - (text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1));
+    config_fail(doc.pos(m), "", what);
+  }
   // One config per file: YAML::Load reads the first document and drops the rest, so a second
   // one (after ---) or text after the end marker (...) is refused here. Document markers are
   // only ever at the start of a line, even inside scalars, so a scan of the lines finds them
@@ -537,6 +698,14 @@ YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, i
     config_fail(doc.pos(e.mark), "", "YAML nested too deeply (got more than " + std::to_string(e.depth()) +
                                          " levels, expected a config a few levels deep)");
   } catch (const YAML::Exception& e) {
+    config_fail(doc.pos(e.mark), "", "YAML syntax error: " + e.msg);
+  }
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  TagFinder tags(doc, doc.lines_);
+  try {
+    parser.HandleNextDocument(tags);
+  } catch (const YAML::Exception& e) {  // the text parsed once already: not expected
     config_fail(doc.pos(e.mark), "", "YAML syntax error: " + e.msg);
   }
   return doc;
@@ -639,7 +808,7 @@ void ConfigBuilder::apply_mapping(const YamlDoc& doc, const YAML::Node& mapping,
       if (std::find(names.begin(), names.end(), e.key) == names.end())
         config_fail(doc.pos(e.key_node), e.key,
                     "unknown key (expected one of " + join_list(names) + ")");
-      lv.values[e.key] = e.value;
+      lv.values[e.key] = e;
     }
     visit_fields(lv, config);
     return;
@@ -728,8 +897,7 @@ std::string f(double v) { return format_double(v); }
 constexpr double kPackingMargin = 0.05;
 // Arena area in robot-diameter squares: 1.35e5 m^2 (a 367 m square) for the s-bot's 0.058 m.
 constexpr double kMaxPlacementCells = 1e7;
-// PNG stills per run, and the length of render.dir (PATH_MAX less the file names under it).
-constexpr size_t kMaxStills = 10000;
+// The length of render.dir (PATH_MAX less the file names under it).
 constexpr size_t kMaxDirBytes = 4000;
 
 void ConfigBuilder::validate() const {
@@ -873,9 +1041,6 @@ void ConfigBuilder::validate() const {
     fail({"swarm.size", "render.follow_robot"},
          "no such robot to follow (got " + std::to_string(rn.follow_robot) + ", expected < swarm.size " +
              std::to_string(sw.size) + ")");
-  if (rn.frames_at_s.size() > kMaxStills)
-    fail({"render.frames_at_s"}, "too many stills (got " + std::to_string(rn.frames_at_s.size()) +
-                                     ", expected at most " + std::to_string(kMaxStills) + ")");
   if (rn.dir.size() > kMaxDirBytes)
     fail({"render.dir"}, "folder name too long (got " + std::to_string(rn.dir.size()) +
                              " bytes, expected at most " + std::to_string(kMaxDirBytes) + ")");
@@ -897,8 +1062,12 @@ void ConfigBuilder::validate() const {
 // ---- the original entry points ----
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
+  return load_run_config(YamlDoc::from_file(path), overrides);
+}
+
+RunConfig load_run_config(const YamlDoc& doc, const std::vector<std::string>& overrides) {
   ConfigBuilder b;
-  b.apply(YamlDoc::from_file(path));
+  b.apply(doc);
   for (size_t i = 0; i < overrides.size(); ++i) b.apply_override(overrides[i], static_cast<int>(i) + 1);
   b.validate();
   return b.config;

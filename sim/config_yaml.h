@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sim/config.h"
+#include "sim/input_stop.h"
 #include "sim/message_text.h"
 
 namespace battswarm {
@@ -24,6 +25,10 @@ class ConfigError : public std::runtime_error {
 // Loads a run config file, then applies overrides ("swarm.size=64", "method=null"), then
 // validates the whole (ranges, names, cross-field rules). Throws ConfigError.
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+class YamlDoc;
+// The same from a file already read and parsed (YamlDoc::from_file): a file is read once.
+RunConfig load_run_config(const YamlDoc& doc, const std::vector<std::string>& overrides = {});
 
 // Parses a run config from YAML text; `source` names it in error messages.
 RunConfig parse_run_config(const std::string& yaml_text, const std::string& source,
@@ -54,19 +59,27 @@ struct SourcePos {
 // parsing a 22 MB file took yaml-cpp 14 s and 1.3 GB).
 inline constexpr size_t kMaxConfigBytes = size_t(1) << 20;
 
+// The whole of a named input, read once: a regular file, or a pipe, FIFO or terminal
+// (`<(cat x.yaml)`, /dev/stdin), waited for until its writer closes it. Missing, unreadable
+// inputs, folders and inputs larger than kMaxConfigBytes throw ConfigError; a stop signal
+// (input_stop_signal()) during the wait throws InputInterrupted.
+std::string read_input_file(const std::string& path);
+
 // One parsed YAML text and its name, so any node of it can be turned into a SourcePos.
 // Overrides are documents too: their "line" is the override's 1-based index on the command
 // line and their columns count from the start of the "key=value" text.
 class YamlDoc {
  public:
-  // Reads and parses a file; missing, unreadable, empty, malformed files and files larger
-  // than kMaxConfigBytes throw ConfigError.
+  // Reads (read_input_file) and parses a file; empty and malformed files throw ConfigError.
   static YamlDoc from_file(const std::string& path);
   // Parses text; `line`/`col_offset` shift positions (used for overrides); empty text is null.
+  // Text that is not UTF-8 or holds control characters, and explicitly tagged nodes (`!!str 4`,
+  // `!custom x`, anywhere, keys too) are refused with their place.
   static YamlDoc from_text(const std::string& text, const std::string& source, int line = 0,
                            int col_offset = 0);
   const YAML::Node& root() const { return root_; }
   const std::string& source() const { return source_; }
+  const std::string& text() const { return text_; }  // the bytes parsed
   SourcePos pos(const YAML::Mark& mark) const;
   SourcePos pos(const YAML::Node& node) const { return pos(node.Mark()); }
   // A scalar's text as written; a YAML null keeps its spelling ("null" stays "null", so
@@ -75,6 +88,7 @@ class YamlDoc {
 
  private:
   std::string source_;
+  std::string text_;
   std::vector<std::string> lines_;
   int line_ = 0;
   int col_offset_ = 0;

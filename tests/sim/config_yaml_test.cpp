@@ -2,9 +2,16 @@
 // messages must name FILE:LINE:COL and the key path.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <fstream>
 #include <set>
+#include <thread>
 
 #include "sim/config_yaml.h"
 
@@ -144,7 +151,7 @@ TEST(ConfigYaml, CrossFieldErrorPointsAtTheKeySetLast) {
 
 struct BadCase {
   const char* name;
-  const char* yaml;
+  std::string yaml;
   std::vector<std::string> overrides;
   const char* expected_prefix;  // the message must start with this
   const char* expected_part;    // and contain this
@@ -211,6 +218,44 @@ const BadCase kBadCases[] = {
     {"override_range", "", {"swarm.size=0"}, "<override>:1:12: swarm.size: out of range", ""},
     {"override_syntax", "", {"render.frames_at_s=[1,"}, "<override>:1:", "YAML syntax error"},
     {"override_name", "", {"method=nope"}, "<override>:1:8: method: unknown name", ""},
+    // explicit tags, anywhere: they would decide a value's type instead of its key
+    {"tag_str_size", "swarm: {size: !!str 4}\n", {}, "x.yaml:1:15: swarm.size: a YAML tag (got !!str", ""},
+    {"tag_custom", "method: !custom null\n", {}, "x.yaml:1:9: method: a YAML tag (got !custom", ""},
+    {"tag_binary", "render: {dir: !!binary aGk=}\n", {}, "x.yaml:1:15: render.dir: a YAML tag (got !!binary", ""},
+    {"tag_non_specific", "render: {dir: ! x}\n", {}, "x.yaml:1:15: render.dir: a YAML tag (got !,", ""},
+    {"tag_anchored", "render: {dir: &d\n  !!str x}\n", {}, "x.yaml:1:15: render.dir: a YAML tag (got !!str", ""},
+    {"tag_verbatim", "seed: !<tag:yaml.org,2002:int> 3\n", {}, "x.yaml:1:7: seed: a YAML tag (got !!int", ""},
+    {"tag_on_key", "swarm:\n  !!str size: 4\n", {}, "x.yaml:2:3: swarm: a YAML tag (got !!str", ""},
+    {"tag_on_section", "swarm: !!map {size: 4}\n", {}, "x.yaml:1:8: swarm: a YAML tag (got !!map", ""},
+    {"tag_on_list", "render: {frames_at_s: !!seq [1]}\n", {}, "x.yaml:1:23: render.frames_at_s: a YAML tag (got !!seq", ""},
+    {"tag_in_list", "render: {frames_at_s: [1, !!float 2]}\n", {}, "x.yaml:1:27: render.frames_at_s[1]: a YAML tag (got !!float", ""},
+    {"tag_on_root", "!!map\nseed: 1\n", {}, "x.yaml:1:1: a YAML tag (got !!map", ""},
+    {"tag_unknown_key", "!!null x: 1\n", {}, "x.yaml:1:1: a YAML tag (got !!null", ""},
+    {"tag_override", "", {"swarm.size=!!str 4"}, "<override>:1:12: a YAML tag (got !!str", ""},
+    // bytes YAML text may not hold, located before yaml-cpp misreads them
+    {"nul_byte", std::string("\0", 1), {}, "x.yaml:1:1: a control character in the text (got \\x00", ""},
+    {"control_in_value", "seed: 1\nmethod: a\x01" "b\n", {}, "x.yaml:2:10: a control character in the text (got \\x01", ""},
+    {"delete_byte", "method: a\x7f\n", {}, "x.yaml:1:10: a control character in the text (got \\x7f", ""},
+    {"c1_control", "method: a\xc2\x9b\n", {}, "x.yaml:1:10: a control character in the text (got \\u009b", ""},
+    {"invalid_utf8", "seed: 1\nmethod: \"\xff\xfe\"\n", {}, "x.yaml:2:10: not UTF-8 text (got byte \\xff", ""},
+    {"truncated_utf8", "method: \xc3", {}, "x.yaml:1:9: not UTF-8 text (got byte \\xc3", ""},
+    {"overlong_utf8", "method: \xc0\xaf\n", {}, "x.yaml:1:9: not UTF-8 text (got byte \\xc0", ""},
+    {"surrogate_utf8", "method: \xed\xa0\x80\n", {}, "x.yaml:1:9: not UTF-8 text (got byte \\xed", ""},
+    {"lone_cr", "seed: 1\rmethod: null\n", {}, "x.yaml:1:8: a carriage return without a newline", ""},
+    {"line_separator", "seed: 1\xe2\x80\xa8method: null\n", {}, "x.yaml:1:8: a Unicode line break (got \\u2028", ""},
+    {"next_line", "seed: 1\xc2\x85method: null\n", {}, "x.yaml:1:8: a Unicode line break (got \\u0085", ""},
+    {"override_control", "", {"method=a\x02"}, "<override>:1:9: a control character in the text (got \\x02", ""},
+    {"override_invalid_utf8", "", {"seed=1", "render.dir=\xff"}, "<override>:2:12: not UTF-8 text (got byte \\xff", ""},
+    // a section with nothing in it, or a scalar where a mapping goes
+    {"section_null", "swarm:\nseed: 1\n", {}, "x.yaml:1:1: swarm: expected a mapping (got an empty value)", ""},
+    {"section_null_word", "swarm: ~\n", {}, "x.yaml:1:8: swarm: expected a mapping (got ~)", ""},
+    {"section_empty", "swarm: {}\n", {}, "x.yaml:1:8: swarm: expected a mapping of keys (got an empty mapping)", ""},
+    {"section_string", "render: \"\"\n", {}, "x.yaml:1:9: render: expected a mapping (got \"\")", ""},
+    {"vec2_empty", "arena: {nest_center: {}}\n", {}, "x.yaml:1:22: arena.nest_center: expected a mapping of keys (got an empty mapping)", ""},
+    {"vec2_null", "arena:\n  nest_center:\n", {}, "x.yaml:2:3: arena.nest_center: expected a mapping {x: .., y: ..} (got an empty value)", ""},
+    {"override_section_empty", "", {"swarm="}, "<override>:1:7: swarm: expected a mapping (got an empty value)", ""},
+    {"override_section_braces", "", {"adaptive={}"}, "<override>:1:10: adaptive: expected a mapping of keys (got an empty mapping)", ""},
+    {"override_section_scalar", "", {"render=3"}, "<override>:1:8: render: expected a mapping (got 3)", ""},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, BadConfig, ::testing::ValuesIn(kBadCases),
@@ -226,6 +271,145 @@ TEST(ConfigYaml, ValidateChecksConfigsBuiltInCode) {
     EXPECT_EQ(std::string(e.what()).rfind("code:1:1: swarm.size: out of range (got 0", 0), 0u) << e.what();
   }
   EXPECT_NO_THROW(validate_run_config(RunConfig{}, "code"));
+}
+
+}  // namespace
+}  // namespace battswarm
+
+namespace battswarm {
+namespace {
+
+TEST(ConfigYaml, MessagesAreValidUtf8WhateverTheInputHeld) {
+  // bytes that are not UTF-8 become \xNN; line breaks other tools know become \uNNNN
+  EXPECT_EQ(message_text("a\xff" "b"), "a\\xffb");
+  EXPECT_EQ(message_text("\xc3"), "\\xc3");                  // cut short
+  EXPECT_EQ(message_text("\xc0\xaf"), "\\xc0\\xaf");         // overlong '/'
+  EXPECT_EQ(message_text("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a surrogate
+  EXPECT_EQ(message_text("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");  // above U+10FFFF
+  EXPECT_EQ(message_text("x\xc2\x85y\xe2\x80\xa8z\xe2\x80\xa9"), "x\\u0085y\\u2028z\\u2029");
+  EXPECT_EQ(message_text("\xc3\xa9\xe2\x82\xac\xf0\x9f\x99\x82"), "\xc3\xa9\xe2\x82\xac\xf0\x9f\x99\x82");  // kept
+  const std::string once = message_text(std::string("\0\xff\n\xe2\x80\xa8", 6), std::string::npos);
+  EXPECT_EQ(once, "\\x00\\xff\\n\\u2028");
+  EXPECT_EQ(message_text(once, std::string::npos), once);  // idempotent: config_fail applies it again
+  // a whole message: an override's key (not YAML text, so not refused as such) escaped
+  const std::string e = error_of("", {"swarm.s\xff" "ze=1"});
+  EXPECT_EQ(e, "<override>:1:1: swarm.s\\xffze: unknown key (expected one of size, placement, scatter_min, "
+               "scatter_max, fidelity under swarm)");
+}
+
+TEST(ConfigYaml, ListsAreBoundedAtLoad) {
+  std::string items;
+  for (size_t i = 0; i < kMaxListItems; ++i) items += (i ? ", " : "") + std::string("1");
+  EXPECT_EQ(parse_run_config("render:\n  frames_at_s: [" + items + "]\n", "x.yaml").render.frames_at_s.size(),
+            kMaxListItems);
+  EXPECT_EQ(error_of("render:\n  frames_at_s: [" + items + ", 1]\n"),
+            "x.yaml:2:16: render.frames_at_s: too many items (got 10001, expected at most 10000)");
+  EXPECT_EQ(error_of("", {"render.frames_at_s=[" + items + ", 1]"}),
+            "<override>:1:20: render.frames_at_s: too many items (got 10001, expected at most 10000)");
+  RunConfig c;
+  c.render.frames_at_s.assign(kMaxListItems + 1, 1.0);
+  try {
+    validate_run_config(c, "code");
+    FAIL() << "expected an error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "code:1:1: render.frames_at_s: too many items (got 10001, expected at most 10000)");
+  }
+}
+
+TEST(ConfigYaml, QuotedAndBlockScalarsAreNotTags) {
+  // yaml-cpp gives these the tag "!" as it gives `! x`: the text tells them apart
+  const RunConfig c = parse_run_config("method: \"null\"\nrender:\n  dir: &d 'a!b'\n", "x.yaml");
+  EXPECT_EQ(c.method, "null");
+  EXPECT_EQ(c.render.dir, "a!b");
+  EXPECT_EQ(parse_run_config("render:\n  dir: |-\n    !x\n", "x.yaml").render.dir, "!x");
+  EXPECT_EQ(parse_run_config("render:\n  dir: &d  # a comment\n    \"x\"\n", "x.yaml").render.dir, "x");
+  EXPECT_EQ(error_of("swarm: {size: \"4\"}\n"), "x.yaml:1:15: swarm.size: expected an integer (got \"4\")");
+  // CRLF line ends and a BOM are plain text
+  EXPECT_EQ(parse_run_config("\xef\xbb\xbfseed: 3\r\nmethod: null\r\n", "x.yaml").seed, 3u);
+}
+
+}  // namespace
+}  // namespace battswarm
+
+namespace battswarm {
+namespace {
+
+// A named FIFO in a fresh folder, removed at the end.
+struct Fifo {
+  std::string dir, path;
+  Fifo() {
+    std::string tmpl = "/tmp/battswarm-fifo-XXXXXX";
+    dir = ::mkdtemp(tmpl.data()) ? tmpl : "";
+    path = dir + "/in.yaml";
+    if (dir.empty() || ::mkfifo(path.c_str(), 0600) != 0) path.clear();
+  }
+  ~Fifo() {
+    ::unlink(path.c_str());
+    ::rmdir(dir.c_str());
+  }
+};
+
+TEST(ConfigYaml, ReadsAFifoOnceEvenWhenItsWriterComesLate) {
+  Fifo f;
+  ASSERT_FALSE(f.path.empty());
+  // the reader opens first and must wait: a FIFO's read() says end of file before a writer came
+  std::thread writer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::ofstream(f.path) << "swarm: {size: 7}\n";
+  });
+  const YamlDoc doc = YamlDoc::from_file(f.path);
+  writer.join();
+  EXPECT_EQ(doc.text(), "swarm: {size: 7}\n");
+  EXPECT_EQ(load_run_config(doc).swarm.size, 7);
+}
+
+TEST(ConfigYaml, AStopRequestEndsTheWaitForAFifo) {
+  Fifo f;
+  ASSERT_FALSE(f.path.empty());
+  // a writer that holds the FIFO open and never writes
+  std::thread writer([&] {
+    const int fd = ::open(f.path.c_str(), O_WRONLY);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    ::close(fd);
+  });
+  static std::atomic<int> stop{0};
+  input_stop_check = [] { return stop.load(); };
+  std::thread stopper([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop = 2;  // SIGINT
+  });
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    YamlDoc::from_file(f.path);
+    ADD_FAILURE() << "expected InputInterrupted";
+  } catch (const InputInterrupted& e) {
+    EXPECT_EQ(e.signal, 2);
+    EXPECT_EQ(e.path, f.path);
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(1200)) << "ended by the stop";
+  input_stop_check = nullptr;
+  stopper.join();
+  writer.join();
+}
+
+TEST(ConfigYaml, InputsWithoutSizeAreBoundedAndEmptyOnesSaySo) {
+  EXPECT_THROW(
+      {
+        try {
+          read_input_file("/dev/zero");
+        } catch (const ConfigError& e) {
+          EXPECT_STREQ(e.what(), "/dev/zero:1:1: file too large (got more than 1048576 bytes, expected at most "
+                                 "1048576 bytes = 1 MiB; a config is a few kB)");
+          throw;
+        }
+      },
+      ConfigError);
+  try {
+    YamlDoc::from_file("/dev/null");
+    ADD_FAILURE() << "expected an error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "/dev/null:1:1: the file is empty (expected a mapping of config keys)");
+  }
 }
 
 }  // namespace
