@@ -1,5 +1,6 @@
 // battswarm: the command line. Dispatches a verb to its command; `battswarm help [VERB]`,
 // `battswarm VERB --help` and `battswarm --version` are answered here.
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +11,9 @@
 #include "app/commands.h"
 #include "app/lsan_suppressions.h"
 #include "app/provenance.h"
+#include "app/stop_signals.h"
+#include "sim/input_stop.h"
+#include "sim/message_text.h"
 
 namespace {
 
@@ -110,21 +114,19 @@ int help(const Verb& v) {
 
 bool is_help(const char* a) { return !std::strcmp(a, "--help") || !std::strcmp(a, "-h"); }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // past a file size limit (ulimit -f) writes fail with EFBIG and are reported, instead of the
-  // process dying of SIGXFSZ with half a file
-  std::signal(SIGXFSZ, SIG_IGN);
-  battswarm::set_program_path(argv[0]);
+// The verb (or --version, help) and its exit code, before stdout is checked.
+int dispatch(int argc, char** argv, std::string& verb) {
   if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
+    verb = "--version";
     std::fputs(battswarm::version_text().c_str(), stdout);
     return 0;
   }
   if (argc < 2 || !std::strcmp(argv[1], "help") || is_help(argv[1])) {
+    verb = "help";
     if (argc >= 3 && !std::strcmp(argv[1], "help")) {
       if (const Verb* v = find_verb(argv[2])) return help(*v);
-      std::fprintf(stderr, "battswarm help: unknown verb '%s' (expected one of %s)\n", argv[2], verb_names().c_str());
+      std::fprintf(stderr, "battswarm help: unknown verb '%s' (expected one of %s)\n",
+                   battswarm::message_text(argv[2]).c_str(), verb_names().c_str());
       return 2;
     }
     usage(argc < 2 ? stderr : stdout);
@@ -132,16 +134,49 @@ int main(int argc, char** argv) {
   }
   const Verb* v = find_verb(argv[1]);
   if (!v) {
-    std::fprintf(stderr, "battswarm: unknown verb '%s' (expected one of %s; battswarm --help)\n", argv[1],
-                 verb_names().c_str());
+    std::fprintf(stderr, "battswarm: unknown verb '%s' (expected one of %s; battswarm --help)\n",
+                 battswarm::message_text(argv[1]).c_str(), verb_names().c_str());
     return 2;
   }
+  verb = v->name;
   for (int i = 2; i < argc; ++i)
     if (is_help(argv[i])) return help(*v);
   try {
     return v->fn(battswarm::Args(argv + 2, argv + argc));
+  } catch (const battswarm::InputInterrupted& e) {
+    // a stop signal while waiting on a pipe or FIFO: nothing was done yet
+    std::fprintf(stderr, "battswarm %s: stopped by %s while reading %s (nothing done)\n", v->name,
+                 battswarm::signal_name(e.signal), battswarm::message_text(e.path, 200).c_str());
+    return battswarm::stopped_exit_code(e.signal);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm %s: %s\n", v->name, e.what());
+    std::fprintf(stderr, "battswarm %s: %s\n", v->name, battswarm::message_text(e.what(), std::string::npos).c_str());
     return 1;
   }
+}
+
+// Whatever a verb printed must reach stdout: stdio would drop a failed write silently at exit
+// (a full disk, /dev/full, a closed pipe with SIGPIPE ignored) and the verb would exit 0.
+int check_stdout(const std::string& verb, int code) {
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  const int err = errno;
+  if (flushed && !std::ferror(stdout)) return code;
+  // a write that failed earlier (the buffer filled mid-verb) left its error, not its errno
+  std::fprintf(stderr, "battswarm %s: cannot write to standard output: %s\n", verb.c_str(),
+               err ? std::strerror(err) : "a write failed");
+  return code == 0 ? 1 : code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // past a file size limit (ulimit -f) writes fail with EFBIG and are reported, instead of the
+  // process dying of SIGXFSZ with half a file
+  std::signal(SIGXFSZ, SIG_IGN);
+  battswarm::set_program_path(argv[0]);
+  // readers waiting on a pipe or FIFO end when a stop signal arrives (sim/input_stop.h)
+  battswarm::input_stop_check = battswarm::stop_signal;
+  std::string verb = "battswarm";
+  const int code = dispatch(argc, argv, verb);
+  return check_stdout(verb, code);
 }
