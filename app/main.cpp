@@ -1,5 +1,7 @@
 // battswarm: the command line. Dispatches a verb to its command; `battswarm help [VERB]`,
 // `battswarm VERB --help` and `battswarm --version` are answered here.
+#include <unistd.h>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -167,6 +169,36 @@ int check_stdout(const std::string& verb, int code) {
   return code == 0 ? 1 : code;
 }
 
+// Every message on stderr is valid UTF-8, whichever verb printed it: a verb quoting an
+// argument or a file's bytes (`unknown option '\xff'`) goes through this filter, which writes
+// bytes that are not UTF-8 as \xNN and passes all other text as it is.
+ssize_t write_stderr_utf8(void*, const char* buf, size_t size) {
+  const std::string in(buf, size);
+  std::string out;
+  for (size_t i = 0; i < in.size();) {
+    uint32_t cp = 0;
+    const size_t n = battswarm::utf8_sequence(in, i, &cp);
+    if (n == 0) out += battswarm::message_text(in.substr(i++, 1));
+    else out.append(in, i, n), i += n;
+  }
+  for (size_t done = 0; done < out.size();) {
+    const ssize_t w = ::write(STDERR_FILENO, out.data() + done, out.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return -1;
+    done += static_cast<size_t>(w);
+  }
+  return static_cast<ssize_t>(size);
+}
+
+// glibc documents stderr as a variable a program may set; unbuffered, one write per message.
+void filter_stderr() {
+  cookie_io_functions_t io{nullptr, write_stderr_utf8, nullptr, nullptr};
+  if (FILE* f = fopencookie(nullptr, "w", io)) {
+    std::setvbuf(f, nullptr, _IONBF, 0);
+    stderr = f;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,6 +206,7 @@ int main(int argc, char** argv) {
   // process dying of SIGXFSZ with half a file
   std::signal(SIGXFSZ, SIG_IGN);
   battswarm::set_program_path(argv[0]);
+  filter_stderr();
   // readers waiting on a pipe or FIFO end when a stop signal arrives (sim/input_stop.h)
   battswarm::input_stop_check = battswarm::stop_signal;
   std::string verb = "battswarm";

@@ -252,6 +252,15 @@ TEST(Messages, AreValidUtf8OnOneLineWhateverTheArgumentsHold) {
       {"check", "x.yaml", "extra\xff"},                      // an unexpected argument
       {"check", "x.yaml", "swarm.s\xffze=1"},                // an override's unknown key
       {"check", "x.yaml", "render.dir=\xc0\xaf"},            // an override's value
+      // other verbs' own messages: the stderr filter in main.cpp escapes them all
+      {"batch", "--x\xff"},
+      {"batch", "b\xff.yaml"},
+      {"run", "--x\xff"},
+      {"run", "x.yaml", "-o", "a", "-q", "extra\xfe"},
+      {"merge", "--\xff"},
+      {"slurm", "b\xff.yaml", "--array", "2"},
+      {"plot", "--\xfe"},
+      {"report", "--\xfe"},
   };
   for (const auto& args : cases) {
     const Result r = run_battswarm(args, tmp.path());

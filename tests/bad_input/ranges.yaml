@@ -54,7 +54,7 @@ cases:
     message: "x.yaml:1:7: seed: out of range (got 18446744073709551616, expected at most 2^64-1)"
   - name: too_many_stills
     generate: {x.yaml: {prefix: "render: {frames_at_s: [0", text: ", 0", repeat: 10000, suffix: "]}\n"}}
-    message: "x.yaml:1:23: render.frames_at_s: too many stills (got 10001, expected at most 10000)"
+    message: "x.yaml:1:23: render.frames_at_s: too many items (got 10001, expected at most 10000)"
   # contradictions
   - name: el_plus_c
     files: {x.yaml: "adaptive: {EL_init: 0.7, C_init: 0.4}\n"}

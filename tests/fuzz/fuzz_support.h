@@ -10,13 +10,23 @@
 #include <filesystem>
 #include <string>
 
+#include "sim/message_text.h"
+
 namespace battswarm::fuzz {
 
-// Aborts (a libFuzzer finding) unless `message` is one line starting with one of `places`.
+// Aborts (a libFuzzer finding) unless `message` is one line of valid UTF-8 starting with one
+// of `places`.
 inline void expect_located(const std::string& message, std::initializer_list<const char*> places) {
   bool placed = false;
   for (const char* p : places) placed = placed || message.rfind(p, 0) == 0;
-  if (placed && message.find('\n') == std::string::npos && message.find('\r') == std::string::npos) return;
+  bool utf8 = true;
+  for (size_t i = 0; utf8 && i < message.size();) {
+    uint32_t cp = 0;
+    const size_t n = utf8_sequence(message, i, &cp);
+    utf8 = n > 0 && cp != 0x85 && cp != 0x2028 && cp != 0x2029;
+    i += n;
+  }
+  if (placed && utf8 && message.find('\n') == std::string::npos && message.find('\r') == std::string::npos) return;
   std::fprintf(stderr, "fuzz: an error message that is not one located line: %s\n", message.c_str());
   std::abort();
 }
