@@ -579,7 +579,9 @@ struct TagFinder : YAML::EventHandler {
   };
   std::vector<Frame> stack;
 
-  TagFinder(const YamlDoc& d, const std::vector<std::string>& l) : doc(d), lines(l) {}
+  std::string root;  // the key path of the text's root ("" for a file)
+
+  TagFinder(const YamlDoc& d, const std::vector<std::string>& l, const std::string& r) : doc(d), lines(l), root(r) {}
 
   // yaml-cpp gives a quoted or block scalar the tag "!" too: only the text tells `! 4` from "4"
   bool written_tag(const YAML::Mark& m) const {
@@ -596,7 +598,7 @@ struct TagFinder : YAML::EventHandler {
     return false;
   }
   std::string path() const {
-    std::string out;
+    std::string out = root;
     for (size_t i = 0; i < stack.size(); ++i) {
       const Frame& f = stack[i];
       if (!f.map) out += "[" + std::to_string(f.index) + "]";
@@ -653,7 +655,7 @@ YamlDoc YamlDoc::from_file(const std::string& path) {
 }
 
 YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, int line,
-                           int col_offset) {
+                           int col_offset, const std::string& key) {
   YamlDoc doc;
   doc.source_ = source;
   doc.text_ = text;
@@ -664,7 +666,7 @@ YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, i
     YAML::Mark m;
     m.line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
     m.column = static_cast<int>(at - (text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1));
-    config_fail(doc.pos(m), "", what);
+    config_fail(doc.pos(m), key, what);
   }
   // One config per file: YAML::Load reads the first document and drops the rest, so a second
   // one (after ---) or text after the end marker (...) is refused here. Document markers are
@@ -679,7 +681,7 @@ YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, i
     YAML::Mark at;
     at.line = static_cast<int>(i);
     if (marker("---")) {
-      if (started || ended) config_fail(doc.pos(at), "", "a second YAML document (expected one config per file)");
+      if (started || ended) config_fail(doc.pos(at), key, "a second YAML document (expected one config per file)");
       started = true;
       continue;
     }
@@ -689,24 +691,24 @@ YamlDoc YamlDoc::from_text(const std::string& text, const std::string& source, i
     }
     const size_t first = l.find_first_not_of(" \t\r");
     if (first == std::string::npos || l[first] == '#' || (!started && l[0] == '%')) continue;
-    if (ended) config_fail(doc.pos(at), "", "text after the end of the YAML document (...; expected one config per file)");
+    if (ended) config_fail(doc.pos(at), key, "text after the end of the YAML document (...; expected one config per file)");
     started = true;
   }
   try {
     doc.root_ = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
-    config_fail(doc.pos(e.mark), "", "YAML nested too deeply (got more than " + std::to_string(e.depth()) +
+    config_fail(doc.pos(e.mark), key, "YAML nested too deeply (got more than " + std::to_string(e.depth()) +
                                          " levels, expected a config a few levels deep)");
   } catch (const YAML::Exception& e) {
-    config_fail(doc.pos(e.mark), "", "YAML syntax error: " + e.msg);
+    config_fail(doc.pos(e.mark), key, "YAML syntax error: " + e.msg);
   }
   std::istringstream in(text);
   YAML::Parser parser(in);
-  TagFinder tags(doc, doc.lines_);
+  TagFinder tags(doc, doc.lines_, key);
   try {
     parser.HandleNextDocument(tags);
   } catch (const YAML::Exception& e) {  // the text parsed once already: not expected
-    config_fail(doc.pos(e.mark), "", "YAML syntax error: " + e.msg);
+    config_fail(doc.pos(e.mark), key, "YAML syntax error: " + e.msg);
   }
   return doc;
 }
@@ -846,7 +848,7 @@ void ConfigBuilder::apply_override(const std::string& text, int index) {
                 "expected key.path=value (got \"" + message_text(text) + "\")");
   const std::string key = text.substr(0, eq);
   const YamlDoc doc =
-      YamlDoc::from_text(text.substr(eq + 1), "<override>", index, static_cast<int>(eq) + 1);
+      YamlDoc::from_text(text.substr(eq + 1), "<override>", index, static_cast<int>(eq) + 1, key);
   set(key, doc, doc.root(), {"<override>", index, 1});
 }
 

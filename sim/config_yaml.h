@@ -72,11 +72,12 @@ class YamlDoc {
  public:
   // Reads (read_input_file) and parses a file; empty and malformed files throw ConfigError.
   static YamlDoc from_file(const std::string& path);
-  // Parses text; `line`/`col_offset` shift positions (used for overrides); empty text is null.
-  // Text that is not UTF-8 or holds control characters, and explicitly tagged nodes (`!!str 4`,
-  // `!custom x`, anywhere, keys too) are refused with their place.
+  // Parses text; `line`/`col_offset` shift positions and `key` names the text's root in
+  // messages (used for overrides); empty text is null. Text that is not UTF-8 or holds control
+  // characters, and explicitly tagged nodes (`!!str 4`, `!custom x`, anywhere, keys too) are
+  // refused with their place.
   static YamlDoc from_text(const std::string& text, const std::string& source, int line = 0,
-                           int col_offset = 0);
+                           int col_offset = 0, const std::string& key = "");
   const YAML::Node& root() const { return root_; }
   const std::string& source() const { return source_; }
   const std::string& text() const { return text_; }  // the bytes parsed

@@ -37,7 +37,7 @@ cases:
     message: "x.yaml:1:22: stop.time_limit_s: a YAML tag (got !!float,"
   - name: tag_in_an_override
     run: [check, base.yaml, "swarm.size=!!str 4"]
-    message: "<override>:1:12: a YAML tag (got !!str,"
+    message: "<override>:1:12: swarm.size: a YAML tag (got !!str,"
   - name: tag_in_a_base_file
     files:
       b.yaml: "base: base.yaml\nseeds: 1\n"
@@ -94,7 +94,7 @@ cases:
     message: "x.yaml:1:8: a Unicode line break (got \\u2028,"
   - name: control_in_an_override
     run: [check, base.yaml, "method=nu\x01ll"]
-    message: "<override>:1:10: a control character in the text (got \\x01,"
+    message: "<override>:1:10: method: a control character in the text (got \\x01,"
 
   # a section with nothing in it (or a scalar where a mapping goes) sets nothing: a slip
   - name: section_without_value

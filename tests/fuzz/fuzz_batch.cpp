@@ -24,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
                                                                  static_cast<std::streamsize>(size));
   try {
-    if (is_batch_file(path)) manifest_csv(load_batch(path, 1000));
+    const YamlDoc doc = YamlDoc::from_file(path);  // read once, as the command line does
+    if (is_batch(doc)) manifest_csv(load_batch(doc, 1000));
   } catch (const ConfigError& e) {
     fuzz::expect_located(e.what(), {path.c_str(), (dir / "base.yaml").c_str()});
   }

@@ -231,7 +231,7 @@ const BadCase kBadCases[] = {
     {"tag_in_list", "render: {frames_at_s: [1, !!float 2]}\n", {}, "x.yaml:1:27: render.frames_at_s[1]: a YAML tag (got !!float", ""},
     {"tag_on_root", "!!map\nseed: 1\n", {}, "x.yaml:1:1: a YAML tag (got !!map", ""},
     {"tag_unknown_key", "!!null x: 1\n", {}, "x.yaml:1:1: a YAML tag (got !!null", ""},
-    {"tag_override", "", {"swarm.size=!!str 4"}, "<override>:1:12: a YAML tag (got !!str", ""},
+    {"tag_override", "", {"swarm.size=!!str 4"}, "<override>:1:12: swarm.size: a YAML tag (got !!str", ""},
     // bytes YAML text may not hold, located before yaml-cpp misreads them
     {"nul_byte", std::string("\0", 1), {}, "x.yaml:1:1: a control character in the text (got \\x00", ""},
     {"control_in_value", "seed: 1\nmethod: a\x01" "b\n", {}, "x.yaml:2:10: a control character in the text (got \\x01", ""},
@@ -244,8 +244,8 @@ const BadCase kBadCases[] = {
     {"lone_cr", "seed: 1\rmethod: null\n", {}, "x.yaml:1:8: a carriage return without a newline", ""},
     {"line_separator", "seed: 1\xe2\x80\xa8method: null\n", {}, "x.yaml:1:8: a Unicode line break (got \\u2028", ""},
     {"next_line", "seed: 1\xc2\x85method: null\n", {}, "x.yaml:1:8: a Unicode line break (got \\u0085", ""},
-    {"override_control", "", {"method=a\x02"}, "<override>:1:9: a control character in the text (got \\x02", ""},
-    {"override_invalid_utf8", "", {"seed=1", "render.dir=\xff"}, "<override>:2:12: not UTF-8 text (got byte \\xff", ""},
+    {"override_control", "", {"method=a\x02"}, "<override>:1:9: method: a control character in the text (got \\x02", ""},
+    {"override_invalid_utf8", "", {"seed=1", "render.dir=\xff"}, "<override>:2:12: render.dir: not UTF-8 text (got byte \\xff", ""},
     // a section with nothing in it, or a scalar where a mapping goes
     {"section_null", "swarm:\nseed: 1\n", {}, "x.yaml:1:1: swarm: expected a mapping (got an empty value)", ""},
     {"section_null_word", "swarm: ~\n", {}, "x.yaml:1:8: swarm: expected a mapping (got ~)", ""},

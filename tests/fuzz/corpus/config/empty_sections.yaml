@@ -1,0 +1,6 @@
+swarm:
+robot: {}
+arena:
+  nest_center:
+  nest_size: ~
+render: ""
