@@ -804,6 +804,9 @@ void ConfigBuilder::apply_mapping(const YamlDoc& doc, const YAML::Node& mapping,
   Reader rd{*this, doc};
   if (prefix.empty()) {
     if (!mapping.IsMap()) rd.bad(mapping, "", "a mapping of config keys");
+    // `{}` sets nothing, as an empty file or `swarm: {}` would: refused the same way
+    if (mapping.size() == 0)
+      config_fail(doc.pos(mapping), "", "expected a mapping of config keys (got an empty mapping)");
     const std::vector<std::string> names = names_of<RunConfig>();
     LoadVisitor lv{rd, "", {}};
     for (const YamlEntry& e : mapping_entries(doc, mapping, "")) {

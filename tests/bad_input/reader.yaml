@@ -119,6 +119,13 @@ cases:
     files: {b.yaml: "run:\n  swarm:\nseeds: 1\n"}
     run: [batch, b.yaml, -o, out]
     message: "b.yaml:2:3: swarm: expected a mapping (got an empty value)"
+  - name: empty_config_mapping  # as an empty file is refused
+    files: {x.yaml: "{}\n"}
+    message: "x.yaml:1:1: expected a mapping of config keys (got an empty mapping)"
+  - name: empty_inline_run
+    files: {b.yaml: "base: base.yaml\nrun: {}\n"}
+    run: [batch, b.yaml, -o, out]
+    message: "b.yaml:2:6: expected a mapping of config keys (got an empty mapping)"
   - name: section_in_a_sweep_list
     files: {b.yaml: "base: base.yaml\nsweep:\n  adaptive: [{EL_init: 0.2}, {}]\n"}
     run: [check, b.yaml]

@@ -256,6 +256,7 @@ const BadCase kBadCases[] = {
     {"override_section_empty", "", {"swarm="}, "<override>:1:7: swarm: expected a mapping (got an empty value)", ""},
     {"override_section_braces", "", {"adaptive={}"}, "<override>:1:10: adaptive: expected a mapping of keys (got an empty mapping)", ""},
     {"override_section_scalar", "", {"render=3"}, "<override>:1:8: render: expected a mapping (got 3)", ""},
+    {"root_empty", "{}\n", {}, "x.yaml:1:1: expected a mapping of config keys (got an empty mapping)", ""},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, BadConfig, ::testing::ValuesIn(kBadCases),
