@@ -65,10 +65,21 @@ std::string yaml_quote(const std::string& s) {
   for (char ch : s)
     if (!std::isalnum(static_cast<unsigned char>(ch)) && !std::strchr("_+./-", ch)) plain = false;
   if (plain) return s;
+  // in double quotes, characters the loader refuses as text are written as escapes, so that a
+  // dump always loads back (a C1 control or U+2028 comes from an escape like "\x85" or "\L")
   std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
+  for (size_t i = 0; i < s.size();) {
+    uint32_t cp = 0;
+    size_t len = utf8_sequence(s, i, &cp);
+    if (len == 0) len = 1, cp = 0xFFFD;  // not UTF-8 (a config built in code): copied as it is
+    char buf[12] = "";
+    if (cp < 0x20 || cp == 0x7f) std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(cp));
+    else if ((cp >= 0x80 && cp < 0xa0) || cp == 0x2028 || cp == 0x2029)
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
+    if (buf[0]) out += buf;
+    else if (cp == '"' || cp == '\\') out += std::string("\\") + static_cast<char>(cp);
+    else out.append(s, i, len);
+    i += len;
   }
   return out + "\"";
 }
@@ -218,6 +229,15 @@ struct Reader {
   void read(const YAML::Node& n, const std::string& path, std::string& v, const Range&) {
     if (!n.IsScalar() && !n.IsNull()) bad(n, path, "a string");
     v = doc.scalar_text(n);
+    // the text was UTF-8, but yaml-cpp turns the escapes \_ and \N into the lone bytes A0, 85
+    for (size_t i = 0; i < v.size();) {
+      uint32_t cp = 0;
+      const size_t len = utf8_sequence(v, i, &cp);
+      if (len == 0)
+        config_fail(where(n), path, "not UTF-8 text (got \"" + message_text(v) +
+                                        "\", expected UTF-8; write the character itself, not \\_ or \\N)");
+      i += len;
+    }
     mark(n, path);
   }
   void read(const YAML::Node& n, const std::string& path, Vec2& v, const Range&) {

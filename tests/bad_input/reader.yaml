@@ -92,6 +92,9 @@ cases:
   - name: unicode_line_separator
     generate: {x.yaml: {prefix: "seed: 1", hex: "e280a8", suffix: "method: null\n"}}
     message: "x.yaml:1:8: a Unicode line break (got \\u2028,"
+  - name: escape_that_gives_a_lone_byte  # yaml-cpp reads "\_" (U+00A0) as the byte A0
+    files: {x.yaml: "render: {dir: \"caf\\_\"}\n"}
+    message: "x.yaml:1:15: render.dir: not UTF-8 text (got \"caf\\xa0\", expected UTF-8; write the character itself, not \\_ or \\N)"
   - name: control_in_an_override
     run: [check, base.yaml, "method=nu\x01ll"]
     message: "<override>:1:10: method: a control character in the text (got \\x01,"

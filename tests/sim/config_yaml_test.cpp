@@ -257,6 +257,9 @@ const BadCase kBadCases[] = {
     {"override_section_braces", "", {"adaptive={}"}, "<override>:1:10: adaptive: expected a mapping of keys (got an empty mapping)", ""},
     {"override_section_scalar", "", {"render=3"}, "<override>:1:8: render: expected a mapping (got 3)", ""},
     {"root_empty", "{}\n", {}, "x.yaml:1:1: expected a mapping of config keys (got an empty mapping)", ""},
+    // yaml-cpp reads these two escapes as lone bytes, not UTF-8 (a fuzz finding: the dump did not load back)
+    {"escape_nbsp", "render: {dir: \"a\\_b\"}\n", {}, "x.yaml:1:15: render.dir: not UTF-8 text (got \"a\\xa0b\"", ""},
+    {"escape_nel", "method: \"\\N\"\n", {}, "x.yaml:1:9: method: not UTF-8 text (got \"\\x85\"", ""},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, BadConfig, ::testing::ValuesIn(kBadCases),
@@ -315,6 +318,15 @@ TEST(ConfigYaml, ListsAreBoundedAtLoad) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "code:1:1: render.frames_at_s: too many items (got 10001, expected at most 10000)");
   }
+}
+
+TEST(ConfigYaml, DumpEscapesWhatTheLoaderRefusesAsText) {
+  // a C1 control and U+2028 from escapes are kept in the value, and dumped as escapes again
+  const RunConfig c = parse_run_config("render: {dir: \"a\\x85b\\Lc\\u00e9\"}\n", "x.yaml");
+  EXPECT_EQ(c.render.dir, "a\xc2\x85" "b\xe2\x80\xa8" "c\xc3\xa9");
+  const std::string text = dump_run_config(c);
+  EXPECT_NE(text.find("  dir: \"a\\u0085b\\u2028c\xc3\xa9\"\n"), std::string::npos) << text;
+  EXPECT_EQ(parse_run_config(text, "dump.yaml").render.dir, c.render.dir);
 }
 
 TEST(ConfigYaml, QuotedAndBlockScalarsAreNotTags) {
