@@ -15,6 +15,8 @@
 
 #include "battswarm_libs.h"
 #include "battswarm_version.h"
+#include "app/folder_lock.h"
+#include "app/sha256.h"
 #include "sim/config_yaml.h"
 #include "sim/formats.h"
 
@@ -104,9 +106,14 @@ void write_text_atomic(const fs::path& file, const std::string& text, bool sync)
 
 const std::vector<std::string>& summary_columns() { return formats::summary_columns(); }
 
+namespace {
+constexpr char kVersionHeader[] =
+    "# The build that started this batch folder: `battswarm batch` and `merge` take runs of this build only.\n";
+}  // namespace
+
 std::string version_record() {
   static const std::pair<const char*, const char*> libs[] = {BATTSWARM_LIB_VERSIONS};
-  std::string r = "# The build that started this batch folder: `battswarm batch` and `merge` take runs of this build only.\n";
+  std::string r = kVersionHeader;
   r += "battswarm_version: " BATTSWARM_VERSION "\n";
   r += "git_commit: " BATTSWARM_GIT_COMMIT "\n";
   r += std::string("git_dirty: ") + (BATTSWARM_GIT_DIRTY ? "true" : "false") + "\n";
@@ -163,6 +170,41 @@ void ensure_version_record(const fs::path& dir) {
                 "(expected one written by this build, " BATTSWARM_VERSION " " BATTSWARM_GIT_COMMIT
                 "; use another -o folder)");
   write_text_atomic(file, expected);
+}
+
+FolderKind folder_kind(const fs::path& dir) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (ec || !fs::exists(st)) return FolderKind::Absent;
+  if (!fs::is_directory(fs::status(dir, ec))) return FolderKind::NotFolder;
+  bool empty = true;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename() != FolderLock::kFileName) empty = false;
+  if (ec) return FolderKind::Other;  // unreadable: never taken for a batch
+  if (empty) return FolderKind::Empty;
+  // the marker: a regular version.yaml whose first line is the one this program writes
+  const fs::path marker = dir / "version.yaml";
+  if (!fs::is_regular_file(fs::symlink_status(marker, ec))) return FolderKind::Other;
+  std::FILE* f = std::fopen(marker.c_str(), "rb");
+  if (!f) return FolderKind::Other;
+  char head[sizeof kVersionHeader] = {};
+  const size_t n = std::fread(head, 1, sizeof kVersionHeader - 1, f);
+  std::fclose(f);
+  return n == sizeof kVersionHeader - 1 && std::memcmp(head, kVersionHeader, n) == 0 ? FolderKind::Batch
+                                                                                    : FolderKind::Other;
+}
+
+std::string resolved_digest_text(const BatchSpec& spec) {
+  Sha256 h;
+  const std::string manifest = manifest_csv(spec);
+  // each part framed by its length, so that no two different sequences hash the same bytes
+  const auto part = [&h](const std::string& s) {
+    h.add(std::to_string(s.size()) + ":");
+    h.add(s);
+  };
+  part(manifest);
+  for (const BatchRun& r : spec.runs) part(dump_run_config(r.config));
+  return h.hex() + "  manifest and " + std::to_string(spec.runs.size()) + " resolved run configs\n";
 }
 
 namespace {

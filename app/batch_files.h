@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "app/batch_spec.h"
+
 namespace battswarm {
 
 std::string csv_cell(const std::string& s);  // quoted only when needed
@@ -32,6 +34,25 @@ void ensure_version_record(const std::filesystem::path& dir);
 // "FILE:LINE:1: key: the folder holds runs of another build (got X, expected Y, ADVICE)".
 void check_same_version(const std::filesystem::path& file, const std::string& found,
                         const std::string& expected, const std::string& advice);
+
+// What a folder is to `batch` and `merge`, from its own marker only: a batch folder holds a
+// version.yaml that this program wrote (its first line is version_record()'s header). Names such as
+// configs/ or runs/ say nothing: a user's project folder may hold them too.
+enum class FolderKind {
+  Absent,     // nothing at the path
+  Empty,      // a folder holding nothing, or only the lock file (FolderLock)
+  Batch,      // a batch folder
+  Other,      // a folder holding anything else (a run's, a user's project)
+  NotFolder,  // a file or anything but a folder
+};
+FolderKind folder_kind(const std::filesystem::path& dir);
+
+// The file of a batch folder that names its resolved configs, and its text: the SHA-256 of the
+// manifest and of every run's resolved config in manifest order. Two folders hold runs of one
+// batch only when these agree; a base file edited between two shards, or a default changed by
+// another build, changes it even where batch.yaml is the same text.
+inline constexpr const char* kResolvedFile = "resolved.sha256";
+std::string resolved_digest_text(const BatchSpec& spec);
 
 // The summary columns of docs/formats.md, in order.
 const std::vector<std::string>& summary_columns();

@@ -1,0 +1,67 @@
+#include "app/folder_lock.h"
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <string>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+namespace battswarm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What the holder wrote into the lock file, on one line: "battswarm VERB (pid P on HOST since T)".
+std::string holder_of(int fd) {
+  char buf[512];
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  if (n <= 0) return "another battswarm";
+  std::string s(buf, static_cast<size_t>(n));
+  if (const size_t nl = s.find('\n'); nl != std::string::npos) s.resize(nl);
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+  return s;
+}
+
+}  // namespace
+
+FolderLock::FolderLock(const fs::path& dir, const std::string& verb) {
+  const fs::path file = dir / kFileName;
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot lock " + dir.string() + ": " + file.string() + ": " + std::strerror(errno));
+  int rc;
+  do rc = ::flock(fd_, LOCK_EX | LOCK_NB);
+  while (rc != 0 && errno == EINTR);
+  if (rc != 0) {
+    const int err = errno;
+    const std::string holder = err == EWOULDBLOCK ? holder_of(fd_) : "";
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw FolderBusy(dir.string() + " is being written by " + holder +
+                       "; wait for it to end or stop it, then run this again");
+    throw std::runtime_error("cannot lock " + dir.string() + ": " + file.string() + ": " + std::strerror(err));
+  }
+  // who holds it, for the message a second writer gets (best effort: the lock itself is the flock)
+  char host[256] = "unknown host";
+  ::gethostname(host, sizeof host - 1);
+  host[sizeof host - 1] = '\0';
+  char since[32] = "";
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  ::gmtime_r(&now, &tm);
+  std::strftime(since, sizeof since, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  const std::string who = "battswarm " + verb + " (pid " + std::to_string(::getpid()) + " on " + host + " since " +
+                          since + ")\n";
+  if (::ftruncate(fd_, 0) == 0) [[maybe_unused]] ssize_t n = ::pwrite(fd_, who.data(), who.size(), 0);
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
+}
+
+}  // namespace battswarm
