@@ -1,5 +1,5 @@
 // The paper's adaptive battery thresholds (Eqs. 4-6) with the spec's clamps, critical point
-// and endgames (../shared/spec/method.md, "One round and the adaptation", "Endgame variants").
+// and endgames (docs/paper-reading.md, "One round and the adaptation", "The three endgames").
 // One pure function, applied once at the end of every round's nest delay.
 #pragma once
 

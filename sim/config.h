@@ -1,6 +1,6 @@
 // Run configuration: plain structs with defaults, and one function per struct that lists its
 // fields (Drake style). Every loader, printer and override goes through visit_fields(), so a
-// field is declared exactly once. Defaults follow ../shared/spec/method.md; units are in the
+// field is declared exactly once. Defaults follow docs/paper-reading.md; units are in the
 // field comments and in the config keys' documentation (docs/config.md).
 #pragma once
 

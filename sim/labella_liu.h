@@ -1,4 +1,4 @@
-// The comparison methods' own rules (../shared/spec/method.md, "Comparison methods"): Labella's
+// The comparison methods' own rules (docs/paper-reading.md, "The comparison methods"): Labella's
 // leave probability and Liu's searching-time limit, each updated once per round.
 #pragma once
 

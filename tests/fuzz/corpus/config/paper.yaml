@@ -1,5 +1,5 @@
 # The paper's experiment (Chen, Harwell, Gini, "Maximizing Energy Battery Efficiency in Swarm
-# Robotics") as fixed in ../shared/spec/method.md: the base of the Fig. 1 and Fig. 2 batches.
+# Robotics") as read in docs/paper-reading.md: the base of the Fig. 1 and Fig. 2 batches.
 # Keys not listed keep their defaults; `battswarm show configs/paper.yaml` prints them all.
 seed: 0
 method: baseline
