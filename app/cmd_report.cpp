@@ -29,6 +29,27 @@ bool is_batch_or_run(const std::string& d) {
   return fs::exists(fs::path(d) / "runs.csv") || fs::exists(fs::path(d) / "summary.csv");
 }
 
+int refuse(const std::string& why) {
+  std::fprintf(stderr, "battswarm report: %s\n", why.c_str());
+  return 2;
+}
+
+// A report replaces only an earlier report: a file whose first line is a battswarm report's or
+// study's title. "" when `file` may be written, else why not (a user's thesis.md given as -o).
+std::string not_replaceable(const fs::path& file) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(file, ec);
+  if (!fs::exists(st)) return "";
+  if (!fs::is_regular_file(st)) return file.string() + ": exists and is not a file; give another -o FILE";
+  char head[32] = {};
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  const size_t n = f ? std::fread(head, 1, sizeof head - 1, f) : 0;
+  if (f) std::fclose(f);
+  const std::string h(head, n);
+  if (h.starts_with("# battswarm report: ") || h.starts_with("# battswarm study: ")) return "";
+  return file.string() + ": exists and is not a battswarm report, so it is not replaced; give another -o FILE or remove it";
+}
+
 }  // namespace
 
 int cmd_report(const Args& args) {
@@ -56,6 +77,7 @@ int cmd_report(const Args& args) {
   try {
     // one batch or run folder: its own report, as always
     if (dirs.size() == 1 && out.empty() && (is_batch_or_run(dirs[0]) || !fs::is_directory(dirs[0]))) {
+      if (const std::string why = not_replaceable(fs::path(dirs[0]) / "report.md"); !why.empty()) return refuse(why);
       std::printf("wrote %s\n", analysis::write_report(dirs[0]).c_str());
       return 0;
     }
@@ -74,6 +96,9 @@ int cmd_report(const Args& args) {
           return bad("the batch folders have different parents; say where the study goes with -o FILE");
       out = (parent / "study.md").string();
     }
+    for (const auto& b : batches)
+      if (const std::string why = not_replaceable(fs::path(b) / "report.md"); !why.empty()) return refuse(why);
+    if (const std::string why = not_replaceable(out); !why.empty()) return refuse(why);
     Progress progress("report", 2.0 * double(batches.size()), "steps");
     analysis::write_study_report(batches, out, [&](int done, int) { progress.update(done); });
     progress.finish(2.0 * double(batches.size()));
