@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <numbers>
@@ -17,6 +18,8 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "sim/placement.h"
 
 namespace battswarm {
 namespace {
@@ -844,6 +847,25 @@ void ConfigBuilder::validate() const {
              " (got " + std::to_string(sw.size) +
              ", expected at most " + std::to_string(max_robots) +
              ": N*pi*(radius+0.05 m)^2 <= half of the " + f(free_area) + " m^2 placement area)");
+  }
+  // and as many start spots as placement lays out there (a box narrower than the wall margin has none)
+  const size_t spots = robot_start_spots(c, size_t(sw.size));
+  if (spots < size_t(sw.size))
+    fail(sw.placement == "scatter"
+             ? std::vector<std::string>{"robot.radius", "arena.size_x", "arena.size_y", "swarm.size",
+                                        "swarm.placement", "swarm.scatter_min", "swarm.scatter_max"}
+             : std::vector<std::string>{"robot.radius", "arena.size_x", "arena.size_y", "swarm.size"},
+         std::string("more robots than start spots in the ") + (sw.placement == "scatter" ? "scatter box" : "arena") +
+             " (got " + std::to_string(sw.size) + ", expected at most " + std::to_string(spots) +
+             ": a lattice 2*radius+0.04 m apart, at least radius+0.02 m from the walls)");
+  // resources: spawning draws until a point is clear, which stays cheap while they cover a quarter of their floor
+  const ResourceRoom room = resource_room(c);
+  if (rs.on_field > room.max_on_field) {
+    char floor[32];
+    std::snprintf(floor, sizeof floor, "%.4g", room.floor_m2);
+    fail(room.keys, "more resources than fit on their floor (got " + std::to_string(rs.on_field) +
+                        ", expected at most " + std::to_string(room.max_on_field) +
+                        ": on_field*pi*(1.5*size)^2 <= the " + floor + " m^2 they are drawn on)");
   }
 
   if (c.robot.speed > c.robot.max_wheel_speed)

@@ -22,12 +22,12 @@ const char* stop_reason_name(StopReason r) {
   return "?";
 }
 
-World make_world(const Model& model) {
+World make_world(const Model& model, StopPoll stop) {
   const RunConfig& c = model.config;
   const int n = model.robots;
   World w;
   w.env_rng = Rng(c.seed, kEnvironmentStream);
-  w.pose = place_robots(model, w.env_rng);
+  w.pose = place_robots(model, w.env_rng, stop);
   w.ctrl.resize(n);
   w.readings.resize(n);
   w.actions.resize(n);
@@ -57,9 +57,9 @@ World make_world(const Model& model) {
   w.grid.build(w.xs.data(), w.ys.data(), n);
   Rng ode_rng(c.seed, kOdeSeedStream);
   w.physics = make_physics(model, w.pose, static_cast<unsigned long>(ode_rng.next() >> 1));
+  if (stop && stop()) throw BuildStopped();
   init_resource_layout(model, w);
-  for (int k = 0; k < c.resources.on_field && w.spawned < model.total_resources; ++k)
-    spawn_resource(model, w);
+  spawn_initial_resources(model, w, stop);
   return w;
 }
 

@@ -12,6 +12,7 @@
 #include "sim/model.h"
 #include "sim/monitors.h"
 #include "sim/physics.h"
+#include "sim/placement.h"
 #include "sim/rng.h"
 #include "sim/snapshot.h"
 #include "sim/spatial_grid.h"
@@ -78,7 +79,8 @@ struct World {
 };
 
 // A new world: robots placed per swarm.placement, resources spawned, ODE seeded from the seed.
-World make_world(const Model& model);
+// `stop` is polled between the build's steps (sim/placement.h); true throws BuildStopped.
+World make_world(const Model& model, StopPoll stop = nullptr);
 
 // One tick: sense, control, actuate, physics, events, energy, stop check, monitors.
 void step(const Model& model, World& world);
