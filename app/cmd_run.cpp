@@ -1,12 +1,14 @@
 // battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]: one simulation,
 // headless. The run is written into a temporary sibling DIR.tmp-PID and renamed into place
 // when complete, so DIR never holds half a run or a mix of two runs.
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -67,6 +69,27 @@ void check_out_dir(const fs::path& dir, bool force) {
                         "(no provenance.json of a run); remove it yourself or give another folder");
 }
 
+// Removes DIR.tmp-PID folders of earlier runs into DIR that died without cleaning up (kill -9):
+// only that exact name, and only when no process PID is alive (kill(PID, 0) says ESRCH).
+void remove_stale_temp_dirs(const fs::path& dir) {
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  const std::string prefix = dir.filename().string() + ".tmp-";
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.size() > prefix.size() + 9 || name.compare(0, prefix.size(), prefix) != 0)
+      continue;
+    const std::string digits = name.substr(prefix.size());
+    if (!std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) continue;
+    const long pid = std::stol(digits);
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code st_ec;
+    if (!fs::is_directory(fs::symlink_status(it->path(), st_ec))) continue;  // only folders a run made
+    std::error_code rm_ec;
+    fs::remove_all(it->path(), rm_ec);
+  }
+}
+
 // The temporary sibling, created empty; on the same file system as DIR, so the final rename
 // is atomic.
 fs::path make_temp_dir(const fs::path& dir) {
@@ -74,6 +97,7 @@ fs::path make_temp_dir(const fs::path& dir) {
   std::error_code ec;
   if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path(), ec);
   if (ec) throw std::runtime_error("cannot create " + dir.parent_path().string() + ": " + ec.message());
+  remove_stale_temp_dirs(dir);
   fs::remove_all(tmp, ec);
   if (::mkdir(tmp.c_str(), 0755) != 0)
     throw std::runtime_error("cannot create " + tmp.string() + ": " + std::strerror(errno));
@@ -140,6 +164,9 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "usage: battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]\n");
     return 2;
   }
+  // from the start, so that a signal while the config loads or the world is built ends the run
+  // as one mid-run does (its temporary folder removed, exit 128 + signal)
+  install_stop_handlers();
   RunConfig config;
   try {
     config = load_run_config(config_path, overrides);
@@ -157,6 +184,12 @@ int cmd_run(const Args& args) {
   options.progress = !quiet;
   options.command = {"battswarm", "run"};
   options.command.insert(options.command.end(), args.begin(), args.end());
+  const auto interrupted = [&](int sig) {
+    std::fprintf(stderr, "battswarm run: %s; the run is not kept (%s left as it was)\n", RunInterrupted(sig).what(),
+                 dir.c_str());
+    return stopped_exit_code(sig);
+  };
+  if (const int sig = stop_signal()) return interrupted(sig);
   fs::path tmp;
   try {
     check_out_dir(dir, force);
@@ -168,7 +201,6 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "battswarm run: %s\n", e.what());
     return 1;
   }
-  install_stop_handlers();
   // on any failure the partial run goes with its temporary folder; DIR is as it was
   auto discard = [&] {
     std::error_code ec;
@@ -176,6 +208,7 @@ int cmd_run(const Args& args) {
   };
   try {
     const RunSummary s = run_simulation(config, tmp, options);
+    if (const int sig = stop_signal()) throw RunInterrupted(sig);  // the last moment DIR is still as it was
     commit(tmp, dir, force);
     if (!quiet)
       std::printf("%s: %s, %d robots, seed %llu: %s after %.1f s, %d resources, eta' %.4g -> %s\n",
@@ -184,8 +217,7 @@ int cmd_run(const Args& args) {
                   dir.c_str());
   } catch (const RunInterrupted& e) {
     discard();
-    std::fprintf(stderr, "battswarm run: %s; the run is not kept (%s left as it was)\n", e.what(), dir.c_str());
-    return stopped_exit_code(e.signal);
+    return interrupted(e.signal);
   } catch (const std::exception& e) {
     discard();
     std::fprintf(stderr, "battswarm run: %s; the run is not kept (%s left as it was)\n", e.what(), dir.c_str());

@@ -28,8 +28,27 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
 RunInterrupted::RunInterrupted(int sig)
     : std::runtime_error(std::string("interrupted by ") + signal_name(sig)), signal(sig) {}
 
+namespace {
+
+// Every step before the first tick and after the last polls the stop flag, as the ticks do.
+void check_stop() {
+  if (const int sig = stop_signal()) throw RunInterrupted(sig);
+}
+
+// The world, built with the stop flag polled between its placements.
+World build_world(const Model& model) {
+  try {
+    return make_world(model, [] { return stop_signal() != 0; });
+  } catch (const BuildStopped&) {
+    throw RunInterrupted(stop_signal());
+  }
+}
+
+}  // namespace
+
 RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& dir,
                           const RunOptions& options) {
+  check_stop();
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir.string() + ": cannot create folder (" + ec.message() + ")");
@@ -42,13 +61,17 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   write_text(dir / "config.yaml", dump_run_config(config));
   write_provenance(prov, dir);
 
+  check_stop();
   const Model model = make_model(config);
-  World world = make_world(model);
+  World world = build_world(model);
+  check_stop();
   Recorder recorder(model, dir);
   std::optional<TrajectoryWriter> trajectory;
   if (config.output.trajectory) trajectory.emplace(dir / "trajectory.bin", config);
+  check_stop();
   std::optional<LiveRenderer> renderer;
   if (config.render.video || !config.render.frames_at_s.empty()) renderer.emplace(config, dir);
+  check_stop();
 
   std::optional<Progress> progress;
   if (options.progress) progress.emplace("run", config.stop.time_limit_s, "s");
@@ -65,7 +88,7 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   recorder.begin(world);
   sample();
   while (world.stop == StopReason::None && !world.monitor.fault) {
-    if (const int sig = stop_signal()) throw RunInterrupted(sig);
+    check_stop();
     step(model, world);
     recorder.after_tick(world);
     sample();
@@ -74,12 +97,17 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   // a physics fault fails the run loudly: the monitor's line names the tick, robot and value
   if (world.monitor.fault) throw std::runtime_error(world.monitor.fault->message);
   if (progress) progress->finish(double(world.tick) * model.dt);
+  check_stop();
   if (trajectory) trajectory->close();
+  check_stop();
   if (renderer) {
     renderer->finish();
+    check_stop();
     if (config.render.video) renderer->verify_video();
   }
+  check_stop();
   const RunSummary summary = recorder.finish(world);
+  check_stop();
   prov.ended_at = utc_now();
   write_provenance(prov, dir);
   return summary;
