@@ -9,6 +9,7 @@
 #include <set>
 
 #include "app/batch_files.h"
+#include "app/stop_signals.h"
 #include "sim/config_yaml.h"
 
 namespace battswarm {
@@ -22,8 +23,68 @@ struct Dim {
   std::vector<SourcePos> key_pos;
   std::vector<std::vector<YAML::Node>> nodes;   // [key][level]
   std::vector<std::vector<std::string>> texts;  // [key][level], dump form
+  std::vector<std::vector<double>> bytes;       // [key][level], a run's bytes it adds to the base's
   size_t levels() const { return nodes.empty() ? 0 : nodes[0].size(); }
 };
+
+// a stop signal ends the loading between two values or runs
+void poll_stop() {
+  if (const int sig = stop_signal()) throw BatchStopped(sig);
+}
+
+// The heap bytes of a config's strings and lists, per key path (visit_fields walks them all, so a
+// list added to the config is counted without a change here).
+struct HeapBytes {
+  std::string prefix;
+  std::map<std::string, double>* by_key = nullptr;
+  double total = 0;
+  template <class T> static double bytes(const T&) { return 0; }
+  static double bytes(const std::string& s) { return double(s.size()); }
+  template <class T> static double bytes(const std::vector<T>& v) {
+    double b = double(v.size() * sizeof(T));
+    for (const T& x : v) b += bytes(x);
+    return b;
+  }
+  template <class T, class... Rest> void operator()(const char* key, T& value, Rest&&...) {
+    const double b = bytes(value);
+    if (b == 0) return;
+    total += b;
+    if (by_key) (*by_key)[prefix + key] += b;
+  }
+  template <class S> void section(const char* key, S& sub) {
+    HeapBytes inner{prefix + key + ".", by_key, 0};
+    visit_fields(inner, sub);
+    total += inner.total;
+  }
+};
+
+double heap_bytes(RunConfig c, std::map<std::string, double>* by_key = nullptr) {
+  HeapBytes h{"", by_key, 0};
+  visit_fields(h, c);
+  return h.total;
+}
+
+// One expanded run in memory apart from its lists and swept values: the structs, and an id of
+// at most about 200 bytes.
+constexpr double kRunFixedBytes = double(sizeof(BatchRun)) + 256;
+
+std::string bytes_text(double b) {
+  char buf[32];
+  if (b >= 1e9) std::snprintf(buf, sizeof buf, "%.1f GB", b / 1e9);
+  else if (b >= 1e6) std::snprintf(buf, sizeof buf, "%.1f MB", b / 1e6);
+  else if (b >= 1e3) std::snprintf(buf, sizeof buf, "%.1f kB", b / 1e3);
+  else std::snprintf(buf, sizeof buf, "%.0f bytes", b);
+  return buf;
+}
+
+// Whether one key path lies inside the other's section ("arena" and "arena.size_x"), or they
+// are the same: setting both sets one setting twice.
+bool overlapping(const std::string& a, const std::string& b) {
+  const std::string& shorter = a.size() <= b.size() ? a : b;
+  const std::string& longer = a.size() <= b.size() ? b : a;
+  return longer.compare(0, shorter.size(), shorter) == 0 &&
+         (longer.size() == shorter.size() || longer[shorter.size()] == '.');
+}
 
 const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos"};
 
@@ -41,8 +102,8 @@ std::string display_value(const RunConfig& c, const std::string& key) {
 }
 
 // Reads a swept list for one key: each value checked by setting it on a copy of the base.
-void read_sweep_list(const YamlDoc& doc, const ConfigBuilder& base, const YamlEntry& e,
-                     const std::string& where, Dim& dim) {
+void read_sweep_list(const YamlDoc& doc, const ConfigBuilder& base, double base_bytes, size_t max_runs,
+                     const YamlEntry& e, const std::string& where, Dim& dim) {
   if (e.key == "seed")
     config_fail(doc.pos(e.key_node), where + "seed", "seeds are swept by `seeds:` (expected another key)");
   if (!is_config_key(e.key)) {
@@ -53,10 +114,17 @@ void read_sweep_list(const YamlDoc& doc, const ConfigBuilder& base, const YamlEn
     config_fail(doc.pos(e.value), where + e.key,
                 "expected a non-empty list of values (got " +
                     (e.value.IsSequence() ? std::string("an empty list") : describe_node(doc, e.value)) + ")");
+  // every value is a run at least: a longer list is refused before its values are checked
+  if (e.value.size() > max_runs)
+    config_fail(doc.pos(e.value), where + e.key,
+                "too many runs (got " + std::to_string(e.value.size()) + " values, expected at most " +
+                    std::to_string(max_runs) + " per batch file)");
   std::vector<YAML::Node> nodes;
   std::vector<std::string> texts;
+  std::vector<double> bytes;
   std::set<std::string> seen;
   for (size_t i = 0; i < e.value.size(); ++i) {
+    poll_stop();
     const YAML::Node v = e.value[i];
     ConfigBuilder probe = base;
     probe.set(e.key, doc, v, doc.pos(e.key_node));
@@ -64,22 +132,25 @@ void read_sweep_list(const YamlDoc& doc, const ConfigBuilder& base, const YamlEn
     if (!seen.insert(text).second)
       config_fail(doc.pos(v), where + e.key, "duplicate value in the sweep (got " + message_text(text) + " twice)");
     nodes.push_back(v);
+    bytes.push_back(heap_bytes(probe.config) - base_bytes + double(text.size()));
     texts.push_back(text);
   }
   dim.keys.push_back(e.key);
   dim.key_pos.push_back(doc.pos(e.key_node));
   dim.nodes.push_back(nodes);
   dim.texts.push_back(texts);
+  dim.bytes.push_back(bytes);
 }
 
-Dim read_zip_group(const YamlDoc& doc, const ConfigBuilder& base, const YAML::Node& group) {
+Dim read_zip_group(const YamlDoc& doc, const ConfigBuilder& base, double base_bytes, size_t max_runs,
+                   const YAML::Node& group) {
   if (!group.IsMap())
     config_fail(doc.pos(group), "sweep.zip",
                 "expected a mapping of key paths to equal-length lists (got " + describe_node(doc, group) + ")");
   Dim dim;
   std::string first_key;
   for (const YamlEntry& e : mapping_entries(doc, group, "sweep.zip")) {
-    read_sweep_list(doc, base, e, "sweep.zip.", dim);
+    read_sweep_list(doc, base, base_bytes, max_runs, e, "sweep.zip.", dim);
     if (dim.keys.size() == 1) first_key = e.key;
     else if (dim.nodes.back().size() != dim.nodes.front().size())
       config_fail(doc.pos(e.value), "sweep.zip." + e.key,
@@ -143,6 +214,12 @@ std::vector<Selector> read_videos(const YamlDoc& doc, const ConfigBuilder& base,
                                             describe_node(doc, n[i]) + ")");
     Selector sel{doc.pos(n[i]), {}, false};
     for (const YamlEntry& e : mapping_entries(doc, n[i], where)) {
+      poll_stop();
+      for (const auto& [earlier, value] : sel.match)
+        if (overlapping(earlier, e.key))
+          config_fail(doc.pos(e.key_node), where + "." + e.key,
+                      "a selector names a setting twice (got " + earlier + " and " + e.key +
+                          ", expected a section or its keys, not both)");
       ConfigBuilder probe = base;
       probe.set(e.key, doc, e.value, doc.pos(e.key_node));
       sel.match.push_back({e.key, display_value(probe.config, e.key)});
@@ -163,6 +240,10 @@ std::string sanitize(const std::string& s) {
 }
 
 }  // namespace
+
+BatchStopped::BatchStopped(int sig)
+    : std::runtime_error(std::string("stopped by ") + signal_name(sig) + " while the batch file was expanded"),
+      signal(sig) {}
 
 std::string make_run_id(const std::vector<std::string>& keys,
                         const std::vector<std::string>& values, uint64_t seed) {
@@ -244,6 +325,8 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
     base.apply_mapping(doc, n, "");
   }
 
+  std::map<std::string, double> base_parts;  // the base's lists and strings by key, for messages
+  const double base_bytes = heap_bytes(base.config, &base_parts);
   std::vector<Dim> dims;
   if (top.count("sweep")) {
     const YAML::Node& n = top["sweep"].value;
@@ -255,21 +338,30 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
           if (e.value.size() == 0)  // as `zip: {}` is: a zip that sweeps nothing is a mistake
             config_fail(doc.pos(e.value), "sweep.zip",
                         "expected a mapping of key paths to equal-length lists, or a list of them (got an empty list)");
-          for (size_t i = 0; i < e.value.size(); ++i) dims.push_back(read_zip_group(doc, base, e.value[i]));
+          for (size_t i = 0; i < e.value.size(); ++i)
+            dims.push_back(read_zip_group(doc, base, base_bytes, max_runs, e.value[i]));
         } else {
-          dims.push_back(read_zip_group(doc, base, e.value));
+          dims.push_back(read_zip_group(doc, base, base_bytes, max_runs, e.value));
         }
         continue;
       }
       Dim d;
-      read_sweep_list(doc, base, e, "sweep.", d);
+      read_sweep_list(doc, base, base_bytes, max_runs, e, "sweep.", d);
       dims.push_back(d);
     }
   }
+  // one setting swept in two places (a key twice, or a section beside one of its keys, in the
+  // sweep, a zip group or across groups) would run points labelled with a value they do not use
   for (const Dim& d : dims)
     for (size_t k = 0; k < d.keys.size(); ++k) {
-      if (std::find(spec.swept_keys.begin(), spec.swept_keys.end(), d.keys[k]) != spec.swept_keys.end())
-        config_fail(d.key_pos[k], "sweep." + d.keys[k], "key swept twice (expected each key once)");
+      for (const std::string& earlier : spec.swept_keys) {
+        if (earlier == d.keys[k])
+          config_fail(d.key_pos[k], "sweep." + d.keys[k], "key swept twice (expected each key once)");
+        if (overlapping(earlier, d.keys[k]))
+          config_fail(d.key_pos[k], "sweep." + d.keys[k],
+                      "a section swept beside one of its own keys (got " + earlier + " and " + d.keys[k] +
+                          ", expected each setting swept once)");
+      }
       spec.swept_keys.push_back(d.keys[k]);
     }
 
@@ -280,7 +372,15 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
     seeds_pos = doc.pos(top["seeds"].value);
   }
   std::vector<Selector> videos;
-  if (top.count("videos")) videos = read_videos(doc, base, top["videos"].value);
+  if (top.count("videos")) {
+    videos = read_videos(doc, base, top["videos"].value);
+    // a selected run gets render.video: true, whatever a swept render.video labelled it with
+    for (size_t k = 0; k < spec.swept_keys.size(); ++k)
+      if (overlapping(spec.swept_keys[k], "render.video"))
+        config_fail(doc.pos(top["videos"].value), "videos",
+                    "videos: sets render.video, which the sweep sweeps too (got sweep." + spec.swept_keys[k] +
+                        ", expected one of the two)");
+  }
 
   // the grid: first swept key outermost, seeds innermost; counted without overflow
   const SourcePos grid_pos = top.count("sweep") ? doc.pos(top["sweep"].value) : seeds_pos;
@@ -297,9 +397,43 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
                 "too many runs (got " + product + " = " +
                     (capped ? "more than " + std::to_string(max_runs) : std::to_string(total)) +
                     ", expected at most " + std::to_string(max_runs) + " per batch file)");
+
+  // the runs' memory, estimated before any is expanded: per run the base's lists and strings, plus
+  // what each swept value adds (its list and its text); each level of a dimension is in
+  // total / levels runs
+  double estimate = double(total) * (kRunFixedBytes + base_bytes);
+  std::map<std::string, double> per_run = base_parts;  // a run's largest bytes by key
+  std::map<std::string, SourcePos> swept_pos;
+  for (const Dim& d : dims)
+    for (size_t k = 0; k < d.keys.size(); ++k) {
+      double sum = 0, most = 0;
+      for (double b : d.bytes[k]) sum += b, most = std::max(most, b);
+      estimate += sum * double(total / d.levels());
+      per_run[d.keys[k]] += std::max(0.0, most);
+      swept_pos[d.keys[k]] = d.key_pos[k];
+    }
+  if (estimate > kMaxBatchBytes) {
+    std::vector<std::pair<double, std::string>> largest;
+    for (const auto& [key, b] : per_run) largest.push_back({b, key});
+    std::sort(largest.rbegin(), largest.rend());
+    // the keys that make it large: up to three, each at least a tenth of the largest
+    while (largest.size() > 1 && (largest.size() > 3 || largest.back().first < largest.front().first / 10))
+      largest.pop_back();
+    std::string names;
+    for (const auto& [b, key] : largest) names += (names.empty() ? "" : ", ") + key + " " + bytes_text(b);
+    const std::string& key = largest.empty() ? std::string("seeds") : largest.front().second;
+    const SourcePos pos = largest.empty() ? seeds_pos : (swept_pos.count(key) ? swept_pos[key] : base.where(key));
+    config_fail(pos, key,
+                "the batch's runs are too large to expand (got " + std::to_string(total) + " runs x about " +
+                    bytes_text(estimate / double(total)) + " = " + bytes_text(estimate) +
+                    "; largest in a run: " + names + "; expected at most 1 GiB" +
+                    ": fewer seeds or swept values, or shorter lists)");
+  }
+
   std::vector<size_t> level(dims.size(), 0);
   std::set<std::string> ids;
   for (size_t r = 0; r < total; ++r) {
+    poll_stop();
     size_t rest = r / seeds.size();
     for (size_t d = dims.size(); d-- > 0;) {
       level[d] = rest % dims[d].levels();

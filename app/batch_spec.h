@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,20 @@ struct BatchSpec {
 inline constexpr size_t kMaxBatchRuns = 100000;
 // `videos:` selectors per batch (each is matched against every run).
 inline constexpr size_t kMaxVideoSelectors = 1000;
+// The expanded runs held in memory (configs with their lists, ids, swept values), estimated
+// before expansion: 100 000 runs of the default config take about 0.2 GB.
+inline constexpr double kMaxBatchBytes = double(size_t(1) << 30);
 
-// Loads, expands and validates every run; throws ConfigError (FILE:LINE:COL: key: ...).
+// Thrown by load_batch when a stop signal (SIGINT, SIGTERM, SIGHUP; app/stop_signals.h) arrived
+// while it read or expanded the runs: nothing was written, and the caller stops as it would
+// mid-batch (exit 128 + signal). Not a ConfigError: the input was not at fault.
+struct BatchStopped : std::runtime_error {
+  explicit BatchStopped(int sig);
+  int signal;
+};
+
+// Loads, expands and validates every run; throws ConfigError (FILE:LINE:COL: key: ...), or
+// BatchStopped as soon as a stop signal was received (polled once per swept value and per run).
 // `max_runs` lowers the run limit (the fuzz target keeps each input fast under ASan with it).
 BatchSpec load_batch(const std::string& path, size_t max_runs = kMaxBatchRuns);
 
