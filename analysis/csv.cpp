@@ -158,24 +158,71 @@ class RecordSplitter {
 
 }  // namespace
 
-CsvTable CsvTable::read(const std::string& path, bool allow_duplicate_names) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
-  struct FdCloser {
-    int fd;
-    ~FdCloser() { ::close(fd); }
-  } closer{fd};
+namespace {
+
+[[noreturn]] void too_large(const std::string& path, unsigned long long got, size_t max_bytes, bool at_least) {
+  throw InputError(path + ": file too large (got " + (at_least ? "more than " : "") + std::to_string(got) +
+                   " bytes, expected at most " + std::to_string(max_bytes) + ")");
+}
+
+// An open file for reading, refused when it is a folder or larger than max_bytes.
+struct BoundedFile {
+  BoundedFile(const std::string& path, size_t max_bytes) : path(path), max_bytes(max_bytes) {
+    fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
+    struct stat st {};
+    if (::fstat(fd, &st) == 0) {
+      if (S_ISDIR(st.st_mode)) close_and_throw(path + ": cannot open file (it is a folder)");
+      if (S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > max_bytes) {
+        ::close(fd);
+        too_large(path, static_cast<unsigned long long>(st.st_size), max_bytes, false);
+      }
+    }
+  }
+  ~BoundedFile() { ::close(fd); }
+  [[noreturn]] void close_and_throw(const std::string& what) {
+    ::close(fd);
+    throw InputError(what);
+  }
+  // Reads the next bytes into buf; 0 at the end. The bound holds for files that grow or have no
+  // size (pipes, devices) too.
+  size_t next(std::vector<char>& buf) {
+    while (true) {
+      const ssize_t n = ::read(fd, buf.data(), buf.size());
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw InputError(path + ": cannot read file (" + std::strerror(errno) + ")");
+      total += static_cast<size_t>(n);
+      if (total > max_bytes) too_large(path, max_bytes, max_bytes, true);
+      return static_cast<size_t>(n);
+    }
+  }
+  std::string path;
+  size_t max_bytes;
+  size_t total = 0;
+  int fd = -1;
+};
+
+}  // namespace
+
+void check_file_size(const std::string& path, size_t max_bytes) {
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) throw InputError(path + ": cannot open file (it is a folder)");
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > max_bytes)
+    too_large(path, static_cast<unsigned long long>(st.st_size), max_bytes, false);
+}
+
+std::string read_text_bounded(const std::string& path, size_t max_bytes) {
+  BoundedFile f(path, max_bytes);
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  for (size_t n; (n = f.next(buf)) > 0;) text.append(buf.data(), n);
+  return text;
+}
+
+CsvTable CsvTable::read(const std::string& path, bool allow_duplicate_names, size_t max_bytes) {
+  BoundedFile f(path, max_bytes);
   RecordSplitter split(path);
   std::vector<char> buf(1 << 16);
-  while (true) {
-    const ssize_t n = ::read(fd, buf.data(), buf.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw InputError(path + ": cannot read file (" + std::strerror(errno) + ")");
-    if (n == 0) break;
-    split.feed(buf.data(), static_cast<size_t>(n));
-  }
+  for (size_t n; (n = f.next(buf)) > 0;) split.feed(buf.data(), n);
   split.finish();
   return from_records(std::move(split.records), std::move(split.record_lines), path, allow_duplicate_names);
 }

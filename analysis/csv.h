@@ -21,6 +21,21 @@ class InputError : public std::runtime_error {
 // recorded lines are a few hundred bytes, and a garbled file must not be read whole.
 inline constexpr size_t kMaxCsvRecordBytes = size_t(1) << 20;
 
+// Every file the analysis reads has a size bound, checked before its first byte is read (and
+// counted as it is read, for pipes and devices); docs/formats.md lists them.
+// A CSV file: runs.csv of 100 000 runs is about 60 MB, a run's timeseries.csv a row per second.
+inline constexpr size_t kMaxCsvBytes = size_t(256) << 20;
+// provenance.json: a command line and a few times.
+inline constexpr size_t kMaxProvenanceBytes = size_t(1) << 20;
+// jobs.log: two lines of about 130 bytes per run and invocation, read a line at a time.
+inline constexpr size_t kMaxJobsLogBytes = size_t(1) << 30;
+
+// Throws InputError "PATH: file too large (got N bytes, expected at most M)" when the file is
+// larger than max_bytes (a missing file passes: its reader reports it).
+void check_file_size(const std::string& path, size_t max_bytes);
+// A whole file of at most max_bytes; InputError on a larger or unreadable one.
+std::string read_text_bounded(const std::string& path, size_t max_bytes);
+
 // A parsed CSV file: a header and rows of text cells, all rows as wide as the header.
 class CsvTable {
  public:
@@ -28,11 +43,12 @@ class CsvTable {
   // file or a folder, an empty file, a blank or duplicated header name, a row with the wrong
   // number of cells, an unterminated quote or a last line without its newline (a truncated
   // file), a control byte other than tab and line ends or bytes that are not UTF-8 (a binary
-  // file), and a record longer than kMaxCsvRecordBytes. Memory and time grow with the file's
-  // size only as far as it is well-formed.
+  // file), a record longer than kMaxCsvRecordBytes, and a file larger than max_bytes. Memory
+  // and time grow with the file's size only as far as it is well-formed.
   // `allow_duplicate_names` is for runs.csv, where a swept key (e.g. `method`) may repeat a
   // summary column's name; such files are read by position.
-  static CsvTable read(const std::string& path, bool allow_duplicate_names = false);
+  static CsvTable read(const std::string& path, bool allow_duplicate_names = false,
+                       size_t max_bytes = kMaxCsvBytes);
   // Parses `text` as if read from `path` (for tests and in-memory data).
   static CsvTable parse(const std::string& text, const std::string& path,
                         bool allow_duplicate_names = false);

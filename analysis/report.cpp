@@ -230,7 +230,7 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
 
 std::string run_report(const std::string& dir) {
   const std::string path = (fs::path(dir) / "summary.csv").string();
-  const CsvTable t = CsvTable::read(path);
+  const CsvTable t = CsvTable::read(path, false, size_t(1) << 20);  // one row: 1 MiB is ample
   std::vector<std::string> needed;  // older runs lack the added columns
   for (const auto& c : summary_columns())
     if (std::find(added_summary_columns().begin(), added_summary_columns().end(), c) == added_summary_columns().end())

@@ -21,9 +21,32 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+// Calls f(line) for each line of a file of at most max_bytes; a line longer than 4 kB (jobs.log
+// writes none) is skipped, so that memory stays one chunk and one line whatever the file holds.
+template <class F> void for_each_short_line(const std::string& path, size_t max_bytes, F&& f) {
+  check_file_size(path, max_bytes);
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  bool too_long = false;
+  size_t total = 0;
+  std::vector<char> buf(1 << 16);
+  while (in.read(buf.data(), std::streamsize(buf.size())) || in.gcount() > 0) {
+    const size_t n = size_t(in.gcount());
+    if ((total += n) > max_bytes)  // grew while read
+      throw InputError(path + ": file too large (got more than " + std::to_string(max_bytes) +
+                       " bytes, expected at most " + std::to_string(max_bytes) + ")");
+    for (size_t i = 0; i < n; ++i) {
+      if (buf[i] == '\n') {
+        if (!too_long) f(line);
+        line.clear();
+        too_long = false;
+      } else if (!too_long) {
+        if (line.size() >= 4096) too_long = true, line.clear();
+        else line += buf[i];
+      }
+    }
+  }
+  if (!line.empty() && !too_long) f(line);
 }
 
 // the string value of "key": "..." in a flat JSON file, or ""
@@ -100,18 +123,17 @@ BatchCost batch_cost(const std::string& dir) {
   }
   const fs::path prov = fs::path(dir) / "provenance.json";
   if (fs::exists(prov)) {
-    const std::string j = read_text(prov);
+    const std::string j = read_text_bounded(prov.string(), kMaxProvenanceBytes);
     const double a = parse_utc(json_string(j, "started_at")), e = parse_utc(json_string(j, "ended_at"));
     if (a >= 0 && e >= a) c.wall_s = e - a;
     c.merged = j.find("\"battswarm\", \"merge\"") != std::string::npos;
   }
   // jobs.log: "<utc> batch start: ..." and "<utc> batch end: ..." per invocation
-  std::ifstream log(fs::path(dir) / "jobs.log");
   double start = -1, total = 0;
   bool any = false;
-  for (std::string line; std::getline(log, line);) {
+  for_each_short_line((fs::path(dir) / "jobs.log").string(), kMaxJobsLogBytes, [&](const std::string& line) {
     const size_t sp = line.find(' ');
-    if (sp == std::string::npos) continue;
+    if (sp == std::string::npos) return;
     const std::string what = line.substr(sp + 1);
     if (what.rfind("batch start:", 0) == 0) {
       start = parse_utc(line.substr(0, sp));
@@ -121,7 +143,7 @@ BatchCost batch_cost(const std::string& dir) {
       if (end >= start) total += end - start, any = true;
       start = -1;
     }
-  }
+  });
   if (any) c.logged_s = total;
   return c;
 }
