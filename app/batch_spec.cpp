@@ -352,17 +352,23 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
   }
   // one setting swept in two places (a key twice, or a section beside one of its keys, in the
   // sweep, a zip group or across groups) would run points labelled with a value they do not use
+  std::set<std::string> swept;  // sorted, so that a key's sections and its own keys are looked up
   for (const Dim& d : dims)
     for (size_t k = 0; k < d.keys.size(); ++k) {
-      for (const std::string& earlier : spec.swept_keys) {
-        if (earlier == d.keys[k])
-          config_fail(d.key_pos[k], "sweep." + d.keys[k], "key swept twice (expected each key once)");
-        if (overlapping(earlier, d.keys[k]))
-          config_fail(d.key_pos[k], "sweep." + d.keys[k],
-                      "a section swept beside one of its own keys (got " + earlier + " and " + d.keys[k] +
-                          ", expected each setting swept once)");
-      }
-      spec.swept_keys.push_back(d.keys[k]);
+      const std::string& key = d.keys[k];
+      if (swept.count(key))
+        config_fail(d.key_pos[k], "sweep." + key, "key swept twice (expected each key once)");
+      std::string earlier;  // a section of this key, or a key inside this section
+      for (size_t dot = key.find('.'); dot != std::string::npos && earlier.empty(); dot = key.find('.', dot + 1))
+        if (swept.count(key.substr(0, dot))) earlier = key.substr(0, dot);
+      const auto inside = swept.lower_bound(key + ".");
+      if (earlier.empty() && inside != swept.end() && overlapping(*inside, key)) earlier = *inside;
+      if (!earlier.empty())
+        config_fail(d.key_pos[k], "sweep." + key,
+                    "a section swept beside one of its own keys (got " + earlier + " and " + key +
+                        ", expected each setting swept once)");
+      swept.insert(key);
+      spec.swept_keys.push_back(key);
     }
 
   std::vector<uint64_t> seeds = {base.config.seed};

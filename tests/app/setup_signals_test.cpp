@@ -6,9 +6,13 @@
 
 #include <chrono>
 #include <csignal>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "app/batch_spec.h"
 #include "app/stop_signals.h"
@@ -82,6 +86,33 @@ TEST(SetupSignals, ASignalWhileTheWorldIsBuiltEndsTheRunPromptly) {
   }
 }
 
+// Whether process pid has a handler for sig (its SigCgt mask in /proc).
+bool catches(pid_t pid, int sig) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1;
+  return false;
+}
+
+// CPU seconds process pid has used so far (utime + stime of /proc/PID/stat).
+double cpu_seconds(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  std::stringstream rest(text.substr(text.rfind(')') + 2));  // after "pid (comm) "
+  std::string field;
+  for (int i = 3; i <= 13; ++i) rest >> field;
+  double utime = 0, stime = 0;
+  rest >> utime >> stime;
+  return (utime + stime) / double(::sysconf(_SC_CLK_TCK));
+}
+
+// CPU seconds of the children reaped so far.
+double children_cpu() {
+  struct rusage u {};
+  ::getrusage(RUSAGE_CHILDREN, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 TEST(SetupSignals, ASignalWhileTheConfigLoadsEndsTheRunAsMidRun) {
   TempDir dir;
   // a config near the 1 MiB limit, which takes yaml-cpp a while to parse
@@ -89,15 +120,20 @@ TEST(SetupSignals, ASignalWhileTheConfigLoadsEndsTheRunAsMidRun) {
   for (int i = 0; i < 9999; ++i) frames += "0.00000000000000000000000000000000000000000000000000000000000000000000000000001, ";
   frames += "1]}\n";
   write_file(dir / "big.yaml", "stop: {time_limit_s: 2}\nswarm: {size: 2}\n" + frames);
-  const auto t0 = Clock::now();
+  // the CPU time a load takes (CPU, not wall time: other work on the machine does not count)
+  const double cpu0 = children_cpu();
   const Result checked = run_battswarm({"check", "big.yaml"}, dir.path());
-  const double load_s = seconds_since(t0);
+  const double load_cpu = children_cpu() - cpu0;
   ASSERT_EQ(checked.exit_code, 0) << checked.output;
-  if (load_s < 0.2) GTEST_SKIP() << "loading took only " << load_s << " s here: too short to signal into";
+  if (load_cpu < 0.2) GTEST_SKIP() << "loading took only " << load_cpu << " s of CPU here: too short to signal into";
   Spawned run({"run", "big.yaml", "-o", "out"}, dir.path(), dir / "big.log");
-  std::this_thread::sleep_for(std::chrono::duration<double>(load_s / 3));
+  // the moment the run has its handler, the signal comes: the config is still being read
+  ASSERT_TRUE(wait_until(run, [&] { return catches(run.pid(), SIGTERM); })) << read_file(dir / "big.log");
   run.signal_group(SIGTERM);
-  // handled, not the default action: exit 143 with the run's own line, and no folder at all
+  const double used = cpu_seconds(run.pid());
+  EXPECT_LT(used, load_cpu / 2) << "the handler came only after the config was read";
+  // handled, not the default action: exit 143 with the run's own line once the config is read,
+  // and no folder at all
   EXPECT_EQ(run.wait(), 128 + SIGTERM);
   EXPECT_NE(read_file(dir / "big.log").find("battswarm run: interrupted by SIGTERM; the run is not kept (out left as it was)"),
             std::string::npos)
