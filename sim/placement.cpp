@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 
@@ -49,11 +50,11 @@ void poll(StopPoll stop) {
   if (stop && stop()) throw BuildStopped();
 }
 
-// Free resources (on the floor, not carried) in cells at least as wide as the keep-out distance,
-// so the clearance test reads the 3x3 cells around a draw instead of every resource.
-class FreeResources {
+// Points (free resources: on the floor, not carried; or robots) in cells at least as wide as the
+// keep-out distance, so the clearance test reads the 3x3 cells around a draw instead of every point.
+class PointGrid {
  public:
-  FreeResources(const ArenaConfig& a, double clearance, size_t expected) {
+  PointGrid(const ArenaConfig& a, double clearance, size_t expected) {
     // a hair wider than the clearance, so rounding never puts a point within it two cells away
     cell_ = std::max(clearance * 1.001, std::sqrt(a.size_x * a.size_y / double(std::max<size_t>(1, expected))));
     nx_ = std::max(1, int(std::ceil(a.size_x / cell_)));
@@ -66,7 +67,7 @@ class FreeResources {
     next_[k] = head_[c];
     head_[c] = k;
   }
-  // Whether any resource in the 3x3 cells around (x, y) satisfies near(k).
+  // Whether any point in the 3x3 cells around (x, y) satisfies near(k).
   template <class F> bool any_near(double x, double y, F&& near) const {
     const int cx = to_cell(x, nx_), cy = to_cell(y, ny_);
     for (int gy = std::max(0, cy - 1); gy <= std::min(ny_ - 1, cy + 1); ++gy)
@@ -84,15 +85,39 @@ class FreeResources {
   std::vector<int> head_, next_;
 };
 
+// The robots for the clearance test: the world's neighbour grid, whose 3x3 cells span the
+// clearance, or (cubes wider than the sensing range) a grid of their own with cells that wide.
+class RobotsNear {
+ public:
+  RobotsNear(const Model& model, const World& w)
+      : w_(w), clear_(model.config.robot.radius + model.config.resources.size) {
+    if (clear_ * 1.001 <= w.grid.cell()) return;
+    own_.emplace(model.config.arena, clear_, w.xs.size());
+    for (size_t i = 0; i < w.xs.size(); ++i) own_->add(int(i), w.xs[i], w.ys[i]);
+  }
+  bool any_within(double x, double y) const {
+    auto near = [&](int j) { return std::hypot(w_.xs[j] - x, w_.ys[j] - y) < clear_; };
+    if (own_) return own_->any_near(x, y, near);
+    bool found = false;
+    w_.grid.for_each_near(x, y, [&](int j) { found = found || near(j); });
+    return found;
+  }
+
+ private:
+  const World& w_;
+  double clear_;
+  std::optional<PointGrid> own_;
+};
+
 // One spawn's draws by the configured distribution, until a point clear of the nest, the robots
 // and the free resources; after 10 000 misses (a crowded band) the last draw clamped to the floor.
-Vec2 draw_clear_point(const Model& model, World& w, const FreeResources& free) {
+Vec2 draw_clear_point(const Model& model, World& w, const RobotsNear& robots, const PointGrid& free) {
   const RunConfig& c = model.config;
   const ResourcesConfig& rc = c.resources;
   const ArenaConfig& a = c.arena;
   const double lo_x = rc.wall_margin, hi_x = a.size_x - rc.wall_margin;
   const double lo_y = rc.wall_margin, hi_y = a.size_y - rc.wall_margin;
-  const double clear_robot = c.robot.radius + rc.size, clear_res = rc.size * 1.5;
+  const double clear_res = rc.size * 1.5;
   auto draw = [&]() -> Vec2 {
     switch (model.distribution) {
       case Distribution::SingleSource:
@@ -114,11 +139,7 @@ Vec2 draw_clear_point(const Model& model, World& w, const FreeResources& free) {
   auto acceptable = [&](const Vec2& p) {
     if (p.x < lo_x || p.x > hi_x || p.y < lo_y || p.y > hi_y) return false;
     if (nest_distance(a, p.x, p.y) < rc.size) return false;
-    bool clear = true;
-    w.grid.for_each_near(p.x, p.y, [&](int j) {
-      if (std::hypot(w.xs[j] - p.x, w.ys[j] - p.y) < clear_robot) clear = false;
-    });
-    if (!clear) return false;
+    if (robots.any_within(p.x, p.y)) return false;
     return !free.any_near(p.x, p.y, [&](int k) {
       return std::hypot(w.resources[k].x - p.x, w.resources[k].y - p.y) < clear_res;
     });
@@ -257,10 +278,10 @@ void init_resource_layout(const Model& model, World& w) {
 }
 
 int spawn_resource(const Model& model, World& w) {
-  FreeResources free(model.config.arena, model.config.resources.size * 1.5, w.resources.size());
+  PointGrid free(model.config.arena, model.config.resources.size * 1.5, w.resources.size());
   for (size_t k = 0; k < w.resources.size(); ++k)
     if (w.resources[k].active && w.resources[k].carrier < 0) free.add(int(k), w.resources[k].x, w.resources[k].y);
-  const Vec2 p = draw_clear_point(model, w, free);
+  const Vec2 p = draw_clear_point(model, w, RobotsNear(model, w), free);
   Resource res;
   res.x = p.x;
   res.y = p.y;
@@ -278,11 +299,12 @@ int spawn_resource(const Model& model, World& w) {
 
 void spawn_initial_resources(const Model& model, World& w, StopPoll stop) {
   const ResourcesConfig& rc = model.config.resources;
-  FreeResources free(model.config.arena, rc.size * 1.5, size_t(std::max(0, rc.on_field)));
+  PointGrid free(model.config.arena, rc.size * 1.5, size_t(std::max(0, rc.on_field)));
+  const RobotsNear robots(model, w);  // the robots stay where they were placed meanwhile
   // nothing is delivered yet, so every spawn appends (spawn_resource would find no slot to reuse)
   for (int k = 0; k < rc.on_field && w.spawned < model.total_resources; ++k) {
     if ((k & 1023) == 0) poll(stop);
-    const Vec2 p = draw_clear_point(model, w, free);
+    const Vec2 p = draw_clear_point(model, w, robots, free);
     Resource res;
     res.x = p.x;
     res.y = p.y;

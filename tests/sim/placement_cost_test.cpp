@@ -16,7 +16,9 @@
 namespace battswarm {
 namespace {
 
-// ---- the reference: placement as it was, a stable sort and a scan of every resource ----
+// ---- the reference: placement as it was, a stable sort and a scan of every robot and resource
+// (the robots were read from the neighbour grid, which is the same while its cells span the
+// clearance: the one difference, for cubes wider than that, was a bug) ----
 
 double ref_nest_distance(const ArenaConfig& a, double x, double y) {
   const double dx = std::max(0.0, std::abs(x - a.nest_center.x) - a.nest_size.x / 2);
@@ -86,9 +88,8 @@ int ref_spawn_resource(const Model& model, World& w) {
     if (p.x < lo_x || p.x > hi_x || p.y < lo_y || p.y > hi_y) return false;
     if (ref_nest_distance(a, p.x, p.y) < rc.size) return false;
     bool clear = true;
-    w.grid.for_each_near(p.x, p.y, [&](int j) {
+    for (size_t j = 0; j < w.xs.size(); ++j)
       if (std::hypot(w.xs[j] - p.x, w.ys[j] - p.y) < clear_robot) clear = false;
-    });
     for (const Resource& r : w.resources)
       if (r.active && r.carrier < 0 && std::hypot(r.x - p.x, r.y - p.y) < clear_res) clear = false;
     return clear;
@@ -156,7 +157,29 @@ std::vector<std::string> kConfigs = {
     "swarm: {size: 40, placement: scatter}\nresources: {distribution: uniform, size: 0.4, on_field: 24}\n",
     "arena: {size_x: 40, size_y: 30, nest_center: {x: 20, y: 15}}\nswarm: {size: 500}\n"
     "resources: {distribution: uniform, on_field: 3000}\n",
+    // cubes wider than the robots' grid cells (see CubesWiderThanTheSensingRangeKeepClearOfRobots)
+    "swarm: {size: 400, placement: scatter}\nresources: {distribution: uniform, size: 0.45, on_field: 15}\n",
 };
+
+TEST(PlacementCost, CubesWiderThanTheSensingRangeKeepClearOfRobots) {
+  // 0.5 m cubes keep 0.558 m from robot centres, wider than a 0.266 m cell of the robots' grid
+  // (as a dense swarm's grid has): a robot two cells away was once missed, and cubes appeared on it
+  const Model model = make_model(parse_run_config(
+      "swarm: {size: 16, placement: scatter}\nresources: {distribution: uniform, size: 0.5, on_field: 10}\n", "<test>"));
+  World w = make_world(model);
+  w.grid.reset(model.config.arena.size_x, model.config.arena.size_y, 0.266, 100000);
+  w.grid.build(w.xs.data(), w.ys.data(), model.robots);
+  const double clear = model.config.robot.radius + model.config.resources.size;
+  ASSERT_GT(clear, w.grid.cell());
+  Rng pick(5, 1);
+  int near = 0;
+  for (int round = 0; round < 500; ++round) {
+    w.resources[pick.below(w.resources.size())].active = false;  // delivered
+    const Resource& r = w.resources[spawn_resource(model, w)];
+    for (int i = 0; i < model.robots; ++i) near += std::hypot(r.x - w.xs[i], r.y - w.ys[i]) < clear;
+  }
+  EXPECT_EQ(near, 0);
+}
 
 TEST(PlacementCost, RobotsAndResourcesAreThoseOfTheLinearScan) {
   for (const std::string& yaml : kConfigs)
@@ -183,7 +206,8 @@ TEST(PlacementCost, RespawnsAreThoseOfTheLinearScan) {
     const Model model = make_model(config(yaml, 3));
     World w = make_world(model);
     Rng pick(99, 1);
-    for (int round = 0; round < 300 && !w.resources.empty(); ++round) {
+    const int rounds = yaml == kConfigs.back() ? 10 : 300;  // its robots crowd out every draw: 10 000 tries each
+    for (int round = 0; round < rounds && !w.resources.empty(); ++round) {
       Resource& r = w.resources[pick.below(w.resources.size())];
       if (pick.below(3) == 0) r.carrier = 0;  // carried: not an obstacle
       else r.active = false, r.carrier = -1;  // delivered: its slot is free
