@@ -9,6 +9,7 @@
 #include <set>
 
 #include "app/batch_files.h"
+#include "render/outputs.h"
 #include "sim/config_yaml.h"
 
 namespace battswarm {
@@ -299,6 +300,7 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
                     ", expected at most " + std::to_string(max_runs) + " per batch file)");
   std::vector<size_t> level(dims.size(), 0);
   std::set<std::string> ids;
+  RenderOutputClaims render_files;  // no two runs may write one video or still
   for (size_t r = 0; r < total; ++r) {
     size_t rest = r / seeds.size();
     for (size_t d = dims.size(); d-- > 0;) {
@@ -337,6 +339,7 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
     if (!ids.insert(run.id).second)
       config_fail(grid_pos, "sweep",
                   "two runs get the same id (got " + run.id + ", expected values that differ after sanitizing)");
+    if (const auto clash = render_files.claim(b.config, run.id)) config_fail(b.where("render.dir"), "render.dir", *clash);
     run.config = b.config;
     spec.runs.push_back(std::move(run));
   }

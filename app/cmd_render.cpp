@@ -1,16 +1,16 @@
 // battswarm render RUN_DIR [key=value ...]: re-renders a recorded run from RUN_DIR/config.yaml
 // and RUN_DIR/trajectory.bin, without simulating. Bare render keys are shorthand: camera=top
 // means render.camera=top. The video and stills replace an earlier render's only when all of
-// them are whole (see LiveRenderer's temp_tag).
+// them are whole (LiveRenderer stages them); a stop signal ends it with nothing replaced.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "app/commands.h"
+#include "app/stop_signals.h"
 #include "render/live_renderer.h"
 #include "sim/config_yaml.h"
 #include "sim/trajectory.h"
@@ -31,6 +31,22 @@ std::string expand_shorthand(const std::string& arg) {
   for (const char* k : kRenderKeys)
     if (key == k) return "render." + arg;
   return arg;
+}
+
+// Bad input found once the trajectory is open (a still the recording does not reach): exit 2.
+struct RenderRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A stop signal (SIGINT, SIGTERM, SIGHUP) while rendering.
+struct RenderInterrupted : std::runtime_error {
+  explicit RenderInterrupted(int sig)
+      : std::runtime_error(std::string("interrupted by ") + signal_name(sig)), signal(sig) {}
+  int signal;
+};
+
+void poll_stop() {
+  if (const int sig = stop_signal()) throw RenderInterrupted(sig);
 }
 
 int usage() {
@@ -82,25 +98,36 @@ int cmd_render(const Args& args) {
   }
 
   // the new files are staged under temporary names and replace the earlier render only once
-  // all of them are whole: a bad trajectory or a full disk leaves the earlier one as it was
+  // all of them are whole: a bad trajectory, a full disk or a signal leaves the earlier one
   const fs::path out_dir = render_output_dir(cfg, run_dir);
+  install_stop_handlers();
   int samples = 0;
   try {
-    TrajectoryReader reader(traj_file);  // a bad header fails before any file is created
+    // the header, the end record and their agreement with the config are checked before any
+    // file is created; a file cut short fails here
+    TrajectoryReader reader(traj_file, cfg);
+    const double last = reader.end().last_time_s;
+    for (size_t i = 0; i < cfg.render.frames_at_s.size(); ++i)
+      if (cfg.render.frames_at_s[i] > last + 1e-9)
+        throw RenderRefused("render.frames_at_s[" + std::to_string(i) + "]: a still after the end of the recording (got " +
+                              format_double(cfg.render.frames_at_s[i]) + " s, expected <= " + format_double(last) +
+                              " s, the last sample of " + traj_file.string() + ")");
     if (cfg.render.stride_s < reader.header().stride_s - 1e-9)
       std::fprintf(stderr,
                    "battswarm render: render.stride_s=%g is finer than the trajectory's %g s: one "
                    "frame per recorded sample\n",
                    cfg.render.stride_s, reader.header().stride_s);
-    LiveRenderer live(cfg, run_dir, ".tmp-" + std::to_string(::getpid()));
+    poll_stop();
+    LiveRenderer live(cfg, run_dir);
     Snapshot snap;
     while (reader.next(snap)) {
+      poll_stop();
       ++samples;
       if (live.due(snap.time_s)) live.add(snap);
     }
-    if (samples == 0) throw TrajectoryError(traj_file.string() + ": no samples");
     live.finish();
     if (cfg.render.video) live.verify_video();
+    poll_stop();
     live.commit();
     if (cfg.render.video)
       std::printf("%s: %d frames from %d samples (%s, %dx%d, %g fps)\n", live.video_path().c_str(),
@@ -108,10 +135,22 @@ int cmd_render(const Args& args) {
                   cfg.render.height, cfg.render.fps);
     if (live.stills_written() > 0)
       std::printf("%s: %d stills\n", live.out_dir().c_str(), live.stills_written());
+  } catch (const RenderInterrupted& e) {
+    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
+    return stopped_exit_code(e.signal);
   } catch (const TrajectoryError& e) {
     std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
     return 2;
+  } catch (const RenderRefused& e) {
+    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
+    return 2;
   } catch (const std::exception& e) {
+    // a write cut by the signal fails as such: the signal is what happened
+    if (const int sig = stop_signal()) {
+      std::fprintf(stderr, "battswarm render: interrupted by %s; nothing rendered (%s left as it was)\n",
+                   signal_name(sig), out_dir.c_str());
+      return stopped_exit_code(sig);
+    }
     std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
     return 1;
   }

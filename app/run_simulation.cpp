@@ -78,10 +78,16 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   if (renderer) {
     renderer->finish();
     if (config.render.video) renderer->verify_video();
+    // a still after the run's end (it stopped before stop.time_limit_s) is not silently skipped
+    for (double t : renderer->stills_missed())
+      std::fprintf(stderr, "battswarm run: render.frames_at_s: no still at %s s: the run ended at %s s\n",
+                   format_double(t).c_str(), format_double(double(world.tick) * model.dt).c_str());
   }
   const RunSummary summary = recorder.finish(world);
   prov.ended_at = utc_now();
   write_provenance(prov, dir);
+  // last: the video and stills replace an earlier render in render.dir only once the run is whole
+  if (renderer) renderer->commit();
   return summary;
 }
 

@@ -2,24 +2,21 @@
 #include "render/live_renderer.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 namespace battswarm {
-
-std::filesystem::path render_output_dir(const RunConfig& cfg, const std::filesystem::path& run_dir) {
-  if (cfg.render.dir.empty()) return run_dir;
-  const std::filesystem::path d(cfg.render.dir);
-  return d.is_absolute() ? d : run_dir / d;
-}
 
 namespace {
 
@@ -34,43 +31,76 @@ void write_png(const std::filesystem::path& file, const std::filesystem::path& n
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error(named.string() + ": cannot write PNG (disk full?)");
 }
 
-}  // namespace
-
-std::string LiveRenderer::still_name(double time_s) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "frame_%09.2f.png", time_s);
-  return buf;
+// Runs f with stderr sent to /dev/null: FFmpeg logs a codec it cannot open or a broken file
+// itself, in several lines, and the one line the caller throws says it better.
+template <class F> void with_quiet_stderr(F f) {
+  std::fflush(stderr);
+  const int saved = ::dup(2), null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null_fd >= 0) ::dup2(null_fd, 2);
+  try {
+    f();
+  } catch (...) {
+    if (saved >= 0) ::dup2(saved, 2);
+    for (int fd : {saved, null_fd})
+      if (fd >= 0) ::close(fd);
+    throw;
+  }
+  if (saved >= 0) ::dup2(saved, 2);
+  for (int fd : {saved, null_fd})
+    if (fd >= 0) ::close(fd);
 }
 
+// Whether a file can be created in dir, by creating (and removing) one: as root, or on a
+// read-only mount, the mode bits do not tell.
+void check_writable(const std::filesystem::path& dir, const std::string& tag) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(dir, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_directory(st))
+    throw std::runtime_error(dir.string() + ": exists and is not a folder (render.dir)");
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir.string() + ": cannot create the render folder: " + ec.message());
+  const std::filesystem::path probe = dir / (".write-check" + tag);
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error(dir.string() + ": cannot write into the render folder: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+}  // namespace
+
 std::filesystem::path LiveRenderer::staged(const std::filesystem::path& file) const {
-  if (temp_tag_.empty()) return file;
   // the tag goes before the extension: FFmpeg picks the container by it
   return file.parent_path() / (file.stem().string() + temp_tag_ + file.extension().string());
 }
 
-LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir, const std::string& temp_tag)
-    : cfg_(cfg), out_dir_(render_output_dir(cfg, run_dir)), temp_tag_(temp_tag), stills_at_(cfg.render.frames_at_s) {
+LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir)
+    : cfg_(cfg),
+      out_dir_(render_output_dir(cfg, run_dir)),
+      temp_tag_(".tmp-" + std::to_string(::getpid())),
+      stills_at_(still_times(cfg)) {
   parse_camera(cfg.render.camera);  // throws on an unknown camera before any work is done
-  std::sort(stills_at_.begin(), stills_at_.end());
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir_, ec);
-  if (ec) throw std::runtime_error(out_dir_.string() + ": cannot create folder: " + ec.message());
+  // OpenCV's own warnings (a codec it falls back from, a file it cannot open) come as extra
+  // lines; the errors thrown here name the file
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  check_writable(out_dir_, temp_tag_);
   if (cfg.render.video) {
     const cv::Size size(cfg.render.width, cfg.render.height);
     const std::filesystem::path file = staged(video_path());
     for (const char* cc : {"avc1", "mp4v"}) {
       fourcc_ = cv::VideoWriter::fourcc(cc[0], cc[1], cc[2], cc[3]);
-      if (video_.open(file.string(), cv::CAP_FFMPEG, fourcc_, cfg.render.fps, size, true))
-        break;
-      std::fprintf(stderr, "render: %s: codec %s unavailable%s\n", video_path().c_str(), cc,
-                   cc[0] == 'a' ? ", trying mp4v" : "");
-    }
-    if (!video_.isOpened()) {
+      bool opened = false;
+      with_quiet_stderr([&] { opened = video_.open(file.string(), cv::CAP_FFMPEG, fourcc_, cfg.render.fps, size, true); });
+      if (opened) break;
       std::error_code ec;
-      if (!temp_tag_.empty()) std::filesystem::remove(file, ec);
-      throw std::runtime_error(video_path().string() + ": cannot open a video writer");
+      std::filesystem::remove(file, ec);  // what the failed attempt may have left
     }
-    if (!temp_tag_.empty()) staged_.push_back(video_path());
+    if (!video_.isOpened())
+      throw std::runtime_error(video_path().string() + ": cannot open a video writer (neither H.264 avc1 nor mp4v, " +
+                               std::to_string(cfg.render.width) + "x" + std::to_string(cfg.render.height) + ")");
+    if (fourcc_ != cv::VideoWriter::fourcc('a', 'v', 'c', '1'))
+      std::fprintf(stderr, "render: %s: H.264 (avc1) unavailable, writing MPEG-4 (mp4v) instead\n", video_path().c_str());
+    staged_.push_back(video_path());
     for (cv::Mat& m : slots_) m.create(size, CV_8UC3);
     encoder_ = std::thread(&LiveRenderer::encode_loop, this);
   }
@@ -100,8 +130,8 @@ void LiveRenderer::encode_loop() {
 LiveRenderer::~LiveRenderer() {
   try {
     finish();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "render: %s: %s\n", video_path().c_str(), e.what());
+  } catch (const std::exception&) {
+    // only reached when the caller is unwinding from its own error, which it reports
   }
   // not committed: the earlier files stay, the unfinished ones go
   std::error_code ec;
@@ -138,7 +168,7 @@ void LiveRenderer::add(const Snapshot& snap) {
   }
   while (still_due(t)) {
     const std::filesystem::path png = out_dir_ / still_name(stills_at_[next_still_]);
-    if (!temp_tag_.empty()) staged_.push_back(png);  // before writing: a partial file goes too
+    staged_.push_back(png);  // before writing: a partial file goes too
     write_png(staged(png), png, frame);
     ++stills_;
     ++next_still_;
@@ -160,22 +190,19 @@ void LiveRenderer::finish() {
 
 void LiveRenderer::verify_video() const {
   const std::filesystem::path file = staged(video_path());
-  // FFmpeg logs a broken file to stderr itself; our one line says it better
-  std::fflush(stderr);
-  const int saved = ::dup(2), null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-  if (null_fd >= 0) ::dup2(null_fd, 2);
   int frames = -1;
-  {
+  with_quiet_stderr([&] {
     cv::VideoCapture check(file.string(), cv::CAP_FFMPEG);
     if (check.isOpened()) frames = int(check.get(cv::CAP_PROP_FRAME_COUNT));
-  }
-  if (saved >= 0) ::dup2(saved, 2);
-  for (int fd : {saved, null_fd})
-    if (fd >= 0) ::close(fd);
+  });
   if (frames != frames_)
     throw std::runtime_error(video_path().string() + ": the video is incomplete (" + std::to_string(frames_) +
                              " frames written, " + (frames < 0 ? std::string("unreadable") : std::to_string(frames) + " readable") +
                              "; disk full?)");
+}
+
+std::vector<double> LiveRenderer::stills_missed() const {
+  return std::vector<double>(stills_at_.begin() + std::ptrdiff_t(next_still_), stills_at_.end());
 }
 
 void LiveRenderer::commit() {

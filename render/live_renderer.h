@@ -1,8 +1,9 @@
 // What the run loop (and `battswarm render`) calls: renders snapshots to video.mp4 at
 // render.stride_s and to PNG stills at render.frames_at_s, straight from memory (no frame
 // folder, never /tmp). Output folder: render.dir relative to the run folder, or the run folder.
-// `battswarm render` writes into a folder that may hold an earlier render, so it stages its
-// files under temporary names and moves them into place only once all of them are whole.
+// The folder may hold an earlier render (or, for an absolute render.dir, another run's), so
+// every file is staged under a temporary name and moved into place by commit() only once all
+// of them are whole: a failed or stopped render never replaces a complete earlier one.
 #pragma once
 
 #include <condition_variable>
@@ -10,12 +11,14 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include <opencv2/videoio.hpp>
 
 #include "render/gl_osmesa.h"
+#include "render/outputs.h"
 #include "render/scene.h"
 #include "sim/config.h"
 #include "sim/snapshot.h"
@@ -24,12 +27,12 @@ namespace battswarm {
 
 class LiveRenderer {
  public:
-  // Checks the camera name, creates the output folder and opens the video (H.264 "avc1",
-  // falling back to "mp4v"). Throws std::runtime_error naming the file on failure. With a
-  // non-empty `temp_tag` (".tmp-PID"), every file is written under a temporary name
-  // (video.tmp-PID.mp4, frame_....tmp-PID.png) until commit(); the destructor removes the
-  // temporaries commit() did not move.
-  LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir, const std::string& temp_tag = "");
+  // Checks the camera name, creates the output folder, checks that it can write there and
+  // opens the video (H.264 "avc1", falling back to "mp4v"). Throws std::runtime_error with one
+  // line naming the folder or file on failure (OpenCV's and FFmpeg's own logging is silenced).
+  // Every file is written under a temporary name (video.tmp-PID.mp4, frame_....tmp-PID.png)
+  // until commit(); the destructor removes the temporaries commit() did not move.
+  LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir);
   ~LiveRenderer();
   LiveRenderer(const LiveRenderer&) = delete;
   LiveRenderer& operator=(const LiveRenderer&) = delete;
@@ -47,17 +50,16 @@ class LiveRenderer {
   // reports no write errors (a full disk leaves a video without its index).
   void verify_video() const;
   // After finish() (and verify_video()): renames the temporary files onto their final names.
-  // Throws std::runtime_error on a failed rename. Does nothing without a temp_tag.
+  // Throws std::runtime_error on a failed rename.
   void commit();
+  // The still times (sorted) not reached by any add() so far.
+  std::vector<double> stills_missed() const;
 
   const std::filesystem::path& out_dir() const { return out_dir_; }
   std::filesystem::path video_path() const { return out_dir_ / "video.mp4"; }
   int frames_written() const { return frames_; }
   int stills_written() const { return stills_; }
   int fourcc() const { return fourcc_; }  // the codec the video was opened with
-
-  // File name of the still for simulated time t: frame_<t with 2 decimals, zero-padded>.png.
-  static std::string still_name(double time_s);
 
  private:
   // Where a file with final name `file` is written until commit().
@@ -84,14 +86,10 @@ class LiveRenderer {
   std::mutex mutex_;
   std::condition_variable cond_;
   std::thread encoder_;
-  std::vector<double> stills_at_;  // sorted
+  std::vector<double> stills_at_;  // sorted, distinct
   size_t next_still_ = 0;
   int64_t next_k_ = 0;  // the next video frame is due at next_k_ * stride_s
   int frames_ = 0, stills_ = 0;
 };
-
-// The folder a run's frames and video go to: render.dir (relative to run_dir unless absolute)
-// or run_dir itself.
-std::filesystem::path render_output_dir(const RunConfig& cfg, const std::filesystem::path& run_dir);
 
 }  // namespace battswarm

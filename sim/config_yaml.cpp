@@ -888,8 +888,12 @@ void ConfigBuilder::validate() const {
            "a still after the end of the run (got render.frames_at_s[" + std::to_string(i) +
                "] = " + f(rn.frames_at_s[i]) + ", expected <= stop.time_limit_s " +
                f(c.stop.time_limit_s) + ")");
-  if (rn.video && (rn.width % 2 || rn.height % 2))
-    fail({"render.width", "render.height"},
+  // blame the odd one (of both, the one set last)
+  std::vector<std::string> odd;
+  if (rn.width % 2) odd.push_back("render.width");
+  if (rn.height % 2) odd.push_back("render.height");
+  if (rn.video && !odd.empty())
+    fail(odd,
          "H.264 video needs an even frame size (got " + std::to_string(rn.width) + "x" +
              std::to_string(rn.height) + ", expected even width and height)");
 }

@@ -8,6 +8,7 @@ add_library(battswarm_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/sim/config_yaml.cpp
   ${PROJECT_SOURCE_DIR}/app/batch_spec.cpp
   ${PROJECT_SOURCE_DIR}/app/batch_files.cpp
+  ${PROJECT_SOURCE_DIR}/render/outputs.cpp
   ${PROJECT_SOURCE_DIR}/analysis/csv.cpp
   ${PROJECT_SOURCE_DIR}/analysis/data.cpp
   ${PROJECT_SOURCE_DIR}/analysis/stats.cpp)

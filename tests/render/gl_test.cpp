@@ -247,8 +247,11 @@ TEST(Gl, VideoAndStillsFromLiveRenderer) {
       if (live.due(s.time_s)) live.add(s);
     }
     live.finish();
+    live.verify_video();
     EXPECT_EQ(live.frames_written(), frames_expected);
     EXPECT_EQ(live.stills_written(), 2);
+    EXPECT_FALSE(fs::exists(run / "media" / "video.mp4")) << "staged until commit()";
+    live.commit();
   }
   EXPECT_EQ(frames_expected, 10);
   const fs::path video = run / "media" / "video.mp4";

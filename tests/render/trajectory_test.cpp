@@ -1,6 +1,13 @@
-// trajectory.bin: round trip within quantisation, stride, truncated and corrupt files.
+// trajectory.bin: round trip within quantisation, stride, truncated and corrupt files, and every
+// field checked (counts against the bytes left, numbers finite and in range, times increasing,
+// agreement with the run's config).
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -76,9 +83,13 @@ TEST(Trajectory, RoundTripWithinQuantisation) {
       EXPECT_EQ(a.resources[i].carried, b.resources[i].carried);
     }
   }
-  // compact: 26 bytes per robot, 13 per resource, 52 per record
+  // compact: 26 bytes per robot, 13 per resource, 52 per record, a 36-byte end record
   const size_t per = 52 + 17 * 26 + in[0].resources.size() * 13;
-  EXPECT_EQ(fs::file_size(f), 8 + 4 + 4 + 8 + 2 + 8 + per * in.size());
+  EXPECT_EQ(fs::file_size(f), 8 + 4 + 4 + 8 + 2 + 8 + per * in.size() + 36);
+  TrajectoryReader again(f);
+  EXPECT_EQ(again.end().samples, 6);
+  EXPECT_EQ(again.end().last_tick, 50);
+  EXPECT_EQ(again.end().last_time_s, 2.5);
 }
 
 TEST(Trajectory, DueOncePerStride) {
@@ -100,54 +111,212 @@ TEST(Trajectory, DueOncePerStride) {
   EXPECT_EQ(w.samples(), int64_t(expect.size()));
 }
 
-TEST(Trajectory, TruncatedFileIsAnErrorNamingTheFile) {
+// The message of the TrajectoryError reading `f` throws (one line, starting with the file), or
+// "" when the whole file reads.
+std::string error_of(const fs::path& f, const RunConfig* cfg = nullptr) {
+  try {
+    if (cfg) {
+      TrajectoryReader r(f, *cfg);
+      Snapshot s;
+      while (r.next(s)) {
+      }
+    } else {
+      read_trajectory(f);
+    }
+  } catch (const TrajectoryError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(f.string() + ": ", 0), 0u) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    return msg;
+  }
+  return "";
+}
+
+TEST(Trajectory, AFileCutAnywhereIsAnErrorAtOpenNamingTheRecord) {
   RunConfig cfg;
   cfg.swarm.size = 17;
   const fs::path f = write(tmp_file("trunc.bin"), cfg, samples(cfg, 3));
-  const auto size = fs::file_size(f);
-  for (uintmax_t cut : {size - 1, size - 100, uintmax_t(30)}) {
-    fs::resize_file(f, cut);
+  const std::string whole = [&] { std::ifstream in(f, std::ios::binary); return std::string(std::istreambuf_iterator<char>(in), {}); }();
+  const size_t header = 8 + 4 + 4 + 8 + 2 + 8, record = (whole.size() - header - 36) / 3;
+  struct Cut {
+    size_t size;
+    std::string says;
+  };
+  const Cut cuts[] = {
+      {whole.size() - 36, "record 3 at byte " + std::to_string(header + 3 * record) +
+                              ": no end record: the file ends after 3 whole records (cut short"},  // at a record boundary
+      {header + record, "record 1 at byte " + std::to_string(header + record) + ": no end record: the file ends after 1 whole records"},
+      {whole.size() - 1, "record 3 at byte " + std::to_string(header + 3 * record) + ": truncated end record (got 35 of 36 bytes"},
+      {whole.size() - 100, "record 2 at byte " + std::to_string(header + 2 * record) + ": truncated record (expected "},
+      {header + 5, "record 0 at byte " + std::to_string(header) + ": truncated record header (got 5 of 8 bytes"},
+      {header, "record 0 at byte " + std::to_string(header) + ": no end record: the file ends after 0 whole records"},
+      {30, "header at byte 24: bad method name length (got 8, expected 1 to 4, the bytes left in the file)"},
+      {20, "truncated header (got 20 bytes, expected at least 26)"}};
+  for (const Cut& c : cuts) {
+    SCOPED_TRACE(c.size);
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << whole.substr(0, c.size);
     try {
-      read_trajectory(f);
-      FAIL() << "no error for a file cut to " << cut << " bytes";
+      TrajectoryReader r(f);  // fails at once: nothing is rendered from a file cut short
+      ADD_FAILURE() << "opened a file cut to " << c.size << " bytes";
     } catch (const TrajectoryError& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find(f.string()), std::string::npos) << msg;
-      EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
-      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
     }
   }
-  // the records before the cut are still readable one by one
-  const fs::path g = write(tmp_file("trunc2.bin"), cfg, samples(cfg, 3));
-  fs::resize_file(g, fs::file_size(g) - 5);
-  TrajectoryReader r(g);
-  Snapshot s;
-  EXPECT_TRUE(r.next(s));
-  EXPECT_TRUE(r.next(s));
-  EXPECT_THROW(r.next(s), TrajectoryError);
 }
 
-TEST(Trajectory, CorruptAndForeignFilesAreErrors) {
+// A record's 4-byte payload size claiming far more than the file holds is refused before any
+// allocation (the 58-byte file that claimed 260 MB).
+TEST(Trajectory, SizesAreCheckedAgainstTheBytesLeftBeforeAllocating) {
   RunConfig cfg;
   cfg.swarm.size = 17;
-  const fs::path f = write(tmp_file("corrupt.bin"), cfg, samples(cfg, 2));
-  {
-    std::fstream io(f, std::ios::in | std::ios::out | std::ios::binary);
-    io.seekg(200);
-    const int c = io.get();
-    io.seekp(200);
-    io.put(char(c ^ 0xff));
+  const fs::path f = write(tmp_file("claims.bin"), cfg, samples(cfg, 2));
+  std::string bytes = [&] { std::ifstream in(f, std::ios::binary); return std::string(std::istreambuf_iterator<char>(in), {}); }();
+  const size_t header = 8 + 4 + 4 + 8 + 2 + 8;
+  const auto patch32 = [&](size_t at, uint32_t v) { std::memcpy(bytes.data() + at, &v, 4); };
+  patch32(header + 4, 260'000'000);
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes;
+  EXPECT_NE(error_of(f).find("record 0 at byte 34: implausible record size (got 260000000 bytes, expected 40 to "),
+            std::string::npos);
+  // a plausible size that runs into the end record
+  patch32(header + 4, 3000);
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes;
+  EXPECT_NE(error_of(f).find("truncated record (expected"), std::string::npos);
+  // the header's method length beyond the file, and a swarm size no config allows
+  std::string h = bytes.substr(0, 58);
+  h[24] = char(0xff);
+  h[25] = char(0xff);
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << h;
+  EXPECT_NE(error_of(f).find("header at byte 24: bad method name length (got 65535, expected 1 to 32"), std::string::npos);
+  h = bytes;
+  const uint32_t absurd = 4'000'000'000u;
+  std::memcpy(h.data() + 12, &absurd, 4);
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << h;
+  EXPECT_NE(error_of(f).find("header at byte 12: implausible swarm size (got 4000000000, expected 1 to 100000)"),
+            std::string::npos);
+}
+
+// Writes records made by `edit` from good samples, with correct checksums: only the field
+// checks can catch them.
+fs::path with_records(const std::string& name, const RunConfig& cfg, int n,
+                      const std::function<void(std::vector<Snapshot>&)>& edit) {
+  std::vector<Snapshot> v = samples(cfg, n);
+  edit(v);
+  return write(tmp_file(name), cfg, v);
+}
+
+TEST(Trajectory, EveryFieldIsChecked) {
+  RunConfig cfg;
+  cfg.swarm.size = 17;
+  cfg.physics.control_hz = 20;  // samples() puts ticks 10 apart, 0.5 s apart
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    const char* name;
+    std::function<void(std::vector<Snapshot>&)> edit;
+    std::string says;
+  };
+  const Case cases[] = {
+      {"nan_time", [&](auto& v) { v[1].time_s = nan; }, "record 1 at byte "},
+      {"nan_time_says", [&](auto& v) { v[1].time_s = nan; }, ": bad time (got nan, expected a finite time >= 0 s)"},
+      {"time_backwards", [&](auto& v) { v[2].time_s = 0.2; }, "record 2 at byte "},
+      {"time_backwards_says", [&](auto& v) { v[2].time_s = 0.2; },
+       ": time does not increase (got 0.2 s, expected > 0.5 s, the time of the record before)"},
+      {"tick_backwards", [&](auto& v) { v[2].tick = 10; }, ": tick does not increase (got 10, expected > 10"},
+      {"nan_position", [&](auto& v) { v[1].robots[3].position.y() = nan; }, ": robot 3: position outside the arena (got ("},
+      {"far_resource", [&](auto& v) { v[0].resources[1].position.x() = 5000; }, ": resource 1: position outside the arena"},
+      {"nan_energy", [&](auto& v) { v[1].energy_used = nan; }, ": energy used is not finite and increasing (got nan"},
+      {"energy_backwards", [&](auto& v) { v[2].energy_used = 0; }, ": energy used is not finite and increasing (got 0"},
+      {"alive_wrong", [&](auto& v) { v[0].robots_alive = 99; }, ": robots alive does not match the robots' states (got 99"},
+      {"collected_down", [&](auto& v) { v[0].resources_collected = 5; }, "record 1 at byte "},
+      {"negative_tick", [&](auto& v) { v[0].tick = -3; }, "record 0 at byte 34: negative tick (got -3"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path f = with_records(std::string(c.name) + ".bin", cfg, 3, [&](std::vector<Snapshot>& v) {
+      for (Snapshot& s : v) s.robots_alive = 17 - int(std::count_if(s.robots.begin(), s.robots.end(), [](auto& r) {
+                                                          return r.state == RobotState::Lost;
+                                                        }));
+      for (Snapshot& s : v) s.resources_collected = 0;
+      c.edit(v);
+    });
+    EXPECT_NE(error_of(f).find(c.says), std::string::npos);
   }
-  EXPECT_THROW(read_trajectory(f), TrajectoryError);
-  const fs::path g = tmp_file("foreign.bin");
-  std::ofstream(g) << "tick,time_s\n0,0\n";
-  try {
-    read_trajectory(g);
-    FAIL();
-  } catch (const TrajectoryError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a battswarm trajectory"), std::string::npos);
+  // a bad state and bad flag bytes, patched in (the writer cannot produce them)
+  const fs::path f = with_records("state.bin", cfg, 1, [](auto& v) {
+    v[0].robots_alive = int(std::count_if(v[0].robots.begin(), v[0].robots.end(), [](auto& r) { return r.state != RobotState::Lost; }));
+  });
+  std::string bytes = [&] { std::ifstream in(f, std::ios::binary); return std::string(std::istreambuf_iterator<char>(in), {}); }();
+  const size_t robot0 = 34 + 8 + 40;  // record 0's first robot
+  const auto rewrite = [&](size_t at, char value) {
+    std::string b = bytes;
+    b[at] = value;
+    // the checksum covers the payload: recompute it so that only the field check can fail
+    uint32_t payload;
+    std::memcpy(&payload, b.data() + 34 + 4, 4);
+    uint32_t h = 2166136261u;
+    for (size_t i = 0; i < payload; ++i) h = (h ^ uint8_t(b[34 + 8 + i])) * 16777619u;
+    std::memcpy(b.data() + 34 + 8 + payload, &h, 4);
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << b;
+  };
+  rewrite(robot0 + 20, 9);
+  EXPECT_NE(error_of(f).find("record 0 at byte 34: robot 0: unknown robot state (got 9, expected 0 to 6)"), std::string::npos);
+  rewrite(robot0 + 21, 2);
+  EXPECT_NE(error_of(f).find("record 0 at byte 34: robot 0: unknown flags (got 2, expected 0 or 1)"), std::string::npos);
+  rewrite(robot0 + 12, 0);  // qw's low byte
+  rewrite(robot0 + 13, char(0x80));  // qw negative
+  EXPECT_NE(error_of(f).find("robot 0: not a unit quaternion"), std::string::npos);
+}
+
+TEST(Trajectory, TheRecordsMustAgreeWithTheRunsConfig) {
+  RunConfig cfg;
+  cfg.method = "liu";
+  cfg.swarm.size = 17;
+  cfg.physics.control_hz = 20;  // ticks 10 apart, 0.5 s apart
+  cfg.arena.size_x = cfg.arena.size_y = 12;
+  cfg.resources.on_field = 25;  // and up to 17 carried
+  const fs::path f = with_records("agree.bin", cfg, 3, [](auto& v) {
+    for (Snapshot& s : v) {
+      s.resources_collected = 0;
+      s.robots_alive = int(std::count_if(s.robots.begin(), s.robots.end(), [](auto& r) { return r.state != RobotState::Lost; }));
+    }
+  });
+  EXPECT_EQ(error_of(f), "");
+  EXPECT_EQ(error_of(f, &cfg), "");
+  struct Case {
+    const char* name;
+    std::function<void(RunConfig&)> edit;
+    std::string says;
+  };
+  const Case cases[] = {
+      {"size", [](RunConfig& c) { c.swarm.size = 8; },
+       "header at byte 12: swarm size 17 does not match the config (got swarm.size 8, expected 17"},
+      {"method", [](RunConfig& c) { c.method = "null"; },
+       "header at byte 26: method \"liu\" does not match the config (got method null, expected liu"},
+      {"rate", [](RunConfig& c) { c.physics.control_hz = 5; }, "record 1 at byte "},
+      {"rate_says", [](RunConfig& c) { c.physics.control_hz = 5; },
+       ": time does not match the tick (got 0.5 s at tick 10, expected 2 s at the config's 5 Hz)"},
+      {"limit", [](RunConfig& c) { c.stop.time_limit_s = 0.5; }, "record 2 at byte "},
+      {"limit_says", [](RunConfig& c) { c.stop.time_limit_s = 0.5; }, ": time after the end of the run (got 1 s"},
+      {"arena", [](RunConfig& c) { c.arena.size_x = 1; }, ": position outside the arena (got ("},
+      {"resources", [](RunConfig& c) { c.resources.on_field = 2; },
+       "record 0 at byte 29: implausible record size (got 859 bytes, expected 40 to 729 for 17 robots and at most 19 resources)"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    RunConfig other = cfg;
+    c.edit(other);
+    EXPECT_NE(error_of(f, &other).find(c.says), std::string::npos) << error_of(f, &other);
   }
-  EXPECT_THROW(read_trajectory(tmp_file("missing.bin")), TrajectoryError);
+}
+
+TEST(Trajectory, VersionOneFilesAreRefusedWithAReason) {
+  RunConfig cfg;
+  cfg.swarm.size = 17;
+  const fs::path f = write(tmp_file("v1.bin"), cfg, samples(cfg, 1));
+  std::string bytes = [&] { std::ifstream in(f, std::ios::binary); return std::string(std::istreambuf_iterator<char>(in), {}); }();
+  bytes[8] = 1;
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes;
+  EXPECT_NE(error_of(f).find("header at byte 8: format version 1, written by an older battswarm without an end record"),
+            std::string::npos);
 }
 
 }  // namespace
