@@ -435,10 +435,10 @@ TEST_F(Faults, ABadTrajectoryFailsARenderAndLeavesTheEarlierOneAsItWas) {
     std::string bytes, says;
   };
   const Bad bad[] = {
-      {"truncated", traj.substr(0, traj.size() - 7), "record 40 at byte "},
+      {"truncated", traj.substr(0, traj.size() - 7), "record 41 at byte "},
       {"bad magic", "XXXXXXXX" + traj.substr(8), "not a battswarm trajectory (bad magic)"},
       {"empty", "", "truncated header"},
-      {"header only", traj.substr(0, first_record), "no samples"},
+      {"header only", traj.substr(0, first_record), "no end record: the file ends after 0 whole records"},
   };
   for (const Bad& b : bad) {
     SCOPED_TRACE(b.name);

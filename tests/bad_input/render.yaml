@@ -24,7 +24,7 @@ cases:
   - name: render_cut_at_a_record_boundary  # the end record cut off: the records left look whole
     truncate: {r/trajectory.bin: 36}
     run: [render, r, width=64, height=64]
-    regex: "^battswarm render: r/trajectory\\.bin: record 21 at byte \\d+: no end record: the file ends after 21 whole records \\(cut short, or its run did not finish\\); nothing rendered \\(r left as it was\\)$"
+    regex: "^battswarm render: r/trajectory\\.bin: record 21 at byte \\d+: no end record: the file ends after 21 whole records \\(cut short, or its run did not finish\\); nothing rendered \\(r left as it was\\)\n"
   - name: render_cut_mid_record
     truncate: {r/trajectory.bin: 100}
     run: [render, r, width=64, height=64]
@@ -34,7 +34,7 @@ cases:
     generate: {r/trajectory.bin: {hex: "4253575452414a000200000004000000000000000000e03f0800626173656c696e65534e415000497f0f00000000000000000000000000000000"}}
     unchanged: []
     run: [render, r, width=64, height=64]
-    message: "battswarm render: r/trajectory.bin: record 0 at byte 34: implausible record size (got 260000000 bytes, expected 40 to 469); nothing rendered (r left as it was)"
+    message: "battswarm render: r/trajectory.bin: record 0 at byte 34: implausible record size (got 260000000 bytes, expected 40 to 521 for 4 robots and at most 29 resources); nothing rendered (r left as it was)"
   - name: render_absurd_swarm_size  # 4 000 000 000 robots in the header
     generate: {r/trajectory.bin: {hex: "4253575452414a000200000000286bee000000000000e03f0800626173656c696e65"}}
     unchanged: []
@@ -53,7 +53,7 @@ cases:
     message: "header at byte 26: method \"baseline\" does not match the config (got method null, expected baseline"
   - name: render_tick_length_not_the_runs
     run: [render, r, physics.control_hz=10, width=64, height=64]
-    message: "r/trajectory.bin: record 1 at byte 564: time does not match the tick (got 0.4 s at tick 2, expected 0.2 s at the config's 10 Hz)"
+    message: "r/trajectory.bin: record 1 at byte 515: time does not match the tick (got 0.6000000000000001 s at tick 3, expected 0.30000000000000004 s at the config's 10 Hz)"
   - name: render_still_after_the_recording  # the config allows it, the recording ends at 10 s
     run: [render, r, stop.time_limit_s=100, "frames_at_s=[5, 50]", width=64, height=64]
     message: "battswarm render: render.frames_at_s[1]: a still after the end of the recording (got 50 s, expected <= 10 s, the last sample of r/trajectory.bin); nothing rendered (r left as it was)"
@@ -87,11 +87,11 @@ cases:
     unchanged: []
     files: {b.yaml: "base: base.yaml\nrun: {render: {frames_at_s: [2, 5], dir: /nonexistent/stills}}\nsweep: {render.frames_at_s: [[1, 5], [5]]}\n"}
     run: [check, b.yaml]
-    message: "render.dir: two runs would write the same file, and only the last would be kept (got /nonexistent/stills/frame_000005.00.png from runs render.frames_at_s=_1_5_,seed=0 and render.frames_at_s=_5_,seed=0,"
-  - name: batch_video_into_another_runs_folder  # ../seed=0 is run seed=0's own folder
+    message: "render.dir: two runs would write the same file, and only the last would be kept (got /nonexistent/stills/frame_000005.00.png from runs render.frames_at_s=_1,_5_,seed=0 and render.frames_at_s=_5_,seed=0,"
+  - name: batch_video_into_another_runs_folder  # "../render.dir=,seed=0" is the first run's own folder
     setup: []
     unchanged: []
-    files: {b.yaml: "base: base.yaml\nrun: {render: {video: true}}\nsweep: {render.dir: [\"\", ../seed=0]}\n"}
+    files: {b.yaml: "base: base.yaml\nrun: {render: {video: true}}\nsweep: {render.dir: [\"\", \"../render.dir=,seed=0\"]}\n"}
     run: [check, b.yaml]
     message: "render.dir: two runs would write the same file"
 
