@@ -82,7 +82,10 @@ const Verb kVerbs[] = {
      "Renders a recorded run (its trajectory.bin) again, without simulating: video and stills.\n"
      "The new files replace an earlier render only once all of them are whole.\n"
      "  camera=top|overview|follow   the camera\n"
-     "  key=value                    render.* overrides (render.dir, render.width, ...)"},
+     "  key=value                    render.* overrides (render.dir, render.width, ...)\n"
+     "Exit: 0 done, 1 an output failure (a full disk, an unwritable render folder), 2 bad input (a\n"
+     "trajectory cut short or damaged, or not the config's), 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP\n"
+     "(nothing replaced, no temporary file left)."},
 };
 
 void usage(FILE* out) {

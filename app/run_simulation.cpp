@@ -74,7 +74,11 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   // a physics fault fails the run loudly: the monitor's line names the tick, robot and value
   if (world.monitor.fault) throw std::runtime_error(world.monitor.fault->message);
   if (progress) progress->finish(double(world.tick) * model.dt);
-  if (trajectory) trajectory->close();
+  if (trajectory) {
+    // the run's last tick too, off the stride: a render can then show (and take stills up to) its end
+    if (trajectory->last_tick() != world.tick) trajectory->add(snapshot(model, world));
+    trajectory->close();
+  }
   if (renderer) {
     renderer->finish();
     if (config.render.video) renderer->verify_video();

@@ -59,6 +59,7 @@ class TrajectoryWriter {
   // TrajectoryError on a write failure.
   void close();
   int64_t samples() const { return samples_; }
+  int64_t last_tick() const { return last_tick_; }  // of the last sample added
 
  private:
   std::filesystem::path file_;

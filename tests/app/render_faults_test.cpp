@@ -191,6 +191,25 @@ TEST_F(RenderFaults, StillsAMillisecondApartGetTheirOwnFiles) {
   }
 }
 
+// A still after the run's end (it stopped early: all resources collected at 146.4 s) is not
+// skipped silently: the run says so, and a render of it is refused before anything is drawn.
+TEST_F(RenderFaults, AStillTheRecordingNeverReachesIsNotSkippedSilently) {
+  const Result r = run_battswarm(run("r", {"resources.on_field=1", "resources.respawn_until=0", "stop.time_limit_s=3000",
+                                           "render.frames_at_s=[100, 2999]", "render.width=64", "render.height=64",
+                                           "output.trajectory=true"}),
+                                 dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, "battswarm run: render.frames_at_s: no still at 2999 s: the run ended at 146.4 s\n");
+  EXPECT_TRUE(fs::exists(dir / "r/frame_000100.00.png"));
+  const auto before = tree_files(dir / "r", {});
+  const Result again = run_battswarm({"render", "r", "width=64", "height=64"}, dir.path());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_EQ(again.output,
+            "battswarm render: render.frames_at_s[1]: a still after the end of the recording (got 2999 s, expected <= "
+            "146.4 s, the last sample of r/trajectory.bin); nothing rendered (r left as it was)\n");
+  EXPECT_TRUE(tree_files(dir / "r", {}) == before);
+}
+
 // Runs of one batch may share an absolute render folder when their files differ: the load-time
 // check refuses only two runs writing one file (tests/bad_input/render.yaml has those).
 TEST_F(RenderFaults, BatchRunsMayShareARenderFolderWithDistinctFiles) {
