@@ -164,6 +164,61 @@ TEST(Trajectory, AFileCutAnywhereIsAnErrorAtOpenNamingTheRecord) {
   }
 }
 
+// Every cut of a whole file, at each of its bytes, fails at open with one line; every byte
+// inverted (the records' checksums made right again, so that the field checks must catch it)
+// either fails with one line or reads the same number of samples.
+TEST(Trajectory, EveryCutAndEveryByteChangedIsCaughtOrHarmless) {
+  RunConfig cfg;
+  cfg.swarm.size = 3;
+  cfg.render.stride_s = 0.5;
+  std::vector<Snapshot> v = samples(cfg, 3);
+  for (Snapshot& s : v) {
+    s.robots.resize(3);
+    s.resources.resize(2);
+    s.resources_collected = 0;
+    s.robots_alive = int(std::count_if(s.robots.begin(), s.robots.end(), [](auto& r) { return r.state != RobotState::Lost; }));
+  }
+  const fs::path f = write(tmp_file("every.bin"), cfg, v);
+  const std::string whole = [&] { std::ifstream in(f, std::ios::binary); return std::string(std::istreambuf_iterator<char>(in), {}); }();
+  const fs::path g = tmp_file("every_cut.bin");
+  for (size_t cut = 0; cut < whole.size(); ++cut) {
+    std::ofstream(g, std::ios::binary | std::ios::trunc) << whole.substr(0, cut);
+    EXPECT_NE(error_of(g), "") << "a file cut to " << cut << " of " << whole.size() << " bytes read as whole";
+  }
+  // the records' places, to fix their checksums after a change
+  std::vector<size_t> records;
+  for (size_t at = 34; whole.compare(at, 4, "SNAP") == 0;) {
+    records.push_back(at);
+    uint32_t payload;
+    std::memcpy(&payload, whole.data() + at + 4, 4);
+    at += 12 + payload;
+  }
+  ASSERT_EQ(records.size(), 3u);
+  int caught = 0;
+  for (size_t at = 0; at < whole.size(); ++at)
+    for (const unsigned char x : {0xff}) {
+      std::string b = whole;
+      b[at] = char(uint8_t(b[at]) ^ x);
+      for (size_t r : records) {
+        uint32_t payload;
+        std::memcpy(&payload, b.data() + r + 4, 4);
+        if (r + 12 + payload > b.size()) continue;  // the size itself was changed
+        uint32_t h = 2166136261u;
+        for (size_t i = 0; i < payload; ++i) h = (h ^ uint8_t(b[r + 8 + i])) * 16777619u;
+        std::memcpy(b.data() + r + 8 + payload, &h, 4);
+      }
+      std::ofstream(g, std::ios::binary | std::ios::trunc) << b;
+      const std::string e = error_of(g);
+      if (!e.empty()) {
+        ++caught;
+        continue;
+      }
+      EXPECT_EQ(read_trajectory(g).size(), 3u) << "byte " << at << " ^ " << int(x);
+    }
+  // the rest no check can see: low mantissa bytes, batteries, EU (any value is a valid one)
+  EXPECT_GT(caught, int(whole.size()) / 3);
+}
+
 // A record's 4-byte payload size claiming far more than the file holds is refused before any
 // allocation (the 58-byte file that claimed 260 MB).
 TEST(Trajectory, SizesAreCheckedAgainstTheBytesLeftBeforeAllocating) {
