@@ -90,7 +90,13 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
     for (const char* cc : {"avc1", "mp4v"}) {
       fourcc_ = cv::VideoWriter::fourcc(cc[0], cc[1], cc[2], cc[3]);
       bool opened = false;
-      with_quiet_stderr([&] { opened = video_.open(file.string(), cv::CAP_FFMPEG, fourcc_, cfg.render.fps, size, true); });
+      with_quiet_stderr([&] {
+        try {
+          opened = video_.open(file.string(), cv::CAP_FFMPEG, fourcc_, cfg.render.fps, size, true);
+        } catch (const cv::Exception&) {
+          opened = false;  // its text is several lines; ours below names the file
+        }
+      });
       if (opened) break;
       std::error_code ec;
       std::filesystem::remove(file, ec);  // what the failed attempt may have left
