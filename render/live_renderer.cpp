@@ -137,7 +137,7 @@ LiveRenderer::~LiveRenderer() {
   try {
     finish();
   } catch (const std::exception&) {
-    // only reached when the caller is unwinding from its own error, which it reports
+    // nothing is committed then, and the caller reports its own failure in its one line
   }
   // not committed: the earlier files stay, the unfinished ones go
   std::error_code ec;
