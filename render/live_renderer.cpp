@@ -11,6 +11,7 @@
 #include <utility>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <opencv2/core/utils/logger.hpp>
@@ -67,6 +68,23 @@ void check_writable(const std::filesystem::path& dir, const std::string& tag) {
   ::unlink(probe.c_str());
 }
 
+// Removes what a render killed outright (SIGKILL, a crash) left in dir: staged files, named
+// <stem>.tmp-PID.<ext>, of a process that no longer exists here. A live one's are kept.
+void remove_orphans(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool ours = name.rfind("video.tmp-", 0) == 0 || name.rfind("frame_", 0) == 0 || name.rfind(".write-check.tmp-", 0) == 0;
+    const size_t at = name.rfind(".tmp-");
+    if (!ours || at == std::string::npos) continue;
+    const size_t digits = name.find_first_not_of("0123456789", at + 5);
+    const std::string pid = name.substr(at + 5, digits == std::string::npos ? std::string::npos : digits - at - 5);
+    const std::string rest = digits == std::string::npos ? "" : name.substr(digits);
+    if (pid.empty() || pid.size() > 9 || (rest != ".mp4" && rest != ".png" && !rest.empty())) continue;
+    if (::kill(pid_t(std::stol(pid)), 0) != 0 && errno == ESRCH) std::filesystem::remove(e.path(), ec);
+  }
+}
+
 }  // namespace
 
 std::filesystem::path LiveRenderer::staged(const std::filesystem::path& file) const {
@@ -84,6 +102,7 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
   // lines; the errors thrown here name the file
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   check_writable(out_dir_, temp_tag_);
+  remove_orphans(out_dir_);
   if (cfg.render.video) {
     const cv::Size size(cfg.render.width, cfg.render.height);
     const std::filesystem::path file = staged(video_path());

@@ -31,7 +31,8 @@ class LiveRenderer {
   // opens the video (H.264 "avc1", falling back to "mp4v"). Throws std::runtime_error with one
   // line naming the folder or file on failure (OpenCV's and FFmpeg's own logging is silenced).
   // Every file is written under a temporary name (video.tmp-PID.mp4, frame_....tmp-PID.png)
-  // until commit(); the destructor removes the temporaries commit() did not move.
+  // until commit(); the destructor removes the temporaries commit() did not move, and the
+  // constructor those of a render killed outright (a PID that no longer runs on this host).
   LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir);
   ~LiveRenderer();
   LiveRenderer(const LiveRenderer&) = delete;

@@ -107,6 +107,29 @@ TEST_F(RenderFaults, SignalsStopARenderAtOnceAndKeepTheEarlierRender) {
   EXPECT_EQ(video_frames(dir / "tr/video.mp4"), 21);
 }
 
+// SIGKILL leaves no chance to clean up: the next render into the folder removes what the dead
+// one staged, and keeps what a live process staged.
+TEST_F(RenderFaults, TheNextRenderRemovesWhatAKilledOneLeft) {
+  ASSERT_EQ(run_battswarm(run("tr", {"stop.time_limit_s=2000", "output.trajectory=true"}), dir.path()).exit_code, 0);
+  Spawned killed({"render", "tr", "width=320", "height=240", "frames_at_s=[1]"}, dir.path(), dir / "killed.log");
+  ASSERT_TRUE([&] {
+    while (temp_files(dir / "tr").size() < 2) {
+      if (killed.exited()) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }()) << read_file(dir / "killed.log");
+  killed.signal_group(SIGKILL);
+  EXPECT_EQ(killed.wait(), -SIGKILL);
+  ASSERT_EQ(temp_files(dir / "tr").size(), 2u);
+  const std::string live = "video.tmp-" + std::to_string(::getpid()) + ".mp4";  // this test's: alive
+  write_file(dir / "tr" / live, "in use");
+  const Result next = run_battswarm({"render", "tr", "width=64", "height=64", "stride_s=100"}, dir.path());
+  ASSERT_EQ(next.exit_code, 0) << next.output;
+  EXPECT_EQ(temp_files(dir / "tr"), std::vector<std::string>{(dir / "tr" / live).string()});
+  EXPECT_EQ(video_frames(dir / "tr/video.mp4"), 21);
+}
+
 TEST_F(RenderFaults, AFailedRunNeverReplacesTheVideoInItsRenderDir) {
   // several runs share an absolute render.dir (not in one batch: that is refused at load)
   const std::string vids = "render.dir=" + (dir / "vids").string();
