@@ -76,12 +76,12 @@ cases:
     run: [batch, b.yaml, -o, out]
     message: "b.yaml:2:34: render.dir: two runs would write the same file, and only the last would be kept (got /nonexistent/battswarm-videos/video.mp4 from runs seed=0 and seed=1, expected a render folder per run: a relative render.dir inside the run's folder, or none)"
     absent: [out]
-  - name: batch_shared_relative_video  # ../shared leaves runs/<id>: every run writes runs/shared
+  - name: batch_shared_relative_video  # ../together leaves runs/<id>: every run writes runs/together
     setup: []
     unchanged: []
-    files: {b.yaml: "base: base.yaml\nrun: {render: {video: true, dir: ../shared}}\nsweep: {method: [baseline, null]}\n"}
+    files: {b.yaml: "base: base.yaml\nrun: {render: {video: true, dir: ../together}}\nsweep: {method: [baseline, null]}\n"}
     run: [check, b.yaml]
-    message: "b.yaml:2:34: render.dir: two runs would write the same file, and only the last would be kept (got runs/shared/video.mp4 in the batch folder from runs method=baseline,seed=0 and method=null,seed=0,"
+    message: "b.yaml:2:34: render.dir: two runs would write the same file, and only the last would be kept (got runs/together/video.mp4 in the batch folder from runs method=baseline,seed=0 and method=null,seed=0,"
   - name: batch_shared_still  # no video, but the same still
     setup: []
     unchanged: []

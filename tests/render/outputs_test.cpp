@@ -62,11 +62,11 @@ TEST(Outputs, TwoRunsOfABatchMayNotWriteOneFile) {
     EXPECT_NE(clash->find("(got /v/video.mp4 from runs a and b, "), std::string::npos) << *clash;
   }
   {
-    RenderOutputClaims claims;  // relative, out of runs/<id>: all into runs/shared
-    EXPECT_FALSE(claims.claim(rendering("../shared", true), "a"));
-    const auto clash = claims.claim(rendering("../shared", true), "b");
+    RenderOutputClaims claims;  // relative, out of runs/<id>: all into runs/together
+    EXPECT_FALSE(claims.claim(rendering("../together", true), "a"));
+    const auto clash = claims.claim(rendering("../together", true), "b");
     ASSERT_TRUE(clash);
-    EXPECT_NE(clash->find("(got runs/shared/video.mp4 in the batch folder from runs a and b"), std::string::npos) << *clash;
+    EXPECT_NE(clash->find("(got runs/together/video.mp4 in the batch folder from runs a and b"), std::string::npos) << *clash;
   }
   {
     RenderOutputClaims claims;  // shared folder, stills only: a clash only on the same time
