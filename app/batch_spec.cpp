@@ -10,6 +10,7 @@
 
 #include "app/batch_files.h"
 #include "app/stop_signals.h"
+#include "render/outputs.h"
 #include "sim/config_yaml.h"
 
 namespace battswarm {
@@ -438,6 +439,7 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
 
   std::vector<size_t> level(dims.size(), 0);
   std::set<std::string> ids;
+  RenderOutputClaims render_files;  // no two runs may write one video or still
   for (size_t r = 0; r < total; ++r) {
     poll_stop();
     size_t rest = r / seeds.size();
@@ -477,6 +479,7 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
     if (!ids.insert(run.id).second)
       config_fail(grid_pos, "sweep",
                   "two runs get the same id (got " + run.id + ", expected values that differ after sanitizing)");
+    if (const auto clash = render_files.claim(b.config, run.id)) config_fail(b.where("render.dir"), "render.dir", *clash);
     run.config = b.config;
     spec.runs.push_back(std::move(run));
   }

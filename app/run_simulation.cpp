@@ -98,18 +98,28 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   if (world.monitor.fault) throw std::runtime_error(world.monitor.fault->message);
   if (progress) progress->finish(double(world.tick) * model.dt);
   check_stop();
-  if (trajectory) trajectory->close();
+  if (trajectory) {
+    // the run's last tick too, off the stride: a render can then show (and take stills up to) its end
+    if (trajectory->last_tick() != world.tick) trajectory->add(snapshot(model, world));
+    trajectory->close();
+  }
   check_stop();
   if (renderer) {
     renderer->finish();
     check_stop();
     if (config.render.video) renderer->verify_video();
+    // a still after the run's end (it stopped before stop.time_limit_s) is not silently skipped
+    for (double t : renderer->stills_missed())
+      std::fprintf(stderr, "battswarm run: render.frames_at_s: no still at %s s: the run ended at %s s\n",
+                   format_double(t).c_str(), format_double(double(world.tick) * model.dt).c_str());
   }
   check_stop();
   const RunSummary summary = recorder.finish(world);
   check_stop();
   prov.ended_at = utc_now();
   write_provenance(prov, dir);
+  // last: the video and stills replace an earlier render in render.dir only once the run is whole
+  if (renderer) renderer->commit();
   return summary;
 }
 
