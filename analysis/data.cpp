@@ -224,6 +224,28 @@ BatchData load_batch(const std::string& dir) {
     if (a != c)
       throw InputError(man_path + ":1: swept keys (" + message_text(join({c.begin(), c.end()}), 200) + ") differ from " +
                        runs_path + "'s (" + message_text(join({a.begin(), a.end()}), 200) + ")");
+    // every runs.csv row is a run of this manifest, with the manifest's swept values and seed:
+    // a row of another batch (a stray file, a bad merge) is refused, never counted
+    std::map<std::string, size_t> planned_row;
+    for (size_t r = 0; r < m.rows(); ++r)
+      if (!planned_row.emplace(m.str(r, 0), r).second)
+        throw InputError(m.where(r, 0) + ": run_id '" + message_text(m.str(r, 0)) + "' appears twice");
+    for (size_t r = 0; r < t.rows(); ++r) {
+      const auto it = planned_row.find(t.str(r, 0));
+      if (it == planned_row.end())
+        throw InputError(t.where(r, 0) + ": run_id '" + message_text(t.str(r, 0)) + "' is not in " + man_path +
+                         " (a row of another batch?)");
+      const auto differs = [&](size_t c, const std::string& key, const std::string& got, const std::string& want) {
+        if (got != want)
+          throw InputError(t.where(r, c) + ": not what " + m.where(it->second, m.col(key)) + " plans for run '" +
+                           message_text(t.str(r, 0)) + "' (got \"" + message_text(got) + "\", expected \"" +
+                           message_text(want) + "\")");
+      };
+      for (size_t i = 0; i < b.swept_keys.size(); ++i)
+        if (m.has(b.swept_keys[i])) differs(2 + i, b.swept_keys[i], t.str(r, 2 + i), m.str(it->second, m.col(b.swept_keys[i])));
+      if (b.runs[r].status == "ok" && m.has("seed"))
+        differs(summary_col("seed"), "seed", t.str(r, summary_col("seed")), m.str(it->second, m.col("seed")));
+    }
     b.manifest_runs = int(m.rows());
     for (size_t r = 0; r < m.rows(); ++r) {
       std::map<std::string, std::string> planned;

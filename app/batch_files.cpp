@@ -7,6 +7,9 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <string_view>
+#include <unordered_set>
 #include <sstream>
 #include <stdexcept>
 
@@ -195,16 +198,90 @@ FolderKind folder_kind(const fs::path& dir) {
 }
 
 std::string resolved_digest_text(const BatchSpec& spec) {
+  std::vector<std::string> configs;
+  for (const BatchRun& r : spec.runs) configs.push_back(dump_run_config(r.config));
+  return resolved_digest_text(manifest_csv(spec), configs);
+}
+
+std::string resolved_digest_text(const std::string& manifest, const std::vector<std::string>& run_configs) {
   Sha256 h;
-  const std::string manifest = manifest_csv(spec);
   // each part framed by its length, so that no two different sequences hash the same bytes
   const auto part = [&h](const std::string& s) {
     h.add(std::to_string(s.size()) + ":");
     h.add(s);
   };
   part(manifest);
-  for (const BatchRun& r : spec.runs) part(dump_run_config(r.config));
-  return h.hex() + "  manifest and " + std::to_string(spec.runs.size()) + " resolved run configs\n";
+  for (const std::string& c : run_configs) part(c);
+  return h.hex() + "  manifest and " + std::to_string(run_configs.size()) + " resolved run configs\n";
+}
+
+std::string config_file_name(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d.yaml", index);
+  return name;
+}
+
+namespace {
+
+// `name` without a trailing ".tmp-" + digits (a pid), or nullopt when it has none.
+std::optional<std::string_view> without_tmp(std::string_view name) {
+  const size_t at = name.rfind(".tmp-");
+  if (at == std::string_view::npos || at + 5 == name.size() || name.size() - at - 5 > 10) return std::nullopt;
+  for (const char c : name.substr(at + 5))
+    if (c < '0' || c > '9') return std::nullopt;
+  return name.substr(0, at);
+}
+
+// `name` without `suffix`, or nullopt when it does not end so.
+std::optional<std::string_view> without(std::string_view name, std::string_view suffix) {
+  if (!name.ends_with(suffix)) return std::nullopt;
+  return name.substr(0, name.size() - suffix.size());
+}
+
+// A name in runs/ that a batch, its worker, --reuse or merge made for a run and had not yet
+// renamed: <id>.tmp-N (a run folder, or a failure record <id>.failed.tmp-N), <id>.tmp-N.log,
+// <id>.tmp-N.tmp-M (the worker's own `run` sibling), <id>.tmp-merge.
+bool is_run_temporary(std::string_view name, const std::unordered_set<std::string_view>& ids) {
+  const auto id = [&](std::optional<std::string_view> s) { return s && ids.count(*s) > 0; };
+  if (ids.count(name)) return false;  // a finished run, whatever its id holds
+  if (const auto base = without_tmp(name)) {
+    if (id(base) || id(without(*base, ".failed"))) return true;
+    if (const auto inner = without_tmp(*base); id(inner)) return true;
+  }
+  if (const auto log = without(name, ".log"); log && id(without_tmp(*log))) return true;
+  return id(without(name, ".tmp-merge"));
+}
+
+// The files of a batch folder's own that are written under a temporary sibling.
+constexpr const char* kOwnFiles[] = {"version.yaml", "batch.yaml", "manifest.csv", kResolvedFile,
+                                     "runs.csv",     "jobs.log",   "provenance.json"};
+
+}  // namespace
+
+std::vector<fs::path> stale_temporaries(const fs::path& dir, const std::vector<std::string>& run_ids) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  const std::unordered_set<std::string_view> ids(run_ids.begin(), run_ids.end());
+  for (const auto& e : fs::directory_iterator(dir / "runs", ec))
+    if (is_run_temporary(e.path().filename().native(), ids)) out.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(dir / "configs", ec)) {
+    // NNNNNN.yaml.tmp-N of a manifest index
+    const std::string name = e.path().filename().string();
+    const auto base = without_tmp(name);
+    if (!base || base->size() != 11 || !base->ends_with(".yaml")) continue;
+    int index = 0;
+    bool digits = true;
+    for (const char c : base->substr(0, 6)) digits = digits && c >= '0' && c <= '9', index = index * 10 + (c - '0');
+    if (digits && size_t(index) < run_ids.size() && *base == config_file_name(index)) out.push_back(e.path());
+  }
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const auto base = without_tmp(name);
+    for (const char* own : kOwnFiles)
+      if (base && *base == own) out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 namespace {
@@ -249,6 +326,30 @@ std::string finished_run_problem(const fs::path& run_dir) {
   }
   if (what.empty()) return "";
   return file.string() + ": " + what + "; delete " + run_dir.string() + " to run it again";
+}
+
+std::string run_result_problem(const fs::path& run_dir, const std::string& config_text) {
+  if (std::string problem = finished_run_problem(run_dir); !problem.empty()) return problem;
+  const fs::path file = run_dir / "config.yaml";
+  const std::string again = "; delete " + run_dir.string() + " to run it again";
+  std::string text;
+  if (!read_text_if_exists(file, text)) return file.string() + ": missing" + again;
+  if (text == config_text) return "";
+  // the first line that differs, so that the user sees which setting is not this batch's
+  std::stringstream got(text), want(config_text);
+  int line = 0;
+  for (std::string g, w;;) {
+    ++line;
+    const bool more_g = bool(std::getline(got, g)), more_w = bool(std::getline(want, w));
+    if (!more_g && !more_w) break;  // same lines, different line ends
+    if (more_g && more_w && g == w) continue;
+    const auto shown = [](bool more, const std::string& l) {
+      return more ? "\"" + message_text(l) + "\"" : std::string("the end of the file");
+    };
+    return file.string() + ":" + std::to_string(line) + ":1: not this batch's config for the run (got " +
+           shown(more_g, g) + ", expected " + shown(more_w, w) + ")" + again;
+  }
+  return file.string() + ": not this batch's config for the run" + again;
 }
 
 RunsTable runs_csv(const fs::path& dir, const Manifest& manifest,

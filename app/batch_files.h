@@ -53,6 +53,20 @@ FolderKind folder_kind(const std::filesystem::path& dir);
 // another build, changes it even where batch.yaml is the same text.
 inline constexpr const char* kResolvedFile = "resolved.sha256";
 std::string resolved_digest_text(const BatchSpec& spec);
+// The same from the manifest's text and each run's dump_run_config, for a caller that has them.
+std::string resolved_digest_text(const std::string& manifest, const std::vector<std::string>& run_configs);
+
+// configs/<name>: the worker's input of manifest run `index` ("000042.yaml").
+std::string config_file_name(int index);
+
+// The temporaries that a killed batch (its workers, --reuse) or merge leaves in batch folder
+// `dir`, matched exactly against the names they make for the manifest's `run_ids` and the
+// folder's own files: runs/<id>.tmp-N, runs/<id>.tmp-N.log, runs/<id>.tmp-N.tmp-M,
+// runs/<id>.tmp-merge, runs/<id>.failed.tmp-N, configs/<NNNNNN>.yaml.tmp-N and
+// <own file>.tmp-N (N, M: pids). Nothing else is ever one, whatever its name holds: a run id or a
+// user's file may contain ".tmp-".
+std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& dir,
+                                                     const std::vector<std::string>& run_ids);
 
 // The summary columns of docs/formats.md, in order.
 const std::vector<std::string>& summary_columns();
@@ -79,5 +93,9 @@ RunsTable runs_csv(const std::filesystem::path& batch_dir, const Manifest& manif
 // whole. A run folder appears only once complete (renamed into place), so this is damage done
 // afterwards; runs_csv throws it, and `batch` refuses to resume over it.
 std::string finished_run_problem(const std::filesystem::path& run_dir);
+// What keeps finished run folder `run_dir` from being taken as the run whose resolved config
+// dumps to `config_text` (dump_run_config): finished_run_problem's damage, or a config.yaml that
+// is missing or another config ("FILE:LINE:1: ...; delete DIR to run it again"); "" when none.
+std::string run_result_problem(const std::filesystem::path& run_dir, const std::string& config_text);
 
 }  // namespace battswarm

@@ -50,16 +50,25 @@ std::string build_identity(const std::string& json) {
 RunReuse::RunReuse(const std::vector<fs::path>& dirs, const fs::path& own) try {
   std::error_code ec;
   for (const fs::path& dir : dirs) {
-    if (!fs::is_directory(dir / "runs", ec))
-      throw std::invalid_argument("--reuse " + dir.string() + ": not a batch folder (no runs/ in it)");
+    // a batch folder by its own marker only: a folder that merely holds runs/ is not one
+    if (folder_kind(dir) != FolderKind::Batch)
+      throw std::invalid_argument("--reuse " + dir.string() + ": not a batch folder (no version.yaml written by battswarm in it)");
     if (fs::exists(own, ec) && fs::equivalent(dir, own, ec)) continue;  // its own runs are done already
-    for (const auto& e : fs::directory_iterator(dir / "runs")) {
-      const fs::path run = e.path();
-      // finished runs only: a worker's folder is renamed from <id>.tmp-<pid> once it succeeded
-      if (!e.is_directory() || run.filename().string().find(".tmp-") != std::string::npos) continue;
-      std::string config;
-      if (!fs::is_regular_file(run / "summary.csv", ec) || !read_text_if_exists(run / "config.yaml", config))
+    // the folder's own runs only, by their manifest ids: never a temporary or anything else in runs/
+    std::string manifest;
+    if (!read_text_if_exists(dir / "manifest.csv", manifest)) continue;  // a batch stopped while it was set up
+    const std::vector<std::vector<std::string>> rows = parse_manifest(manifest).rows;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const fs::path run = dir / "runs" / rows[i][0];
+      std::string config, planned;
+      if (!fs::is_directory(run, ec) || !read_text_if_exists(run / "config.yaml", config)) continue;
+      // never copied: a run whose summary is cut short, or that ran another config than its
+      // folder planned for it, is no result
+      const bool replanned = read_text_if_exists(dir / "configs" / config_file_name(int(i)), planned) && planned != config;
+      if (replanned || !finished_run_problem(run).empty()) {
+        ++damaged_;
         continue;
+      }
       by_hash_.emplace(fnv1a(config), run);
       ++indexed_;
     }
@@ -109,11 +118,18 @@ void RunReuse::copy_run(const fs::path& from, const fs::path& tmp) {
 }
 
 std::vector<const BatchRun*> reuse_runs(const RunReuse& reuse, const std::vector<const BatchRun*>& todo,
-                                        const fs::path& out, const std::function<void(const std::string&)>& log) {
+                                        const fs::path& out, const std::function<void(const std::string&)>& log,
+                                        const std::function<bool()>& stop) {
   std::vector<const BatchRun*> left;
-  size_t copied = 0;
-  for (const BatchRun* r : todo) {
-    const fs::path from = reuse.find(dump_run_config(r->config));
+  size_t copied = 0, damaged = 0;
+  for (size_t i = 0; i < todo.size(); ++i) {
+    const BatchRun* r = todo[i];
+    if (stop && stop()) {
+      left.insert(left.end(), todo.begin() + long(i), todo.end());
+      break;
+    }
+    const std::string config = dump_run_config(r->config);
+    const fs::path from = reuse.find(config);
     if (from.empty()) {
       left.push_back(r);
       continue;
@@ -122,15 +138,26 @@ std::vector<const BatchRun*> reuse_runs(const RunReuse& reuse, const std::vector
     const fs::path final_dir = out / "runs" / r->id;
     RunReuse::copy_run(from, tmp);
     std::error_code ec;
+    // the copy is what the batch will trust: checked as a resume checks a finished run
+    if (const std::string problem = run_result_problem(tmp, config); !problem.empty()) {
+      fs::remove_all(tmp, ec);
+      log("not reused " + r->id + " from " + from.string() + ": it changed while it was copied");
+      ++damaged;
+      left.push_back(r);
+      continue;
+    }
     fs::remove(out / "runs" / (r->id + ".failed"), ec);
     fs::rename(tmp, final_dir, ec);
     if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + final_dir.string() + ": " + ec.message());
     log("reused " + r->id + " from " + from.string());
     ++copied;
   }
+  damaged += reuse.damaged();
+  std::string refused;
+  if (reuse.other_build()) refused += ", " + std::to_string(reuse.other_build()) + " with the same config refused: another build made them";
+  if (damaged) refused += ", " + std::to_string(damaged) + " damaged runs skipped";
   std::fprintf(stderr, "reuse: %zu of %zu runs to do copied from %zu finished in the --reuse folders%s\n", copied,
-               todo.size(), reuse.indexed(),
-               reuse.other_build() ? (", " + std::to_string(reuse.other_build()) + " with the same config refused: another build made them").c_str() : "");
+               todo.size(), reuse.indexed(), refused.c_str());
   return left;
 }
 

@@ -17,9 +17,10 @@ namespace battswarm {
 
 class RunReuse {
  public:
-  // Indexes the finished runs (runs/<id>/ holding config.yaml and summary.csv) of each batch
-  // folder in `dirs`, skipping `own` (the batch's own folder). Throws std::invalid_argument naming
-  // a folder that is not a batch folder (bad input), std::runtime_error on a read error.
+  // Indexes the finished runs (runs/<id>/ of a manifest id, holding config.yaml and a whole
+  // summary.csv) of each batch folder in `dirs` (folder_kind Batch), skipping `own` (the batch's
+  // own folder); damaged runs are counted, never indexed. Throws std::invalid_argument naming a
+  // folder that is not a batch folder or cannot be read (bad input).
   RunReuse(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& own);
 
   // The folder of a finished run whose config.yaml is exactly `config_text` and whose
@@ -35,19 +36,23 @@ class RunReuse {
   size_t indexed() const { return indexed_; }
   // Runs with the config asked for that find() refused because another build made them.
   size_t other_build() const { return other_build_; }
+  // Finished runs left out because finished_run_problem found them damaged.
+  size_t damaged() const { return damaged_; }
 
  private:
   std::multimap<uint64_t, std::filesystem::path> by_hash_;  // FNV-1a of config.yaml -> run folder
-  size_t indexed_ = 0;
+  size_t indexed_ = 0, damaged_ = 0;
   mutable size_t other_build_ = 0;
 };
 
-// Copies each run of `todo` that `reuse` finds into out/runs/<id> (under <id>.tmp-<pid>, then
-// renamed, as a worker's run is) and calls log("reused <id> from <folder>"); returns the runs
-// left to simulate, in order.
+// Copies each run of `todo` that `reuse` finds into out/runs/<id> (under <id>.tmp-<pid>, checked
+// with run_result_problem, then renamed, as a worker's run is) and calls log("reused <id> from
+// <folder>"); returns the runs left to simulate, in order. Once `stop` returns true, it copies
+// no more and returns the rest.
 std::vector<const BatchRun*> reuse_runs(const RunReuse& reuse, const std::vector<const BatchRun*>& todo,
                                         const std::filesystem::path& out,
-                                        const std::function<void(const std::string&)>& log);
+                                        const std::function<void(const std::string&)>& log,
+                                        const std::function<bool()>& stop = {});
 
 // The build fields of a provenance.json text (battswarm_version, git_commit, git_dirty,
 // libraries, compiler), for telling whether two runs were made by the same build.

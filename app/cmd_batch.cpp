@@ -24,6 +24,7 @@
 #include "app/batch_reuse.h"
 #include "app/batch_spec.h"
 #include "app/commands.h"
+#include "app/folder_lock.h"
 #include "app/progress.h"
 #include "app/provenance.h"
 #include "app/stop_signals.h"
@@ -110,23 +111,28 @@ std::string tail_lines(const std::string& text, size_t count) {
   return out;
 }
 
-// A file the folder must hold with exactly this text: written if absent, refused if different.
-void ensure_same(const fs::path& file, const std::string& text, const std::string& what, bool sync) {
+// A file the folder must hold with exactly this text if it holds it at all: refused if different
+// (read only, so that a refused folder is left as it was).
+void check_same(const fs::path& file, const std::string& text, const std::string& what) {
   std::string old;
-  if (read_text_if_exists(file, old)) {
-    if (old != text) throw UsageError(file.string() + ": " + what);
-    return;
-  }
-  write_text_atomic(file, text, sync);
+  if (read_text_if_exists(file, old) && old != text) throw UsageError(file.string() + ": " + what);
+}
+
+// Written when absent (check_same has passed).
+void write_if_absent(const fs::path& file, const std::string& text, bool sync) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) write_text_atomic(file, text, sync);
+}
+
+// A stop signal during set-up: the set-up ends between two whole files.
+struct SetupStopped {};
+void poll_stop() {
+  if (stop_signal()) throw SetupStopped{};
 }
 
 // The worker's input: named by manifest index, because `run` reads any argument holding '='
 // (as run ids do) as an override.
-fs::path config_file(const fs::path& out, const BatchRun& run) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%06d.yaml", run.index);
-  return out / "configs" / name;
-}
+fs::path config_file(const fs::path& out, const BatchRun& run) { return out / "configs" / config_file_name(run.index); }
 
 // One worker: its run writes runs/<id>.tmp-PID (PID: the batch's), its output goes to
 // runs/<id>.tmp-PID.log; both move into runs/<id> once the run succeeded.
@@ -165,8 +171,8 @@ class Runner {
   // `exec_worker`: exec `self` for each run (BATTSWARM_WORKER); otherwise the forked child runs
   // cmd_run itself. Forking alone skips loading ~250 shared libraries per run (~0.35 s of CPU),
   // and each run still has a process of its own, reseeding ODE from its own seed.
-  Runner(const BatchOptions& o, fs::path self, bool exec_worker)
-      : o_(o), self_(std::move(self)), exec_worker_(exec_worker),
+  Runner(const BatchOptions& o, const std::vector<std::string>& run_ids, fs::path self, bool exec_worker)
+      : o_(o), run_ids_(run_ids), self_(std::move(self)), exec_worker_(exec_worker),
         tmp_tag_(".tmp-" + std::to_string(::getpid())) {}
 
   // Starts one worker: `battswarm run CONFIG -o TMP --quiet`, output to TMP.log.
@@ -257,11 +263,11 @@ class Runner {
     active_.clear();
   }
 
-  // Removes every temporary file this batch left in runs/ (PID-tagged names).
+  // Removes every temporary this batch left (the folder is locked, so every one there is its own
+  // or a dead batch's), by the exact names it makes: never a run or file that merely holds ".tmp-".
   void remove_all_temps() {
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(o_.out / "runs", ec))
-      if (e.path().filename().string().find(tmp_tag_) != std::string::npos) fs::remove_all(e.path(), ec);
+    for (const fs::path& p : stale_temporaries(o_.out, run_ids_)) fs::remove_all(p, ec);
   }
 
   // Failures since the last call, one line each, for the terminal.
@@ -349,6 +355,7 @@ class Runner {
   }
 
   const BatchOptions& o_;
+  const std::vector<std::string>& run_ids_;  // the manifest's, for remove_all_temps
   fs::path self_;
   bool exec_worker_ = false;
   std::string tmp_tag_;
@@ -380,6 +387,82 @@ void report_stop(const std::string& why, const BatchSpec& spec, size_t mine, siz
                runner.stopped().size(), stopped.c_str(), not_started, resume_command(args).c_str());
 }
 
+// The set-up of the -o folder, with the folder locked: the runs of `mine` still to do.
+// Everything found there is checked against the batch before anything is written (a refused
+// folder is left as it was); then version.yaml goes first, so that a batch killed at any later
+// point leaves a folder that is still known as a batch folder.
+std::vector<const BatchRun*> prepare_folder(const BatchOptions& o, const BatchSpec& spec,
+                                            const std::vector<const BatchRun*>& mine,
+                                            const std::optional<RunReuse>& reuse, const Provenance& prov) {
+  const std::string manifest = manifest_csv(spec);
+  std::vector<std::string> configs, ids;  // each run's resolved config as dumped, and its id
+  for (const BatchRun& r : spec.runs) {
+    poll_stop();
+    configs.push_back(dump_run_config(r.config));
+    ids.push_back(r.id);
+  }
+  const std::string given = read_text(o.batch_path);
+  const std::string resolved = resolved_digest_text(manifest, configs);
+
+  // checks only: the build, the batch, its resolved configs, and every result the folder holds
+  ensure_version_record(o.out);  // checks a batch folder's; an empty folder's is written here, first
+  check_same(o.out / "batch.yaml", given,
+             "the folder holds a different batch (batch.yaml differs from " + o.batch_path + "; use another -o folder)");
+  check_same(o.out / "manifest.csv", manifest, "the folder holds a different batch's manifest (use another -o folder)");
+  check_same(o.out / kResolvedFile, resolved,
+             "the folder's runs were made from other resolved configs (a base file, or a default, changed since the "
+             "batch was started; use another -o folder)");
+  for (const BatchRun* r : mine) {
+    poll_stop();
+    check_same(config_file(o.out, *r), configs[size_t(r->index)],
+               "run " + r->id + "'s resolved config changed since the batch was started (did its base change?)");
+  }
+  // a finished run is taken as this batch's only if it is whole and ran this batch's config
+  // (every shard's: runs.csv lists any finished run the folder holds)
+  std::error_code ec;
+  for (const BatchRun& r : spec.runs) {
+    poll_stop();
+    if (fs::is_directory(o.out / "runs" / r.id, ec))
+      if (const std::string problem = run_result_problem(o.out / "runs" / r.id, configs[size_t(r.index)]); !problem.empty())
+        throw UsageError(problem);
+  }
+
+  // writes: runs left half-done by a killed batch start again from scratch; so do half-written files
+  for (const fs::path& p : stale_temporaries(o.out, ids)) {
+    fs::remove_all(p, ec);
+    if (ec) throw std::runtime_error("cannot remove " + p.string() + ": " + ec.message());
+  }
+  write_if_absent(o.out / "batch.yaml", given, true);
+  write_if_absent(o.out / "manifest.csv", manifest, true);
+  write_if_absent(o.out / kResolvedFile, resolved, true);
+  fs::create_directories(o.out / "runs", ec);
+  if (!ec) fs::create_directories(o.out / "configs", ec);
+  if (ec) throw std::runtime_error("cannot create the output folder " + o.out.string() + ": " + ec.message());
+  for (const BatchRun* r : mine) {
+    poll_stop();
+    write_if_absent(config_file(o.out, *r), configs[size_t(r->index)], false);
+  }
+  std::vector<const BatchRun*> todo;
+  for (const BatchRun* r : mine)
+    if (!fs::is_directory(o.out / "runs" / r->id, ec)) todo.push_back(r);
+  if (reuse) {
+    todo = reuse_runs(*reuse, todo, o.out, [&](const std::string& l) { append_line(o.out / "jobs.log", utc_now() + " " + l); },
+                      [] { return stop_signal() != 0; });
+    poll_stop();
+  }
+  write_provenance(prov, o.out);
+  return todo;
+}
+
+// Why `batch` refuses an -o folder of this kind ("" when it takes it: absent, empty or a batch's).
+std::string refusal(const fs::path& out, FolderKind kind) {
+  if (kind == FolderKind::NotFolder) return out.string() + ": not a folder; give a folder for -o";
+  if (kind == FolderKind::Other)
+    return out.string() + ": the folder is not empty and holds no batch (no version.yaml written by battswarm); "
+                          "give a new or empty folder";
+  return "";
+}
+
 int run_batch(const BatchOptions& o, const Args& args) {
   // SIGINT, SIGTERM: stop the workers, keep what finished, remove the rest, say how to resume
   // (from here on, so that a signal while the folder is prepared ends as cleanly)
@@ -387,9 +470,16 @@ int run_batch(const BatchOptions& o, const Args& args) {
   BatchSpec spec;
   try {
     spec = load_batch(o.batch_path);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
+  } catch (const std::exception& e) {
+    // a stop while the batch was loaded (loading polls the stop signals): nothing was written
+    if (const int sig = stop_signal()) {
+      std::fprintf(stderr, "batch %s: stopped by %s while it was loaded; nothing was written.\nresume with: %s\n",
+                   fs::path(o.batch_path).stem().c_str(), signal_name(sig), resume_command(args).c_str());
+      return stopped_exit_code(sig);
+    }
+    const bool bad_input = dynamic_cast<const ConfigError*>(&e) != nullptr;
+    std::fprintf(stderr, bad_input ? "%s\n" : "battswarm batch: %s\n", e.what());
+    return bad_input ? 2 : 1;
   }
   std::optional<RunReuse> reuse;
   try {
@@ -399,8 +489,11 @@ int run_batch(const BatchOptions& o, const Args& args) {
     return 2;
   }
   std::vector<const BatchRun*> mine;
-  for (const BatchRun& r : spec.runs)
+  std::vector<std::string> run_ids;
+  for (const BatchRun& r : spec.runs) {
+    run_ids.push_back(r.id);
     if (o.shard.contains(r.index)) mine.push_back(&r);
+  }
 
   Provenance prov;
   prov.kind = "batch";
@@ -408,42 +501,38 @@ int run_batch(const BatchOptions& o, const Args& args) {
   prov.command.insert(prov.command.end(), args.begin(), args.end());
   prov.started_at = utc_now();
   const std::string manifest = manifest_csv(spec);
+  // a batch goes on in its own folder only, known by its version.yaml: never into a run's, a
+  // project's, or anything else that merely holds a configs/ or runs/
+  if (const std::string why = refusal(o.out, folder_kind(o.out)); !why.empty()) {
+    std::fprintf(stderr, "battswarm batch: %s\n", why.c_str());
+    return 2;
+  }
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) {
+    std::fprintf(stderr, "battswarm batch: cannot create the output folder %s: %s\n", o.out.c_str(), ec.message().c_str());
+    return 1;
+  }
+  // one writer at a time, until the batch ends; a killed holder's lock dies with it
+  std::optional<FolderLock> lock;
+  try {
+    lock.emplace(o.out, "batch");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    return 1;
+  }
   std::vector<const BatchRun*> todo;
   try {
-    std::error_code ec;
-    // a batch goes on in its own folder only: never into a run's, or one with other things in it
-    if (fs::is_directory(o.out, ec) && !fs::is_empty(o.out, ec)) {
-      bool batch_folder = false;
-      for (const char* mark : {"batch.yaml", "version.yaml", "manifest.csv", "runs", "configs"})
-        batch_folder = batch_folder || fs::exists(o.out / mark, ec);
-      if (!batch_folder)
-        throw UsageError(o.out.string() + ": the folder is not empty and holds no batch (an earlier run?); give a new folder");
-    }
-    fs::create_directories(o.out / "runs", ec);
-    if (!ec) fs::create_directories(o.out / "configs", ec);
-    if (ec) throw std::runtime_error("cannot create the output folder " + o.out.string() + ": " + ec.message());
-    const std::string given = read_text(o.batch_path);
-    // runs left half-done by a killed batch start again from scratch; so do half-written files
-    for (const fs::path& dir : {o.out / "runs", o.out / "configs", o.out})
-      for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove_all(e.path());
-    ensure_version_record(o.out);
-    ensure_same(o.out / "batch.yaml", given,
-                "the folder holds a different batch (batch.yaml differs from " + o.batch_path +
-                    "; use another -o folder)", true);
-    ensure_same(o.out / "manifest.csv", manifest, "the folder holds a different batch's manifest", true);
-    for (const BatchRun* r : mine)
-      ensure_same(config_file(o.out, *r), dump_run_config(r->config),
-                  "run " + r->id + "'s resolved config changed since the batch was started (did its base change?)",
-                  false);
-    for (const BatchRun* r : mine)
-      if (!fs::is_directory(o.out / "runs" / r->id))
-        todo.push_back(r);
-      else if (const std::string problem = finished_run_problem(o.out / "runs" / r->id); !problem.empty())
-        throw UsageError(problem);  // refused before anything is written: runs.csv stays as it was
-    if (reuse)
-      todo = reuse_runs(*reuse, todo, o.out, [&](const std::string& l) { append_line(o.out / "jobs.log", utc_now() + " " + l); });
-    write_provenance(prov, o.out);
+    // another writer may have filled the folder before this one took the lock
+    if (const std::string why = refusal(o.out, folder_kind(o.out)); !why.empty()) throw UsageError(why);
+    todo = prepare_folder(o, spec, mine, reuse, prov);
+  } catch (const SetupStopped&) {
+    const int sig = stop_signal();
+    std::fprintf(stderr,
+                 "batch %s: stopped by %s while it prepared %s, before any run started; runs finished before are "
+                 "kept and nothing half-written is left.\nresume with: %s\n",
+                 spec.name.c_str(), signal_name(sig), o.out.c_str(), resume_command(args).c_str());
+    return stopped_exit_code(sig);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "battswarm batch: %s\n", e.what());
     return 2;
@@ -464,10 +553,9 @@ int run_batch(const BatchOptions& o, const Args& args) {
                already, todo.size(), o.jobs, o.out.c_str());
   // BATTSWARM_WORKER wraps each worker (a profiler, nice, a fault-injecting test script);
   // it is called with the same arguments as this binary's `run`.
-  std::error_code ec;
   const char* worker = std::getenv("BATTSWARM_WORKER");
   const bool wrapped = worker && *worker;
-  Runner runner(o, wrapped ? fs::path(worker) : fs::read_symlink("/proc/self/exe", ec), wrapped);
+  Runner runner(o, run_ids, wrapped ? fs::path(worker) : fs::read_symlink("/proc/self/exe", ec), wrapped);
   if (ec) {
     std::fprintf(stderr, "battswarm batch: cannot find its own binary: %s\n", ec.message().c_str());
     return 1;

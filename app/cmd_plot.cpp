@@ -2,12 +2,14 @@
 // analysis/ from the recorded CSVs.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "analysis/csv.h"
 #include "analysis/figures.h"
 #include "analysis/study.h"
 #include "app/commands.h"
+#include "app/folder_lock.h"
 
 namespace battswarm {
 
@@ -67,6 +69,9 @@ int cmd_plot(const Args& args) {
     if (!own && std::filesystem::is_directory(dir) && !analysis::study_folders(dir).empty())
       dirs = analysis::study_folders(dir);
     for (const auto& d : dirs) {
+      // a batch folder is written by one battswarm at a time (a batch resuming there, another plot)
+      std::optional<FolderLock> lock;
+      if (std::filesystem::exists(std::filesystem::path(d) / "runs.csv")) lock.emplace(d, "plot");
       const analysis::PlotResult res = analysis::plot_dir(d, figure, formats);
       for (const auto& n : res.notes) std::printf("note: %s\n", n.c_str());
       for (const auto& w : res.written) std::printf("wrote %s\n", w.c_str());
@@ -76,7 +81,7 @@ int cmd_plot(const Args& args) {
     // bad data, not bad usage: the one located line, without the usage text
     std::fprintf(stderr, "battswarm plot: %s\n", e.what());
     return 2;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error& e) {  // the environment, or a folder being written (FolderBusy)
     std::fprintf(stderr, "battswarm plot: %s\n", e.what());
     return 1;
   }

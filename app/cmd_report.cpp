@@ -2,11 +2,14 @@
 // over several batch folders (or a folder of them), a study report.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "analysis/csv.h"
 #include "analysis/report.h"
 #include "analysis/study.h"
 #include "app/commands.h"
+#include "app/folder_lock.h"
 #include "app/progress.h"
 
 namespace battswarm {
@@ -23,6 +26,15 @@ constexpr const char* kUsage =
 int bad(const std::string& msg) {
   std::fprintf(stderr, "battswarm report: %s (see battswarm report --help)\n", msg.c_str());
   return 2;
+}
+
+// Locks each batch folder (runs.csv) of `dirs` that the report writes into: one battswarm writes a
+// batch folder at a time (a batch resuming there, another report or plot).
+std::vector<std::unique_ptr<FolderLock>> lock_batches(const std::vector<std::string>& dirs) {
+  std::vector<std::unique_ptr<FolderLock>> locks;
+  for (const auto& d : dirs)
+    if (fs::exists(fs::path(d) / "runs.csv")) locks.push_back(std::make_unique<FolderLock>(d, "report"));
+  return locks;
 }
 
 bool is_batch_or_run(const std::string& d) {
@@ -77,6 +89,7 @@ int cmd_report(const Args& args) {
   try {
     // one batch or run folder: its own report, as always
     if (dirs.size() == 1 && out.empty() && (is_batch_or_run(dirs[0]) || !fs::is_directory(dirs[0]))) {
+      const auto locks = lock_batches(dirs);
       if (const std::string why = not_replaceable(fs::path(dirs[0]) / "report.md"); !why.empty()) return refuse(why);
       std::printf("wrote %s\n", analysis::write_report(dirs[0]).c_str());
       return 0;
@@ -96,6 +109,7 @@ int cmd_report(const Args& args) {
           return bad("the batch folders have different parents; say where the study goes with -o FILE");
       out = (parent / "study.md").string();
     }
+    const auto locks = lock_batches(batches);
     for (const auto& b : batches)
       if (const std::string why = not_replaceable(fs::path(b) / "report.md"); !why.empty()) return refuse(why);
     if (const std::string why = not_replaceable(out); !why.empty()) return refuse(why);
@@ -109,7 +123,7 @@ int cmd_report(const Args& args) {
     // bad data, not bad usage: the one located line, without the usage text
     std::fprintf(stderr, "battswarm report: %s\n", e.what());
     return 2;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error& e) {  // the environment, or a folder being written (FolderBusy)
     std::fprintf(stderr, "battswarm report: %s\n", e.what());
     return 1;
   }

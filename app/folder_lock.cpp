@@ -61,7 +61,10 @@ FolderLock::FolderLock(const fs::path& dir, const std::string& verb) {
 }
 
 FolderLock::~FolderLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
+  if (fd_ < 0) return;
+  // the holder's name goes with its lock, so that a finished folder holds the same bytes whoever wrote it
+  [[maybe_unused]] const int rc = ::ftruncate(fd_, 0);
+  ::close(fd_);  // closing the last descriptor releases the flock
 }
 
 }  // namespace battswarm
