@@ -2,7 +2,7 @@
 // analysis/ from the recorded CSVs.
 #include <cstdio>
 #include <filesystem>
-#include <optional>
+#include <memory>
 #include <sstream>
 
 #include "analysis/csv.h"
@@ -23,6 +23,20 @@ constexpr const char* kUsage =
 int bad(const std::string& msg) {
   std::fprintf(stderr, "battswarm plot: %s (see battswarm plot --help)\n", msg.c_str());
   return 2;
+}
+
+// Locks a batch folder (runs.csv) that the plot writes into: one battswarm writes a batch folder at
+// a time (a batch resuming there, another plot or report). A folder that cannot take the lock file
+// cannot take the figures either, and that write fails with its own message after the data is checked.
+std::unique_ptr<FolderLock> lock_batch(const std::string& d) {
+  if (!std::filesystem::exists(std::filesystem::path(d) / "runs.csv")) return nullptr;
+  try {
+    return std::make_unique<FolderLock>(d, "plot");
+  } catch (const FolderBusy&) {
+    throw;
+  } catch (const std::runtime_error&) {
+    return nullptr;
+  }
 }
 
 }  // namespace
@@ -69,9 +83,7 @@ int cmd_plot(const Args& args) {
     if (!own && std::filesystem::is_directory(dir) && !analysis::study_folders(dir).empty())
       dirs = analysis::study_folders(dir);
     for (const auto& d : dirs) {
-      // a batch folder is written by one battswarm at a time (a batch resuming there, another plot)
-      std::optional<FolderLock> lock;
-      if (std::filesystem::exists(std::filesystem::path(d) / "runs.csv")) lock.emplace(d, "plot");
+      const std::unique_ptr<FolderLock> lock = lock_batch(d);
       const analysis::PlotResult res = analysis::plot_dir(d, figure, formats);
       for (const auto& n : res.notes) std::printf("note: %s\n", n.c_str());
       for (const auto& w : res.written) std::printf("wrote %s\n", w.c_str());

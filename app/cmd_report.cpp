@@ -29,11 +29,20 @@ int bad(const std::string& msg) {
 }
 
 // Locks each batch folder (runs.csv) of `dirs` that the report writes into: one battswarm writes a
-// batch folder at a time (a batch resuming there, another report or plot).
+// batch folder at a time (a batch resuming there, another report or plot). A folder that cannot
+// take the lock file cannot take report.md either, and that write fails with its own message
+// after the data is checked.
 std::vector<std::unique_ptr<FolderLock>> lock_batches(const std::vector<std::string>& dirs) {
   std::vector<std::unique_ptr<FolderLock>> locks;
-  for (const auto& d : dirs)
-    if (fs::exists(fs::path(d) / "runs.csv")) locks.push_back(std::make_unique<FolderLock>(d, "report"));
+  for (const auto& d : dirs) {
+    if (!fs::exists(fs::path(d) / "runs.csv")) continue;
+    try {
+      locks.push_back(std::make_unique<FolderLock>(d, "report"));
+    } catch (const FolderBusy&) {
+      throw;
+    } catch (const std::runtime_error&) {
+    }
+  }
   return locks;
 }
 

@@ -209,7 +209,9 @@ TEST(LoadBatch, ABatchThatSweepsMethodAloneReadsItsManifest) {
   EXPECT_EQ(b.runs[1].method, "null");
   EXPECT_NEAR(b.runs[1].values.at("eta_prime"), 3, 1e-12);
   EXPECT_EQ(b.manifest_runs, 2);
-  // the same runs.csv beside a seeds-only manifest: nothing swept
+  // the same header beside a seeds-only manifest: nothing swept
+  write_file(dir + "/runs.csv", "run_id,status," + kSummaryHeader + "\n" + "seed=0,ok," + summary_row("baseline", 4, 0, 2, 20) +
+                                    "\n" + "seed=1,ok," + summary_row("baseline", 4, 1, 3, 30) + "\n");
   write_file(dir + "/manifest.csv", "run_id,seed\n\"seed=0\",0\n\"seed=1\",1\n");
   EXPECT_EQ(load_batch(dir).swept_keys, std::vector<std::string>{});
 }

@@ -103,13 +103,19 @@ TEST_F(BatchReuse, OnlyTheSameConfigFromTheSameBuildIsCopied) {
 }
 
 TEST_F(BatchReuse, BadFoldersAreExitTwo) {
-  fs::create_directories(dir / "A/runs");
+  run_a();
+  fs::create_directories(dir / "runs_only/runs");  // a runs/ folder alone makes no batch folder
   const Result none = batch_b({"-o", "x", "--reuse"});
   EXPECT_EQ(none.exit_code, 2) << none.output;
   EXPECT_NE(none.output.find("--reuse: expected one or more batch folders"), std::string::npos) << none.output;
   const Result file = batch_b({"-o", "x", "--reuse", "a.yaml"});
   EXPECT_EQ(file.exit_code, 2) << file.output;
-  EXPECT_NE(file.output.find("--reuse a.yaml: not a batch folder (no runs/ in it)"), std::string::npos) << file.output;
+  EXPECT_NE(file.output.find("--reuse a.yaml: not a batch folder (no version.yaml written by battswarm in it)"),
+            std::string::npos)
+      << file.output;
+  const Result runs_only = batch_b({"-o", "x", "--reuse", "runs_only"});
+  EXPECT_EQ(runs_only.exit_code, 2) << runs_only.output;
+  EXPECT_NE(runs_only.output.find("--reuse runs_only: not a batch folder"), std::string::npos) << runs_only.output;
   const Result missing = batch_b({"-o", "x", "--reuse", "A", "nowhere"});
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find("--reuse nowhere: not a batch folder"), std::string::npos) << missing.output;

@@ -172,7 +172,8 @@ TEST_F(BatchRun, FoldersOfAnotherBatchOrAChangedBaseAreRefused) {
   write_file(dir / "base.yaml", "swarm: {size: 4}\nstop: {time_limit_s: 31}\n");
   const Result b = batch({"-o", "out"});
   EXPECT_EQ(b.exit_code, 2) << b.output;
-  EXPECT_NE(b.output.find("resolved config changed"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("out/resolved.sha256: the folder's runs were made from other resolved configs"), std::string::npos)
+      << b.output;
 }
 
 // A shard run into a folder that holds other runs (unsharded, or another shard) lists them too:
@@ -216,7 +217,8 @@ TEST_F(BatchRun, ABatchIntoARunsFolderIsRefused) {
   const std::string provenance = read_file(dir / "r/provenance.json");
   const Result b = batch({"-o", "r"});
   EXPECT_EQ(b.exit_code, 2) << b.output;
-  EXPECT_EQ(b.output, "battswarm batch: r: the folder is not empty and holds no batch (an earlier run?); give a new folder\n");
+  EXPECT_EQ(b.output, "battswarm batch: r: the folder is not empty and holds no batch (no version.yaml written by "
+                      "battswarm); give a new or empty folder\n");
   EXPECT_EQ(read_file(dir / "r/provenance.json"), provenance);
   EXPECT_FALSE(fs::exists(dir / "r/runs"));
 }

@@ -151,7 +151,7 @@ cases:
     setup: [[batch, tiny.yaml, -o, done, -j, "1"]]
     remove: [done/version.yaml]
     run: [batch, tiny.yaml, -o, done]
-    message: "done/version.yaml:1:1: no such file: the folder was written by a battswarm that recorded no version"
+    message: "battswarm batch: done: the folder is not empty and holds no batch (no version.yaml written by battswarm); give a new or empty folder"
     unchanged: [done/runs, done/runs.csv]
   - name: merge_shards_of_two_builds
     setup: [[batch, tiny.yaml, -o, s0, --shard, 0/2], [batch, tiny.yaml, -o, s1, --shard, 1/2]]

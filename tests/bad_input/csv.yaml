@@ -113,7 +113,7 @@ cases:
     run: [plot, done]
     message: "battswarm plot: done/runs.csv:2: column 'seed': expected a non-negative integer, got \"-1\""
   - name: runs_largest_seed_and_huge_number_report  # legitimately written values load
-    files: {done/runs.csv: "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\nseed=0,ok,baseline,2,18446744073709551615,10,2,time_limit,0,0.005,1.995,2,0,1.7976931348623157e308,0,0,0\nseed=1,ok,baseline,2,1,10,2,time_limit,0,0.005,1.995,2,0,0,0,0,0\n"}
+    files: {done/runs.csv: "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds\nseed=0,ok,baseline,2,18446744073709551615,10,2,time_limit,0,0.005,1.995,2,0,1.7976931348623157e308,0,0,0\nseed=1,ok,baseline,2,1,10,2,time_limit,0,0.005,1.995,2,0,0,0,0,0\n", done/manifest.csv: "run_id,seed\nseed=0,18446744073709551615\nseed=1,1\n"}
     exit: 0
     message: "wrote done/report.md"
     absent: []
