@@ -203,7 +203,8 @@ std::string resolved_digest_text(const BatchSpec& spec) {
   return resolved_digest_text(manifest_csv(spec), configs);
 }
 
-std::string resolved_digest_text(const std::string& manifest, const std::vector<std::string>& run_configs) {
+std::string resolved_digest_text(const std::string& manifest, const std::vector<std::string>& run_configs,
+                                 const std::function<void()>& poll) {
   Sha256 h;
   // each part framed by its length, so that no two different sequences hash the same bytes
   const auto part = [&h](const std::string& s) {
@@ -211,7 +212,10 @@ std::string resolved_digest_text(const std::string& manifest, const std::vector<
     h.add(s);
   };
   part(manifest);
-  for (const std::string& c : run_configs) part(c);
+  for (const std::string& c : run_configs) {
+    if (poll) poll();
+    part(c);
+  }
   return h.hex() + "  manifest and " + std::to_string(run_configs.size()) + " resolved run configs\n";
 }
 
@@ -257,6 +261,19 @@ constexpr const char* kOwnFiles[] = {"version.yaml", "batch.yaml", "manifest.csv
                                      "runs.csv",     "jobs.log",   "provenance.json"};
 
 }  // namespace
+
+bool holds_only_an_unfinished_marker(const fs::path& dir) {
+  std::error_code ec;
+  bool marker = false;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == FolderLock::kFileName) continue;
+    const auto base = without_tmp(name);
+    if (!base || *base != "version.yaml" || !e.is_regular_file()) return false;
+    marker = true;
+  }
+  return marker && !ec;
+}
 
 std::vector<fs::path> stale_temporaries(const fs::path& dir, const std::vector<std::string>& run_ids) {
   std::vector<fs::path> out;

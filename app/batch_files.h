@@ -46,6 +46,9 @@ enum class FolderKind {
   NotFolder,  // a file or anything but a folder
 };
 FolderKind folder_kind(const std::filesystem::path& dir);
+// Whether `dir` holds nothing but the lock file and version.yaml.tmp-N: a batch killed while it
+// wrote its marker, the first thing it writes, which `batch` takes as an empty folder.
+bool holds_only_an_unfinished_marker(const std::filesystem::path& dir);
 
 // The file of a batch folder that names its resolved configs, and its text: the SHA-256 of the
 // manifest and of every run's resolved config in manifest order. Two folders hold runs of one
@@ -53,8 +56,10 @@ FolderKind folder_kind(const std::filesystem::path& dir);
 // another build, changes it even where batch.yaml is the same text.
 inline constexpr const char* kResolvedFile = "resolved.sha256";
 std::string resolved_digest_text(const BatchSpec& spec);
-// The same from the manifest's text and each run's dump_run_config, for a caller that has them.
-std::string resolved_digest_text(const std::string& manifest, const std::vector<std::string>& run_configs);
+// The same from the manifest's text and each run's dump_run_config, for a caller that has them;
+// `poll` is called between the parts (a caller's stop check may throw from it).
+std::string resolved_digest_text(const std::string& manifest, const std::vector<std::string>& run_configs,
+                                 const std::function<void()>& poll = {});
 
 // configs/<name>: the worker's input of manifest run `index` ("000042.yaml").
 std::string config_file_name(int index);

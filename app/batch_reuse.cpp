@@ -47,7 +47,7 @@ std::string build_identity(const std::string& json) {
   return id + json.substr(libs, json.find('}', libs) - libs);
 }
 
-RunReuse::RunReuse(const std::vector<fs::path>& dirs, const fs::path& own) try {
+RunReuse::RunReuse(const std::vector<fs::path>& dirs, const fs::path& own, const std::function<bool()>& stop) try {
   std::error_code ec;
   for (const fs::path& dir : dirs) {
     // a batch folder by its own marker only: a folder that merely holds runs/ is not one
@@ -59,6 +59,7 @@ RunReuse::RunReuse(const std::vector<fs::path>& dirs, const fs::path& own) try {
     if (!read_text_if_exists(dir / "manifest.csv", manifest)) continue;  // a batch stopped while it was set up
     const std::vector<std::vector<std::string>> rows = parse_manifest(manifest).rows;
     for (size_t i = 0; i < rows.size(); ++i) {
+      if (stop && stop()) return;
       const fs::path run = dir / "runs" / rows[i][0];
       std::string config, planned;
       if (!fs::is_directory(run, ec) || !read_text_if_exists(run / "config.yaml", config)) continue;

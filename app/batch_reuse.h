@@ -20,8 +20,10 @@ class RunReuse {
   // Indexes the finished runs (runs/<id>/ of a manifest id, holding config.yaml and a whole
   // summary.csv) of each batch folder in `dirs` (folder_kind Batch), skipping `own` (the batch's
   // own folder); damaged runs are counted, never indexed. Throws std::invalid_argument naming a
-  // folder that is not a batch folder or cannot be read (bad input).
-  RunReuse(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& own);
+  // folder that is not a batch folder or cannot be read (bad input). Once `stop` returns true it
+  // indexes no more (the caller then stops too).
+  RunReuse(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& own,
+           const std::function<bool()>& stop = {});
 
   // The folder of a finished run whose config.yaml is exactly `config_text` and whose
   // provenance.json records this build (version, git commit and dirty flag, libraries,

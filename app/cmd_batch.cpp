@@ -402,7 +402,7 @@ std::vector<const BatchRun*> prepare_folder(const BatchOptions& o, const BatchSp
     ids.push_back(r.id);
   }
   const std::string given = read_text(o.batch_path);
-  const std::string resolved = resolved_digest_text(manifest, configs);
+  const std::string resolved = resolved_digest_text(manifest, configs, poll_stop);
 
   // checks only: the build, the batch, its resolved configs, and every result the folder holds
   ensure_version_record(o.out);  // checks a batch folder's; an empty folder's is written here, first
@@ -454,13 +454,23 @@ std::vector<const BatchRun*> prepare_folder(const BatchOptions& o, const BatchSp
   return todo;
 }
 
-// Why `batch` refuses an -o folder of this kind ("" when it takes it: absent, empty or a batch's).
-std::string refusal(const fs::path& out, FolderKind kind) {
+// Why `batch` refuses -o folder `out` ("" when it takes it: absent, empty or a batch's, or one whose
+// batch was killed while it wrote its marker).
+std::string refusal(const fs::path& out) {
+  const FolderKind kind = folder_kind(out);
   if (kind == FolderKind::NotFolder) return out.string() + ": not a folder; give a folder for -o";
-  if (kind == FolderKind::Other)
+  if (kind == FolderKind::Other && !holds_only_an_unfinished_marker(out))
     return out.string() + ": the folder is not empty and holds no batch (no version.yaml written by battswarm); "
                           "give a new or empty folder";
   return "";
+}
+
+// A stop before the -o folder was touched: nothing to keep or remove.
+int stopped_before_writing(const std::string& name, const std::string& while_, const Args& args) {
+  const int sig = stop_signal();
+  std::fprintf(stderr, "batch %s: stopped by %s while %s; nothing was written.\nresume with: %s\n", name.c_str(),
+               signal_name(sig), while_.c_str(), resume_command(args).c_str());
+  return stopped_exit_code(sig);
 }
 
 int run_batch(const BatchOptions& o, const Args& args) {
@@ -472,22 +482,19 @@ int run_batch(const BatchOptions& o, const Args& args) {
     spec = load_batch(o.batch_path);
   } catch (const std::exception& e) {
     // a stop while the batch was loaded (loading polls the stop signals): nothing was written
-    if (const int sig = stop_signal()) {
-      std::fprintf(stderr, "batch %s: stopped by %s while it was loaded; nothing was written.\nresume with: %s\n",
-                   fs::path(o.batch_path).stem().c_str(), signal_name(sig), resume_command(args).c_str());
-      return stopped_exit_code(sig);
-    }
+    if (stop_signal()) return stopped_before_writing(fs::path(o.batch_path).stem().string(), "it was loaded", args);
     const bool bad_input = dynamic_cast<const ConfigError*>(&e) != nullptr;
     std::fprintf(stderr, bad_input ? "%s\n" : "battswarm batch: %s\n", e.what());
     return bad_input ? 2 : 1;
   }
   std::optional<RunReuse> reuse;
   try {
-    if (!o.reuse.empty()) reuse.emplace(o.reuse, o.out);
+    if (!o.reuse.empty()) reuse.emplace(o.reuse, o.out, [] { return stop_signal() != 0; });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "battswarm batch: %s\n", e.what());
     return 2;
   }
+  if (stop_signal()) return stopped_before_writing(spec.name, "it read the --reuse folders", args);
   std::vector<const BatchRun*> mine;
   std::vector<std::string> run_ids;
   for (const BatchRun& r : spec.runs) {
@@ -503,7 +510,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
   const std::string manifest = manifest_csv(spec);
   // a batch goes on in its own folder only, known by its version.yaml: never into a run's, a
   // project's, or anything else that merely holds a configs/ or runs/
-  if (const std::string why = refusal(o.out, folder_kind(o.out)); !why.empty()) {
+  if (const std::string why = refusal(o.out); !why.empty()) {
     std::fprintf(stderr, "battswarm batch: %s\n", why.c_str());
     return 2;
   }
@@ -524,7 +531,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
   std::vector<const BatchRun*> todo;
   try {
     // another writer may have filled the folder before this one took the lock
-    if (const std::string why = refusal(o.out, folder_kind(o.out)); !why.empty()) throw UsageError(why);
+    if (const std::string why = refusal(o.out); !why.empty()) throw UsageError(why);
     todo = prepare_folder(o, spec, mine, reuse, prov);
   } catch (const SetupStopped&) {
     const int sig = stop_signal();

@@ -126,6 +126,22 @@ TEST_F(BatchFolderSafety, StaleTemporariesAreKnownByExactName) {
   EXPECT_EQ(stale_temporaries(d, ids), want);
 }
 
+TEST_F(BatchFolderSafety, ABatchKilledWhileItWroteItsMarkerIsStillItsOwn) {
+  ASSERT_EQ(batch({"-o", "clean"}).exit_code, 0);
+  // what kill -9 leaves in the moment between creating the folder and renaming version.yaml
+  write_file(dir / "out/.battswarm.lock", "battswarm batch (pid 99999 on host since 2026-01-01T00:00:00Z)\n");
+  write_file(dir / "out/version.yaml.tmp-99999", "# The build");
+  const Result r = batch({"-o", "out"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(tree_files(dir / "out", kVolatile), tree_files(dir / "clean", kVolatile));
+  // with anything else beside it, it is not
+  write_file(dir / "other/version.yaml.tmp-99999", "# The build");
+  write_file(dir / "other/notes.txt", "mine\n");
+  const Result o = batch({"-o", "other"});
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_EQ(names_in(dir / "other"), (std::vector<std::string>{"notes.txt", "version.yaml.tmp-99999"}));
+}
+
 TEST_F(BatchFolderSafety, AFinishedRunOfAnotherConfigIsRefusedBeforeAnythingIsWritten) {
   ASSERT_EQ(batch({"-o", "out"}).exit_code, 0);
   const std::string run = "out/runs/render.dir=b,method=null,seed=1";
