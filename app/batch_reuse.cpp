@@ -137,8 +137,13 @@ std::vector<const BatchRun*> reuse_runs(const RunReuse& reuse, const std::vector
     }
     const fs::path tmp = out / "runs" / (r->id + ".tmp-" + std::to_string(::getpid()));
     const fs::path final_dir = out / "runs" / r->id;
-    RunReuse::copy_run(from, tmp);
     std::error_code ec;
+    try {
+      RunReuse::copy_run(from, tmp);
+    } catch (const std::exception&) {
+      fs::remove_all(tmp, ec);  // no half copy is left for the next resume to clear
+      throw;
+    }
     // the copy is what the batch will trust: checked as a resume checks a finished run
     if (const std::string problem = run_result_problem(tmp, config); !problem.empty()) {
       fs::remove_all(tmp, ec);
