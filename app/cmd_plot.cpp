@@ -2,12 +2,14 @@
 // analysis/ from the recorded CSVs.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "analysis/csv.h"
 #include "analysis/figures.h"
 #include "analysis/study.h"
 #include "app/commands.h"
+#include "app/folder_lock.h"
 
 namespace battswarm {
 
@@ -21,6 +23,20 @@ constexpr const char* kUsage =
 int bad(const std::string& msg) {
   std::fprintf(stderr, "battswarm plot: %s (see battswarm plot --help)\n", msg.c_str());
   return 2;
+}
+
+// Locks a batch folder (runs.csv) that the plot writes into: one battswarm writes a batch folder at
+// a time (a batch resuming there, another plot or report). A folder that cannot take the lock file
+// cannot take the figures either, and that write fails with its own message after the data is checked.
+std::unique_ptr<FolderLock> lock_batch(const std::string& d) {
+  if (!std::filesystem::exists(std::filesystem::path(d) / "runs.csv")) return nullptr;
+  try {
+    return std::make_unique<FolderLock>(d, "plot");
+  } catch (const FolderBusy&) {
+    throw;
+  } catch (const std::runtime_error&) {
+    return nullptr;
+  }
 }
 
 }  // namespace
@@ -67,6 +83,7 @@ int cmd_plot(const Args& args) {
     if (!own && std::filesystem::is_directory(dir) && !analysis::study_folders(dir).empty())
       dirs = analysis::study_folders(dir);
     for (const auto& d : dirs) {
+      const std::unique_ptr<FolderLock> lock = lock_batch(d);
       const analysis::PlotResult res = analysis::plot_dir(d, figure, formats);
       for (const auto& n : res.notes) std::printf("note: %s\n", n.c_str());
       for (const auto& w : res.written) std::printf("wrote %s\n", w.c_str());
@@ -76,7 +93,7 @@ int cmd_plot(const Args& args) {
     // bad data, not bad usage: the one located line, without the usage text
     std::fprintf(stderr, "battswarm plot: %s\n", e.what());
     return 2;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error& e) {  // the environment, or a folder being written (FolderBusy)
     std::fprintf(stderr, "battswarm plot: %s\n", e.what());
     return 1;
   }
