@@ -1,13 +1,20 @@
 // battswarm merge [-o OUT] DIR...: combines shard folders of one batch into OUT (by default the
-// folder that holds them), refusing folders of different batches, writes runs.csv over the union,
-// and names the shards still unfinished with the command that runs each one again.
+// folder that holds them), refusing folders of different batches or resolved configs, writes
+// runs.csv over the union, and names the shards still unfinished with the command that runs each
+// one again. Everything is checked before anything is written; OUT is locked for the whole merge.
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
+
+#include <unistd.h>
 
 #include "app/batch_files.h"
 #include "app/commands.h"
+#include "app/folder_lock.h"
 #include "app/provenance.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
@@ -17,6 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Bad input: a one-line error and exit code 2.
 struct MergeRefused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -26,13 +34,81 @@ bool same_folder(const fs::path& a, const fs::path& b) {
   return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
 }
 
-// Copies a run folder under a temporary name, then renames it: OUT never holds half a run.
+// configs/NNNNNN.yaml of manifest row `index`, as `batch` names it.
+std::string config_name(size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu.yaml", index);
+  return name;
+}
+
+// The regular files of a run folder by relative path; "" when it holds anything else (a link,
+// a device), which no run writes.
+std::map<std::string, fs::path> run_files(const fs::path& run, std::string& problem) {
+  std::map<std::string, fs::path> files;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(run, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const fs::file_status st = it->symlink_status(ec);
+    if (fs::is_directory(st)) continue;
+    if (!fs::is_regular_file(st)) {
+      problem = it->path().string() + ": not a regular file";
+      return {};
+    }
+    files[fs::relative(it->path(), run).string()] = it->path();
+  }
+  if (ec) problem = run.string() + ": " + ec.message();
+  return files;
+}
+
+bool same_bytes(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::file_size(a, ec) != fs::file_size(b, ec) || ec) return false;
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  char ba[65536], bb[65536];
+  while (fa && fb) {
+    fa.read(ba, sizeof ba);
+    fb.read(bb, sizeof bb);
+    if (fa.gcount() != fb.gcount() || std::memcmp(ba, bb, static_cast<size_t>(fa.gcount())) != 0) return false;
+  }
+  return fa.eof() && fb.eof();
+}
+
+// The first file in which two finished copies of one run differ ("" when they agree). Runs are
+// deterministic: only provenance.json (times, host) may differ.
+std::string run_difference(const fs::path& a, const fs::path& b) {
+  std::string pa, pb;
+  auto fa = run_files(a, pa), fb = run_files(b, pb);
+  if (!pa.empty()) return pa;
+  if (!pb.empty()) return pb;
+  fa.erase("provenance.json");
+  fb.erase("provenance.json");
+  for (const auto& [rel, file] : fa)
+    if (!fb.count(rel)) return (a / rel).string() + " is not in " + b.string();
+    else if (!same_bytes(file, fb[rel])) return (a / rel).string() + " differs from " + (b / rel).string();
+  for (const auto& [rel, file] : fb)
+    if (!fa.count(rel)) return (b / rel).string() + " is not in " + a.string();
+  return "";
+}
+
+// Copies a run folder's regular files under a temporary name, then renames it: OUT never holds
+// half a run, and a copy cut short (a full disk) is removed.
 void copy_run(const fs::path& from, const fs::path& to) {
-  const fs::path tmp = to.string() + ".tmp-merge";
+  const fs::path tmp = to.string() + ".tmp-merge-" + std::to_string(::getpid());
   std::error_code ec;
   fs::remove_all(tmp, ec);
-  fs::copy(from, tmp, fs::copy_options::recursive);
-  fs::rename(tmp, to);
+  try {
+    std::string problem;
+    const auto files = run_files(from, problem);
+    if (!problem.empty()) throw std::runtime_error(problem);
+    fs::create_directories(tmp);
+    for (const auto& [rel, file] : files) {
+      fs::create_directories((tmp / rel).parent_path());
+      fs::copy_file(file, tmp / rel);
+    }
+    fs::rename(tmp, to);
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
 }
 
 // The slurm.sbatch that laid the shards out (beside them, or in OUT) and its shard count.
@@ -76,9 +152,12 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
     bool given = false;
     for (const fs::path& d : dirs) given = given || same_folder(d, folder);
     std::error_code ec;
-    if (!fs::exists(folder / "batch.yaml", ec)) {
-      std::fprintf(stderr, "shard %d: missing: %s does not exist (its task never ran); %d runs\n", k, folder.c_str(),
-                   total[k]);
+    // `battswarm slurm` writes each shard folder at submission; its task's batch starts jobs.log
+    if (!fs::exists(folder, ec)) {
+      std::fprintf(stderr, "shard %d: missing: %s does not exist; %d runs\n", k, folder.c_str(), total[k]);
+    } else if (!fs::exists(folder / "jobs.log", ec)) {
+      std::fprintf(stderr, "shard %d: not started: %s has no jobs.log (its task never ran, or refused to start); %d runs\n",
+                   k, folder.c_str(), total[k]);
     } else if (!given) {
       std::fprintf(stderr, "shard %d: not merged: %s was not given to merge; %d runs\n", k, folder.c_str(), total[k]);
       continue;
@@ -86,11 +165,76 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
       std::fprintf(stderr, "shard %d: incomplete: %d failed, %d not finished of %d runs in %s\n", k, failed[k],
                    missing[k], total[k], folder.c_str());
     }
-    std::fprintf(stderr, "  resubmit: %s\n", slurm_resubmit_command(script, std::to_string(k)).c_str());
+    try {
+      std::fprintf(stderr, "  resubmit: %s\n", slurm_resubmit_command(script, std::to_string(k)).text().c_str());
+    } catch (const ScriptRefused& e) {
+      std::fprintf(stderr, "  resubmit: task %d of %s (no shell line: %s)\n", k, script.c_str(), e.what());
+    }
     ++resubmits;
   }
   if (resubmits > 0) std::fprintf(stderr, "when the resubmitted tasks have ended, run this merge again\n");
 }
+
+// An input folder: a batch folder (its own version.yaml marker) with batch.yaml and manifest.csv.
+void check_input(const fs::path& d) {
+  const std::string expected = "expected a shard folder written by battswarm batch";
+  std::error_code ec;
+  switch (folder_kind(d)) {
+    case FolderKind::Absent:
+      throw MergeRefused(d.string() + ": no such folder (" + expected + ")");
+    case FolderKind::NotFolder:
+      throw MergeRefused(d.string() + ": not a folder (" + expected + ")");
+    case FolderKind::Empty:
+      throw MergeRefused(d.string() + ": the folder is empty (" + expected + ")");
+    case FolderKind::Other:
+      if (fs::exists(d / "version.yaml", ec))
+        config_fail({(d / "version.yaml").string(), 1, 1}, "",
+                    "not written by battswarm (expected the record of the build that started a batch folder)");
+      if (fs::exists(d / "batch.yaml", ec))
+        config_fail({(d / "version.yaml").string(), 1, 1}, "",
+                    "no such file: the folder was written by a battswarm that recorded no version "
+                    "(expected shards that name their build)");
+      throw MergeRefused(d.string() + ": not a batch folder (expected batch.yaml and manifest.csv)");
+    case FolderKind::Batch:
+      if (!fs::is_regular_file(d / "batch.yaml", ec) || !fs::is_regular_file(d / "manifest.csv", ec))
+        throw MergeRefused(d.string() + ": not a batch folder (expected batch.yaml and manifest.csv)");
+      return;
+  }
+}
+
+// OUT may be absent, empty, a batch folder (checked to be of this batch later), or a folder that
+// holds nothing but the shards merged into it; never a run's folder, a project's or /.
+void check_output(const fs::path& out, const std::vector<fs::path>& dirs) {
+  const std::string advice = "; name a new or empty folder, or one of this batch, with -o OUT";
+  switch (folder_kind(out)) {
+    case FolderKind::Absent:
+    case FolderKind::Empty:
+    case FolderKind::Batch:
+      return;
+    case FolderKind::NotFolder:
+      throw MergeRefused(out.string() + ": not a folder" + advice);
+    case FolderKind::Other:
+      break;
+  }
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    if (e.path().filename() == FolderLock::kFileName) continue;
+    bool input = false;
+    for (const fs::path& d : dirs) input = input || same_folder(e.path(), d);
+    if (!input)
+      throw MergeRefused(out.string() + ": not a batch folder (it holds " + e.path().filename().string() +
+                         ", which is no shard given to merge)" + advice);
+  }
+  if (ec) throw std::runtime_error("cannot read " + out.string() + ": " + ec.message());
+}
+
+// What one shard gives: its configs, finished runs, failure records.
+struct Plan {
+  std::map<std::string, fs::path> configs;  // name -> source file
+  std::map<std::string, fs::path> runs;     // id -> source run folder
+  std::map<std::string, fs::path> failed;   // id -> source .failed file
+  std::vector<std::string> not_copied;      // damaged shard runs, one line each
+};
 
 }  // namespace
 
@@ -127,69 +271,148 @@ int cmd_merge(const Args& args) {
     out = parent;
   }
   try {
-    // every folder must come from the same batch and build: same batch.yaml, manifest.csv and
-    // version.yaml
-    std::string batch, manifest, version;
+    // every folder must be a batch folder of the same build, batch and resolved configs
+    for (const fs::path& d : dirs) check_input(d);
+    std::vector<std::string> versions, batches, manifests, digests;
     for (const fs::path& d : dirs) {
-      std::string b, m, v;
-      if (!read_text_if_exists(d / "batch.yaml", b) || !read_text_if_exists(d / "manifest.csv", m))
-        throw MergeRefused(d.string() + ": not a batch folder (expected batch.yaml and manifest.csv)");
-      if (!read_text_if_exists(d / "version.yaml", v))
-        config_fail({(d / "version.yaml").string(), 1, 1}, "",
-                    "no such file: the folder was written by a battswarm that recorded no version "
-                    "(expected shards that name their build)");
-      if (version.empty()) version = v;
-      else check_same_version(d / "version.yaml", v, version,
-                              "as in " + (dirs[0] / "version.yaml").string() + "; merge shards of one build only");
-      if (batch.empty()) {
-        batch = b;
-        manifest = m;
-      } else if (b != batch) {
+      versions.push_back(read_text(d / "version.yaml"));
+      check_same_version(d / "version.yaml", versions.back(), versions[0],
+                         "as in " + (dirs[0] / "version.yaml").string() + "; merge shards of one build only");
+    }
+    for (const fs::path& d : dirs) {
+      batches.push_back(read_text(d / "batch.yaml"));
+      if (batches.back() != batches[0])
         throw MergeRefused(d.string() + "/batch.yaml differs from " + dirs[0].string() +
                            "/batch.yaml (expected shards of one batch)");
-      } else if (m != manifest) {
+      manifests.push_back(read_text(d / "manifest.csv"));
+      if (manifests.back() != manifests[0])
         throw MergeRefused(d.string() + "/manifest.csv differs from " + dirs[0].string() + "/manifest.csv");
-      }
     }
+    for (const fs::path& d : dirs) {
+      std::string r;
+      if (!read_text_if_exists(d / kResolvedFile, r))
+        throw MergeRefused((d / kResolvedFile).string() +
+                           ": no such file (expected the digest of the batch's resolved configs that battswarm "
+                           "batch writes; a folder of an older build?)");
+      digests.push_back(r);
+      if (r != digests[0])
+        throw MergeRefused((d / kResolvedFile).string() + " differs from " + (dirs[0] / kResolvedFile).string() +
+                           ": the batch resolved to other configs (a base file edited between shards, or another "
+                           "base beside the same batch text); merge shards resolved alike only");
+    }
+    const std::string &version = versions[0], &batch = batches[0], &manifest = manifests[0], &digest = digests[0];
+    const Manifest parsed = parse_manifest(manifest);
+    std::map<std::string, size_t> index_of;
+    for (size_t i = 0; i < parsed.rows.size(); ++i) index_of[parsed.rows[i][0]] = i;
+
+    // OUT: checked before anything is created in it, locked, then checked again
+    check_output(out, dirs);
+    std::error_code ec;
+    if (!fs::exists(out, ec)) {
+      fs::create_directories(out, ec);
+      if (ec) throw std::runtime_error("cannot create " + out.string() + ": " + ec.message());
+    }
+    FolderLock lock(out, "merge");
+    check_output(out, dirs);
     std::string old;
-    if (read_text_if_exists(out / "batch.yaml", old) && old != batch)
-      throw MergeRefused((out / "batch.yaml").string() + " differs from the merged folders' batch.yaml");
     if (read_text_if_exists(out / "version.yaml", old))
       check_same_version(out / "version.yaml", old, version,
                          "as in the merged folders' version.yaml; merge into a folder of the same build");
-    fs::create_directories(out / "runs");
-    fs::create_directories(out / "configs");
-    write_text_atomic(out / "version.yaml", version);
-    write_text_atomic(out / "batch.yaml", batch);
-    write_text_atomic(out / "manifest.csv", manifest);
-    const Manifest parsed = parse_manifest(manifest);
-    std::set<std::string> ids;
-    for (const auto& row : parsed.rows) ids.insert(row[0]);
+    if (read_text_if_exists(out / kResolvedFile, old)) {
+      if (old != digest)
+        throw MergeRefused((out / kResolvedFile).string() + " differs from the merged folders' " + kResolvedFile +
+                           ": OUT holds this batch resolved to other configs; merge into another folder");
+    } else {
+      for (const char* f : {"batch.yaml", "manifest.csv", "runs", "configs"})
+        if (fs::exists(out / f, ec))
+          throw MergeRefused(out.string() + ": a batch folder without " + kResolvedFile +
+                             " (its runs' resolved configs cannot be checked); merge into another folder");
+    }
+    if (read_text_if_exists(out / "batch.yaml", old) && old != batch)
+      throw MergeRefused((out / "batch.yaml").string() + " differs from the merged folders' batch.yaml");
+    if (read_text_if_exists(out / "manifest.csv", old) && old != manifest)
+      throw MergeRefused((out / "manifest.csv").string() + " differs from the merged folders' manifest.csv");
 
-    int copied = 0;
+    // what each shard gives, each piece checked against the others and against OUT
+    Plan plan;
     for (const fs::path& d : dirs) {
       if (same_folder(d, out)) continue;
-      if (fs::is_directory(d / "configs"))
+      if (fs::is_directory(d / "configs", ec))
         for (const auto& e : fs::directory_iterator(d / "configs")) {
-          const fs::path to = out / "configs" / e.path().filename();
-          if (!fs::exists(to)) fs::copy_file(e.path(), to);
+          const std::string name = e.path().filename().string();
+          const size_t digits = name.find_first_not_of("0123456789");
+          if (digits == 0 || digits == std::string::npos || name.substr(digits) != ".yaml") continue;  // temporaries
+          if (!fs::is_regular_file(e.symlink_status()))
+            throw MergeRefused(e.path().string() + ": not a regular file (expected a run's resolved config)");
+          for (const fs::path& have : {out / "configs" / name, plan.configs.count(name) ? plan.configs[name] : fs::path()})
+            if (!have.empty() && fs::exists(have, ec) && !same_bytes(have, e.path()))
+              throw MergeRefused(have.string() + " differs from " + e.path().string() +
+                                 " (expected the same resolved config; a file cut short? delete " + have.string() +
+                                 " and merge again)");
+          plan.configs.emplace(name, e.path());
         }
-      if (!fs::is_directory(d / "runs")) continue;
+      if (!fs::is_directory(d / "runs", ec)) continue;
       for (const auto& e : fs::directory_iterator(d / "runs")) {
         const std::string name = e.path().filename().string();
-        if (e.is_directory() && ids.count(name)) {
-          if (fs::is_directory(out / "runs" / name)) continue;
-          copy_run(e.path(), out / "runs" / name);
-          fs::remove(out / "runs" / (name + ".failed"));
-          ++copied;
-        } else if (name.ends_with(".failed") && ids.count(name.substr(0, name.size() - 7))) {
-          // a failure counts only while no shard has the run finished
-          const std::string id = name.substr(0, name.size() - 7);
-          if (!fs::is_directory(out / "runs" / id) && !fs::exists(out / "runs" / name))
-            fs::copy_file(e.path(), out / "runs" / name);
+        if (fs::is_directory(e.symlink_status()) && index_of.count(name)) {
+          if (const std::string problem = finished_run_problem(e.path()); !problem.empty()) {
+            plan.not_copied.push_back(problem);
+            continue;
+          }
+          // the run ran its shard's resolved config, byte for byte
+          const fs::path ran = e.path() / "config.yaml", given = d / "configs" / config_name(index_of[name]);
+          std::string ran_text, given_text;
+          if (!read_text_if_exists(ran, ran_text) || !read_text_if_exists(given, given_text)) {
+            plan.not_copied.push_back((read_text_if_exists(ran, ran_text) ? given : ran).string() +
+                                      ": missing; delete " + e.path().string() + " to run it again");
+            continue;
+          }
+          if (ran_text != given_text)
+            throw MergeRefused(ran.string() + " differs from " + given.string() +
+                               " (the run did not run its batch's resolved config; delete " + e.path().string() +
+                               " to run it again)");
+          for (const fs::path& have : {out / "runs" / name, plan.runs.count(name) ? plan.runs[name] : fs::path()})
+            if (!have.empty() && fs::is_directory(have, ec))
+              if (const std::string diff = run_difference(have, e.path()); !diff.empty())
+                throw MergeRefused("two copies of run " + name + " differ: " + diff +
+                                   " (expected the same bytes; delete the damaged one and merge again)");
+          plan.runs.emplace(name, e.path());
+        } else if (name.ends_with(".failed") && index_of.count(name.substr(0, name.size() - 7)) &&
+                   fs::is_regular_file(e.symlink_status())) {
+          plan.failed.emplace(name.substr(0, name.size() - 7), e.path());
         }
       }
     }
+
+    // written: each file under a temporary name, then renamed
+    const auto write_if_absent = [&](const fs::path& file, const std::string& text) {
+      std::string have;
+      if (!read_text_if_exists(file, have)) write_text_atomic(file, text);
+    };
+    write_if_absent(out / "version.yaml", version);
+    write_if_absent(out / kResolvedFile, digest);
+    write_if_absent(out / "batch.yaml", batch);
+    write_if_absent(out / "manifest.csv", manifest);
+    fs::create_directories(out / "runs");
+    fs::create_directories(out / "configs");
+    // what a merge killed mid-way left (we hold the lock: nobody else writes here)
+    for (const fs::path& dir : {out, out / "runs", out / "configs"})
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove_all(e.path());
+    for (const auto& [name, from] : plan.configs)
+      if (!fs::exists(out / "configs" / name, ec)) write_text_atomic(out / "configs" / name, read_text(from), false);
+    int copied = 0;
+    for (const auto& [id, from] : plan.runs) {
+      if (fs::is_directory(out / "runs" / id, ec)) continue;
+      copy_run(from, out / "runs" / id);
+      ++copied;
+    }
+    // a failure counts only while no copy of the run is finished; the shard's latest record wins
+    for (const auto& [id, from] : plan.failed)
+      if (!fs::is_directory(out / "runs" / id, ec)) write_text_atomic(out / "runs" / (id + ".failed"), read_text(from));
+    for (const auto& [id, index] : index_of)
+      if (fs::is_directory(out / "runs" / id, ec)) fs::remove(out / "runs" / (id + ".failed"), ec);
+
     Provenance prov;
     prov.kind = "batch";
     prov.command = {"battswarm", "merge"};
@@ -197,15 +420,19 @@ int cmd_merge(const Args& args) {
     prov.started_at = utc_now();
     const RunsTable table = runs_csv(out, parsed, [](int) { return true; });
     write_text_atomic(out / "runs.csv", table.csv);
+    std::string log;
+    read_text_if_exists(out / "jobs.log", log);
     for (const fs::path& d : dirs)
-      if (!same_folder(d, out)) {
-        const std::string line = utc_now() + " merged " + d.string() + "\n";
-        std::string log;
-        read_text_if_exists(out / "jobs.log", log);
-        write_text_atomic(out / "jobs.log", log + line, false);
-      }
+      if (!same_folder(d, out)) log += utc_now() + " merged " + d.string() + "\n";
+    for (const std::string& n : plan.not_copied) log += utc_now() + " not copied: " + n + "\n";
+    write_text_atomic(out / "jobs.log", log, false);
     prov.ended_at = utc_now();
     write_provenance(prov, out);
+    for (size_t i = 0; i < plan.not_copied.size() && i < 10; ++i)
+      std::fprintf(stderr, "not copied (damaged): %s\n", plan.not_copied[i].c_str());
+    if (plan.not_copied.size() > 10)
+      std::fprintf(stderr, "... and %zu more damaged runs not copied (see %s)\n", plan.not_copied.size() - 10,
+                   (out / "jobs.log").c_str());
     std::fprintf(stderr, "merged %zu folders into %s: %d runs copied; %d ok, %d failed, %d missing -> %s\n",
                  dirs.size(), out.c_str(), copied, table.ok, table.failed, table.missing,
                  (out / "runs.csv").c_str());
@@ -217,7 +444,7 @@ int cmd_merge(const Args& args) {
   } catch (const ConfigError& e) {  // folders of different builds (version.yaml)
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // FolderBusy, a full disk, an unreadable shard
     std::fprintf(stderr, "battswarm merge: %s\n", e.what());
     return 1;
   }

@@ -2,10 +2,13 @@
 // job array whose task K runs shard K/N of the batch into DIR/shard-K (docs/cluster.md).
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
+#include <vector>
 
 #include "app/batch_files.h"
 #include "app/batch_spec.h"
 #include "app/commands.h"
+#include "app/folder_lock.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
 
@@ -18,6 +21,71 @@ bool positive_int(const std::string& s, int& out) {
   if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos) return false;
   out = std::stoi(s);
   return out >= 1;
+}
+
+// Bad input found while writing: a one-line error and exit code 2.
+struct SlurmRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+fs::path shard_dir(const fs::path& out, int k) { return out / ("shard-" + std::to_string(k)); }
+
+// What a folder of this batch must hold, as read and resolved at submission.
+struct Snapshot {
+  std::string batch_path, batch_text, manifest, resolved;
+};
+
+// `dir` may be written by slurm: absent (created), empty, or a batch folder of this batch.
+void prepare_batch_folder(const fs::path& dir, const std::string& what) {
+  switch (folder_kind(dir)) {
+    case FolderKind::Absent: {
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+      return;
+    }
+    case FolderKind::Empty:
+    case FolderKind::Batch:
+      return;
+    case FolderKind::NotFolder:
+      throw SlurmRefused(dir.string() + ": not a folder (expected a new or empty folder for " + what + ")");
+    case FolderKind::Other:
+      throw SlurmRefused(dir.string() + ": the folder is not empty and holds no batch (expected a new or empty folder for " +
+                         what + ", or one written for this batch; give -o another folder)");
+  }
+}
+
+// A file the folder must hold with exactly this text: written if absent (temp, then rename), refused if different.
+void ensure_same(const fs::path& file, const std::string& text, const std::string& what, bool sync = true) {
+  std::string old;
+  if (read_text_if_exists(file, old)) {
+    if (old != text) throw SlurmRefused(file.string() + ": " + what + "; use another -o folder");
+    return;
+  }
+  write_text_atomic(file, text, sync);
+}
+
+// The batch as submitted, in a locked folder: the build, the digest of the resolved configs, the
+// batch file's text, the manifest, and (for a shard) the resolved config of each of its runs,
+// which is what its task's workers run; `battswarm batch` refuses a folder whose files differ.
+void write_snapshot(const fs::path& dir, const Snapshot& snap, const BatchSpec& spec, const Shard* shard) {
+  ensure_version_record(dir);
+  ensure_same(dir / kResolvedFile, snap.resolved,
+              "the folder holds this batch resolved to other configs (did its base change since?)");
+  ensure_same(dir / "batch.yaml", snap.batch_text,
+              "the folder holds a different batch (batch.yaml differs from " + snap.batch_path + ")");
+  ensure_same(dir / "manifest.csv", snap.manifest, "the folder holds a different batch's manifest");
+  if (!shard) return;
+  std::error_code ec;
+  fs::create_directories(dir / "configs", ec);
+  if (ec) throw std::runtime_error("cannot create " + (dir / "configs").string() + ": " + ec.message());
+  for (const BatchRun& r : spec.runs) {
+    if (!shard->contains(r.index)) continue;
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.yaml", r.index);  // as `batch` names it
+    ensure_same(dir / "configs" / name, dump_run_config(r.config),
+                "run " + r.id + "'s resolved config differs (did the base change since the folder was written?)", false);
+  }
 }
 
 constexpr char kUsage[] = "usage: battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]\n";
@@ -65,19 +133,33 @@ int cmd_slurm(const Args& args) {
     return 2;
   }
   BatchSpec spec;
+  std::string batch_text;
   try {
+    // the text is read on both sides of loading: the snapshot is of one version of the file
+    batch_text = read_text(batch_path);
     spec = load_batch(batch_path);
+    if (read_text(batch_path) != batch_text)
+      throw SlurmRefused(batch_path + ": the file changed while it was read; run this again");
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
+  } catch (const SlurmRefused& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    return 1;
   }
   if (out.empty()) out = fs::path("out") / fs::path(batch_path).stem();
+  SlurmScript s;
+  std::string script_text;
+  std::vector<ShellWord> merge_words;
+  ShellLine submit, resubmit;
   try {
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw std::runtime_error("cannot create " + out.string() + ": " + ec.message());
-    SlurmScript s;
+    // the whole script and every printed line first: a string that cannot go into them is
+    // refused before anything is written
     s.out_dir = fs::absolute(out).lexically_normal();
+    if (!s.out_dir.has_filename() && s.out_dir != s.out_dir.root_path()) s.out_dir = s.out_dir.parent_path();  // "x/"
     s.binary = fs::read_symlink("/proc/self/exe");
     s.batch_file = fs::absolute(batch_path).lexically_normal();
     s.batch_name = spec.name;
@@ -90,17 +172,58 @@ int cmd_slurm(const Args& args) {
                   worst, cpus);
     s.time_limit = time_limit.empty() ? slurm_time_limit(worst) : time_limit;
     s.time_note = s.time_limit + " (" + note + ")";
+    script_text = slurm_script_text(s);
     const fs::path script = s.out_dir / "slurm.sbatch";
-    write_text_atomic(script, slurm_script_text(s));
+    submit = slurm_submit_command(script);
+    resubmit = slurm_resubmit_command(script, "K");
+    const std::string out_what = "the output folder (-o)";
+    merge_words = {shell_word("battswarm", "the program"), shell_word("merge", "the verb"), shell_word("-o", "-o"),
+                   shell_word(s.out_dir.string(), out_what)};
+    for (int i = 0; i < array; ++i) merge_words.push_back(shell_word(shard_dir(s.out_dir, i).string(), out_what));
+  } catch (const ScriptRefused& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    return 1;
+  }
+  try {
+    const Snapshot snap{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)};
+    // the output folder becomes a batch folder of this batch (merge's default output)
+    prepare_batch_folder(s.out_dir, "the output folder of `battswarm slurm`");
+    FolderLock lock(s.out_dir, "slurm");
+    const FolderKind kind = folder_kind(s.out_dir);
+    if (kind != FolderKind::Empty && kind != FolderKind::Batch)
+      throw SlurmRefused(s.out_dir.string() + ": the folder changed while it was locked; run this again");
+    const fs::path script = s.out_dir / "slurm.sbatch";
+    std::string old_script;
+    if (read_text_if_exists(script, old_script))
+      if (const int old = slurm_script_shards(old_script); old > 0 && old != array)
+        throw SlurmRefused(script.string() + " lays the batch out in " + std::to_string(old) + " shards (got --array " +
+                           std::to_string(array) + ", expected " + std::to_string(old) +
+                           ": its shard folders hold runs by that layout; or use another -o folder)");
+    write_snapshot(s.out_dir, snap, spec, nullptr);
+    // each task's shard folder holds what it must run: the resolved configs of its runs
+    for (int k = 0; k < array; ++k) {
+      const fs::path dir = shard_dir(s.out_dir, k);
+      prepare_batch_folder(dir, "a shard folder");
+      FolderLock shard_lock(dir, "slurm");
+      const Shard shard{k, array};
+      write_snapshot(dir, snap, spec, &shard);
+    }
+    write_text_atomic(script, script_text);
     std::printf("wrote %s (%zu runs, %d array tasks, -j %d, time limit %s)\n", script.c_str(), spec.runs.size(), array,
                 cpus, s.time_note.c_str());
-    std::printf("submit:   sbatch %s\n", shell_word(script.string()).c_str());
-    std::printf("resubmit: %s   (task K alone, after it failed or timed out)\n",
-                slurm_resubmit_command(script, "K").c_str());
-    std::printf("then:     battswarm merge -o %s", shell_word(s.out_dir.string()).c_str());
-    for (int i = 0; i < array; ++i) std::printf(" %s", shell_word((s.out_dir / ("shard-" + std::to_string(i))).string()).c_str());
-    std::printf("\n");
-  } catch (const std::exception& e) {
+    std::printf("submit:   %s\n", submit.text().c_str());
+    std::printf("resubmit: %s   (task K alone, after it failed or timed out)\n", resubmit.text().c_str());
+    std::printf("then:     %s\n", ShellLine::command(merge_words).text().c_str());
+  } catch (const SlurmRefused& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    return 2;
+  } catch (const ConfigError& e) {  // a folder of another build (version.yaml)
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {  // FolderBusy, a full disk, an unwritable folder
     std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
     return 1;
   }

@@ -5,12 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <vector>
 
+#include "sim/message_text.h"
 #include "sim/model.h"
 
 namespace battswarm {
 namespace {
+
+namespace fs = std::filesystem;
 
 // The speeds --time is derived from, per core, in one place. Planar: scripts/bench.sh measures
 // 0.8-1.05M robot-ticks/s on this 2-core machine (docs/method.md), rounded down to 600k for
@@ -88,36 +92,116 @@ bool valid_slurm_time(const std::string& text) {
   return parts <= 2;
 }
 
-std::string shell_word(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_./=:,+-") ==
-                        std::string::npos)
-    return s;
+namespace {
+
+// "WHAT cannot go into CONTEXT (got "TEXT", expected EXPECTED)", TEXT with its control bytes escaped
+[[noreturn]] void refuse(std::string_view what, const char* context, std::string_view s, const char* expected) {
+  throw ScriptRefused(std::string(what) + " cannot go into " + context + " (got \"" + message_text(std::string(s), 120) +
+                      "\", expected " + expected + ")");
+}
+
+bool in_set(std::string_view s, std::string_view set) {
+  for (char c : s)
+    if (set.find(c) == std::string_view::npos) return false;
+  return true;
+}
+
+constexpr std::string_view kAlnum = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+
+// No C0 control byte, no DEL, valid UTF-8 without C1 controls (a terminal acts on U+009B).
+bool printable_utf8(std::string_view s) {
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c < 0x20 || c == 0x7f) return false;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    const int len = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
+    if (len == 0 || c > 0xf4 || i + len > s.size()) return false;
+    uint32_t cp = c & (len == 2 ? 0x1f : len == 3 ? 0x0f : 0x07);
+    for (int k = 1; k < len; ++k) {
+      const unsigned char t = static_cast<unsigned char>(s[i + k]);
+      if ((t & 0xc0) != 0x80) return false;
+      cp = cp << 6 | (t & 0x3f);
+    }
+    // overlong forms, surrogates, past U+10FFFF, C1 controls
+    if ((len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || (cp >= 0xd800 && cp <= 0xdfff) || cp > 0x10ffff ||
+        (cp >= 0x80 && cp <= 0x9f))
+      return false;
+    i += len;
+  }
+  return true;
+}
+
+}  // namespace
+
+SbatchValue sbatch_value(std::string_view s, std::string_view what) {
+  // sbatch reads these lines itself: no quoting, % expanded in --output, # may start a comment
+  if (s.empty() || !in_set(s, std::string(kAlnum) + "_./+,:=-"))
+    refuse(what, "an #SBATCH line", s, "only letters, digits and _ . / + , : = -");
+  return SbatchValue(std::string(s));
+}
+
+SbatchValue sbatch_value(long long n) { return SbatchValue(std::to_string(n)); }
+
+ShellWord shell_word(std::string_view s, std::string_view what) {
+  if (!printable_utf8(s)) refuse(what, "a shell line", s, "no control characters and valid UTF-8");
+  if (!s.empty() && in_set(s, std::string(kAlnum) + "_./=:,+@%-")) return ShellWord(std::string(s));
+  // in single quotes nothing is special but the quote itself, which ends, escapes and reopens
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
+  return ShellWord(out + "'");
+}
+
+ShellLine ShellLine::command(const std::vector<ShellWord>& words) {
+  ShellLine line;
+  for (size_t i = 0; i < words.size(); ++i) {
+    if (i) line.add(Lit(" "));
+    line.add(words[i]);
+  }
+  return line;
+}
+
+CommentText comment_text(std::string_view s, std::string_view what) {
+  if (!printable_utf8(s)) refuse(what, "a comment line", s, "no control characters and valid UTF-8");
+  return CommentText(std::string(s));
 }
 
 std::string slurm_script_text(const SlurmScript& s) {
-  const std::string n = std::to_string(s.tasks), cpus = std::to_string(s.cpus);
-  const std::string script = (s.out_dir / "slurm.sbatch").string();
-  std::string t = "#!/bin/bash\n";
-  t += "# battswarm batch " + s.batch_name + ": " + std::to_string(s.runs) + " runs in " + n + " shards. Task K runs shard K/" +
-       n + " into shard-K; merge the shards afterwards.\n";
-  t += "# Time limit: " + s.time_note + "\n";
-  t += "# A failed or timed-out task K again, alone: " + slurm_resubmit_command(script, "K") + "\n";
-  t += "#SBATCH --job-name=battswarm-" + s.batch_name + "\n";
-  t += "#SBATCH --array=0-" + std::to_string(s.tasks - 1) + "\n";
-  t += "#SBATCH --cpus-per-task=" + cpus + "\n";
-  t += "#SBATCH --time=" + s.time_limit + "\n";
+  const fs::path script = s.out_dir / "slurm.sbatch";
+  const std::string out_what = "the output folder (-o)";
+  const SbatchValue out = sbatch_value(s.out_dir.string(), out_what);
+  ScriptText t;
+  t.comment(Lit("battswarm batch "), comment_text(s.batch_name, "the batch name"), Lit(": "),
+            sbatch_value(static_cast<long long>(s.runs)), Lit(" runs in "), sbatch_value(s.tasks),
+            Lit(" shards. Task K runs shard K/"), sbatch_value(s.tasks), Lit(" into shard-K; merge the shards afterwards."));
+  t.comment(Lit("Each task runs the resolved configs that `battswarm slurm` wrote into shard-K/configs, and refuses"));
+  t.comment(Lit("to start if the batch file or its base no longer resolve to them."));
+  t.comment(Lit("Time limit: "), comment_text(s.time_note, "the time note"));
+  t.comment(Lit("A failed or timed-out task K again, alone: "), slurm_resubmit_command(script, "K"));
+  t.sbatch(Lit("--job-name"), Lit("battswarm-"), sbatch_value(s.batch_name, "the batch name"));
+  t.sbatch(Lit("--array"), Lit("0-"), sbatch_value(s.tasks - 1));
+  t.sbatch(Lit("--cpus-per-task"), sbatch_value(s.cpus));
+  t.sbatch(Lit("--time"), sbatch_value(s.time_limit, "--time"));
   // the shared filesystem, not the submitting folder, which a compute node may not have
-  t += "#SBATCH --chdir=" + s.out_dir.string() + "\n";
-  t += "#SBATCH --output=" + (s.out_dir / "slurm-%A_%a.out").string() + "\n";
-  t += "set -euo pipefail\n";
-  t += ": \"${SLURM_ARRAY_TASK_ID:?run this script with sbatch (or set SLURM_ARRAY_TASK_ID)}\"\n";
-  t += "exec " + shell_word(s.binary.string()) + " batch " + shell_word(s.batch_file.string()) + " -o " +
-       shell_word(s.out_dir.string()) + "/shard-\"${SLURM_ARRAY_TASK_ID}\" " + kShardArg + n + "\" -j \"${SLURM_CPUS_PER_TASK:-" +
-       cpus + "}\"\n";
-  return t;
+  t.sbatch(Lit("--chdir"), out);
+  t.sbatch(Lit("--output"), out, Lit("/slurm-%A_%a.out"));
+  t.shell(ShellLine(Lit("set -euo pipefail")));
+  t.shell(ShellLine(Lit(": \"${SLURM_ARRAY_TASK_ID:?run this script with sbatch (or set SLURM_ARRAY_TASK_ID)}\"")));
+  // the task id becomes a folder name and a shard: a plain number below the array size, or nothing runs
+  t.shell(ShellLine(Lit("if [[ ! \"$SLURM_ARRAY_TASK_ID\" =~ ^(0|[1-9][0-9]{0,8})$ ]] || [ \"$SLURM_ARRAY_TASK_ID\" -ge "),
+                    shell_word(s.tasks), Lit(" ]; then")));
+  t.shell(ShellLine(Lit("  printf 'slurm.sbatch: SLURM_ARRAY_TASK_ID: expected a task of 0-%d (got %q)\\n' "),
+                    shell_word(s.tasks - 1), Lit(" \"$SLURM_ARRAY_TASK_ID\" >&2")));
+  t.shell(ShellLine(Lit("  exit 2")));
+  t.shell(ShellLine(Lit("fi")));
+  t.shell(ShellLine(Lit("exec "), shell_word(s.binary.string(), "the battswarm binary"),
+                    Lit(" batch "), shell_word(s.batch_file.string(), "the batch file"),
+                    Lit(" -o "), shell_word((s.out_dir / "shard-").string(), out_what),
+                    Lit("\"${SLURM_ARRAY_TASK_ID}\" --shard \"${SLURM_ARRAY_TASK_ID}/"), shell_word(s.tasks),
+                    Lit("\" -j \"${SLURM_CPUS_PER_TASK:-"), shell_word(s.cpus), Lit("}\"")));
+  return t.text();
 }
 
 int slurm_script_shards(const std::string& script_text) {
@@ -129,8 +213,13 @@ int slurm_script_shards(const std::string& script_text) {
   return std::stoi(script_text.substr(from, end - from));
 }
 
-std::string slurm_resubmit_command(const std::filesystem::path& script, const std::string& task) {
-  return "sbatch --array=" + task + " " + shell_word(script.string());
+ShellLine slurm_submit_command(const fs::path& script) {
+  return ShellLine(Lit("sbatch "), shell_word(script.string(), "the script path"));
+}
+
+ShellLine slurm_resubmit_command(const fs::path& script, const std::string& task) {
+  return ShellLine(Lit("sbatch --array="), shell_word(task, "the task"), Lit(" "),
+                   shell_word(script.string(), "the script path"));
 }
 
 }  // namespace battswarm

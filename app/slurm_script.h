@@ -1,9 +1,21 @@
 // The Slurm job-array script of a batch (`battswarm slurm`): its worst-case time limit, its
 // text, and what `battswarm merge` reads back from it (the shard count, the resubmit command).
+//
+// The script is text that two parsers read: sbatch reads its `#SBATCH` lines (no shell quoting,
+// `%` expanded in --output, a line break ends a directive and then all directives), bash reads
+// the rest. So the text is built only from pieces that say where they may go: literals written
+// in this program (`Lit`, no line break, checked at compile time) and strings that passed the
+// encoder of one context (`SbatchValue`, `ShellWord`, `CommentText`). A std::string does not
+// convert into any of them, so a raw string cannot be pasted into the script by construction;
+// an encoder refuses (ScriptRefused) what it cannot make safe.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "app/batch_spec.h"
 #include "sim/config.h"
@@ -25,6 +37,117 @@ std::string slurm_time_limit(double task_seconds);
 // True for Slurm's time forms: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, UNLIMITED.
 bool valid_slurm_time(const std::string& text);
 
+// A string that cannot go where it was asked to: bad input. what() is one line,
+// "WHAT cannot go into CONTEXT (got \"...\", expected ...)", with the string's control bytes escaped.
+struct ScriptRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Script text written in this program: a string literal without a line break or NUL.
+class Lit {
+ public:
+  template <size_t N>
+  consteval Lit(const char (&s)[N]) : text_(s, N - 1) {
+    for (size_t i = 0; i + 1 < N; ++i)
+      if (s[i] == '\n' || s[i] == '\r' || s[i] == '\0') throw "a script literal holds a line break";
+  }
+  std::string_view text() const { return text_; }
+
+ private:
+  std::string_view text_;
+};
+
+// A value for one `#SBATCH --option=VALUE` line: only [A-Za-z0-9_./+,:=-], nothing sbatch
+// splits, expands (%) or ends a line at.
+class SbatchValue {
+ public:
+  const std::string& text() const { return text_; }
+
+ private:
+  explicit SbatchValue(std::string t) : text_(std::move(t)) {}
+  std::string text_;
+  friend SbatchValue sbatch_value(std::string_view s, std::string_view what);
+  friend SbatchValue sbatch_value(long long n);
+};
+// Throws ScriptRefused naming `what` ("the output folder -o ...") for any other character.
+SbatchValue sbatch_value(std::string_view s, std::string_view what);
+SbatchValue sbatch_value(long long n);
+
+// One word of a bash line, also the lines printed for a user to paste: as it is when it holds
+// only [A-Za-z0-9_./=:,+@%-], otherwise in single quotes. Control bytes (line breaks among them),
+// invalid UTF-8 and C1 controls are refused: no quoting carries them safely onto a pasted line.
+class ShellWord {
+ public:
+  const std::string& text() const { return text_; }
+
+ private:
+  explicit ShellWord(std::string t) : text_(std::move(t)) {}
+  std::string text_;
+  friend ShellWord shell_word(std::string_view s, std::string_view what);
+};
+ShellWord shell_word(std::string_view s, std::string_view what);
+inline ShellWord shell_word(long long n) { return shell_word(std::to_string(n), "a number"); }
+
+// A whole shell line: literals and shell words, in order.
+class ShellLine {
+ public:
+  template <class... P>
+  explicit ShellLine(const P&... pieces) {
+    (add(pieces), ...);
+  }
+  // `words` joined by single spaces (a command and its arguments)
+  static ShellLine command(const std::vector<ShellWord>& words);
+  const std::string& text() const { return text_; }
+
+ private:
+  void add(Lit l) { text_ += l.text(); }
+  void add(const ShellWord& w) { text_ += w.text(); }
+  std::string text_;
+};
+
+// Text for a `# ...` comment line: printable characters only (no line break ends it early).
+class CommentText {
+ public:
+  const std::string& text() const { return text_; }
+
+ private:
+  explicit CommentText(std::string t) : text_(std::move(t)) {}
+  std::string text_;
+  friend CommentText comment_text(std::string_view s, std::string_view what);
+};
+CommentText comment_text(std::string_view s, std::string_view what);
+
+// The script, one line at a time, each line from the pieces its context accepts.
+class ScriptText {
+ public:
+  template <class... P>
+  void comment(const P&... pieces) {
+    text_ += "# ";
+    (add_comment(pieces), ...);
+    text_ += '\n';
+  }
+  // "#SBATCH --option=" then the value's pieces
+  template <class... P>
+  void sbatch(Lit option, const P&... value) {
+    text_ += "#SBATCH ";
+    text_ += option.text();
+    text_ += '=';
+    (add_sbatch(value), ...);
+    text_ += '\n';
+  }
+  void shell(const ShellLine& line) { text_ += line.text() + '\n'; }
+  const std::string& text() const { return text_; }
+
+ private:
+  void add_comment(Lit l) { text_ += l.text(); }
+  void add_comment(const CommentText& c) { text_ += c.text(); }
+  void add_comment(const ShellLine& l) { text_ += l.text(); }  // shell words hold no control bytes
+  void add_comment(const SbatchValue& v) { text_ += v.text(); }
+  void add_sbatch(Lit l) { text_ += l.text(); }
+  void add_sbatch(const SbatchValue& v) { text_ += v.text(); }
+  std::string text_ = "#!/bin/bash\n";
+};
+
 struct SlurmScript {
   std::filesystem::path binary, batch_file, out_dir;  // absolute
   std::string batch_name;
@@ -34,15 +157,16 @@ struct SlurmScript {
   std::string time_limit;
   std::string time_note;  // one line on how the limit was chosen
 };
+// Throws ScriptRefused when a path or name cannot go where it must (the output folder into
+// #SBATCH lines, the binary and batch file into the shell line).
 std::string slurm_script_text(const SlurmScript& s);
 
 // The shard count of a script slurm_script_text wrote, or 0 when the text is not one.
 int slurm_script_shards(const std::string& script_text);
 
-// `sbatch --array=TASK SCRIPT`: runs array task TASK alone (a failed or timed-out task again).
-std::string slurm_resubmit_command(const std::filesystem::path& script, const std::string& task);
-
-// s quoted for a POSIX shell when it holds anything but [A-Za-z0-9_./=:,+-].
-std::string shell_word(const std::string& s);
+// `sbatch SCRIPT`, and `sbatch --array=TASK SCRIPT`: runs array task TASK alone (a failed or
+// timed-out task again). Throw ScriptRefused for a path a shell line cannot carry.
+ShellLine slurm_submit_command(const std::filesystem::path& script);
+ShellLine slurm_resubmit_command(const std::filesystem::path& script, const std::string& task);
 
 }  // namespace battswarm
