@@ -215,7 +215,7 @@ int cmd_slurm(const Args& args) {
     std::printf("wrote %s (%zu runs, %d array tasks, -j %d, time limit %s)\n", script.c_str(), spec.runs.size(), array,
                 cpus, s.time_note.c_str());
     std::printf("submit:   %s\n", submit.text().c_str());
-    std::printf("resubmit: %s   (task K alone, after it failed or timed out)\n", resubmit.text().c_str());
+    std::printf("resubmit: %s   # task K alone, after it failed or timed out\n", resubmit.text().c_str());
     std::printf("then:     %s\n", ShellLine::command(merge_words).text().c_str());
   } catch (const SlurmRefused& e) {
     std::fprintf(stderr, "battswarm slurm: %s\n", e.what());

@@ -138,8 +138,8 @@ bool printable_utf8(std::string_view s) {
 
 SbatchValue sbatch_value(std::string_view s, std::string_view what) {
   // sbatch reads these lines itself: no quoting, % expanded in --output, # may start a comment
-  if (s.empty() || !in_set(s, std::string(kAlnum) + "_./+,:=-"))
-    refuse(what, "an #SBATCH line", s, "only letters, digits and _ . / + , : = -");
+  if (s.empty() || s[0] == '-' || !in_set(s, std::string(kAlnum) + "_./+,:=-"))
+    refuse(what, "an #SBATCH line", s, "only letters, digits and _ . / + , : = -, and no - first");
   return SbatchValue(std::string(s));
 }
 

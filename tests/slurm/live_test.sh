@@ -272,7 +272,7 @@ grep -q "^shard 3: incomplete: 0 failed, 3 not finished of 3 runs" <<< "$REPORT"
 [ "$(grep -c '^shard ' <<< "$REPORT")" -eq 2 ] || fail "expected only shards 1 and 3 reported: $REPORT"
 mapfile -t RESUBMIT < <(sed -n 's/^  resubmit: //p' <<< "$REPORT")
 [ "${#RESUBMIT[@]}" -eq 2 ] || fail "expected two resubmit commands: $REPORT"
-[ "${RESUBMIT[0]}" = "$(printed "$SLURM_TXT" resubmit: | sed 's/=K /=1 /; s/   (.*//')" ] ||
+[ "${RESUBMIT[0]}" = "$(printed "$SLURM_TXT" resubmit: | sed 's/=K /=1 /; s/   #.*//')" ] ||
   fail "merge's resubmit command '${RESUBMIT[0]}' is not the one battswarm slurm printed"
 log "merge named shards 1 and 3: ${RESUBMIT[*]}"
 
