@@ -305,84 +305,93 @@ int cmd_merge(const Args& args) {
     std::map<std::string, size_t> index_of;
     for (size_t i = 0; i < parsed.rows.size(); ++i) index_of[parsed.rows[i][0]] = i;
 
-    // OUT: checked before anything is created in it, locked, then checked again
-    check_output(out, dirs);
     std::error_code ec;
+    // OUT's own files, and what each shard gives checked against the others and against OUT
+    const auto check_out_files = [&] {
+      std::string old;
+      if (read_text_if_exists(out / "version.yaml", old))
+        check_same_version(out / "version.yaml", old, version,
+                           "as in the merged folders' version.yaml; merge into a folder of the same build");
+      if (read_text_if_exists(out / kResolvedFile, old)) {
+        if (old != digest)
+          throw MergeRefused((out / kResolvedFile).string() + " differs from the merged folders' " + kResolvedFile +
+                             ": OUT holds this batch resolved to other configs; merge into another folder");
+      } else {
+        for (const char* f : {"batch.yaml", "manifest.csv", "runs", "configs"})
+          if (fs::exists(out / f, ec))
+            throw MergeRefused(out.string() + ": a batch folder without " + kResolvedFile +
+                               " (its runs' resolved configs cannot be checked); merge into another folder");
+      }
+      if (read_text_if_exists(out / "batch.yaml", old) && old != batch)
+        throw MergeRefused((out / "batch.yaml").string() + " differs from the merged folders' batch.yaml");
+      if (read_text_if_exists(out / "manifest.csv", old) && old != manifest)
+        throw MergeRefused((out / "manifest.csv").string() + " differs from the merged folders' manifest.csv");
+    };
+    const auto make_plan = [&] {
+      Plan plan;
+      for (const fs::path& d : dirs) {
+        if (same_folder(d, out)) continue;
+        if (fs::is_directory(d / "configs", ec))
+          for (const auto& e : fs::directory_iterator(d / "configs")) {
+            const std::string name = e.path().filename().string();
+            const size_t digits = name.find_first_not_of("0123456789");
+            if (digits == 0 || digits == std::string::npos || name.substr(digits) != ".yaml") continue;  // temporaries
+            if (!fs::is_regular_file(e.symlink_status()))
+              throw MergeRefused(e.path().string() + ": not a regular file (expected a run's resolved config)");
+            for (const fs::path& have : {out / "configs" / name, plan.configs.count(name) ? plan.configs[name] : fs::path()})
+              if (!have.empty() && fs::exists(have, ec) && !same_bytes(have, e.path()))
+                throw MergeRefused(have.string() + " differs from " + e.path().string() +
+                                   " (expected the same resolved config; a file cut short? delete " + have.string() +
+                                   " and merge again)");
+            plan.configs.emplace(name, e.path());
+          }
+        if (!fs::is_directory(d / "runs", ec)) continue;
+        for (const auto& e : fs::directory_iterator(d / "runs")) {
+          const std::string name = e.path().filename().string();
+          if (fs::is_directory(e.symlink_status()) && index_of.count(name)) {
+            if (const std::string problem = finished_run_problem(e.path()); !problem.empty()) {
+              plan.not_copied.push_back(problem);
+              continue;
+            }
+            // the run ran its shard's resolved config, byte for byte
+            const fs::path ran = e.path() / "config.yaml", given = d / "configs" / config_name(index_of[name]);
+            std::string ran_text, given_text;
+            if (!read_text_if_exists(ran, ran_text) || !read_text_if_exists(given, given_text)) {
+              plan.not_copied.push_back((read_text_if_exists(ran, ran_text) ? given : ran).string() +
+                                        ": missing; delete " + e.path().string() + " to run it again");
+              continue;
+            }
+            if (ran_text != given_text)
+              throw MergeRefused(ran.string() + " differs from " + given.string() +
+                                 " (the run did not run its batch's resolved config; delete " + e.path().string() +
+                                 " to run it again)");
+            for (const fs::path& have : {out / "runs" / name, plan.runs.count(name) ? plan.runs[name] : fs::path()})
+              if (!have.empty() && fs::is_directory(have, ec))
+                if (const std::string diff = run_difference(have, e.path()); !diff.empty())
+                  throw MergeRefused("two copies of run " + name + " differ: " + diff +
+                                     " (expected the same bytes; delete the damaged one and merge again)");
+            plan.runs.emplace(name, e.path());
+          } else if (name.ends_with(".failed") && index_of.count(name.substr(0, name.size() - 7)) &&
+                     fs::is_regular_file(e.symlink_status())) {
+            plan.failed.emplace(name.substr(0, name.size() - 7), e.path());
+          }
+        }
+      }
+      return plan;
+    };
+    // everything is checked before OUT is created or locked (a refusal writes nothing), then again
+    // under the lock, when nobody else writes there
+    check_output(out, dirs);
+    check_out_files();
+    make_plan();
     if (!fs::exists(out, ec)) {
       fs::create_directories(out, ec);
       if (ec) throw std::runtime_error("cannot create " + out.string() + ": " + ec.message());
     }
     FolderLock lock(out, "merge");
     check_output(out, dirs);
-    std::string old;
-    if (read_text_if_exists(out / "version.yaml", old))
-      check_same_version(out / "version.yaml", old, version,
-                         "as in the merged folders' version.yaml; merge into a folder of the same build");
-    if (read_text_if_exists(out / kResolvedFile, old)) {
-      if (old != digest)
-        throw MergeRefused((out / kResolvedFile).string() + " differs from the merged folders' " + kResolvedFile +
-                           ": OUT holds this batch resolved to other configs; merge into another folder");
-    } else {
-      for (const char* f : {"batch.yaml", "manifest.csv", "runs", "configs"})
-        if (fs::exists(out / f, ec))
-          throw MergeRefused(out.string() + ": a batch folder without " + kResolvedFile +
-                             " (its runs' resolved configs cannot be checked); merge into another folder");
-    }
-    if (read_text_if_exists(out / "batch.yaml", old) && old != batch)
-      throw MergeRefused((out / "batch.yaml").string() + " differs from the merged folders' batch.yaml");
-    if (read_text_if_exists(out / "manifest.csv", old) && old != manifest)
-      throw MergeRefused((out / "manifest.csv").string() + " differs from the merged folders' manifest.csv");
-
-    // what each shard gives, each piece checked against the others and against OUT
-    Plan plan;
-    for (const fs::path& d : dirs) {
-      if (same_folder(d, out)) continue;
-      if (fs::is_directory(d / "configs", ec))
-        for (const auto& e : fs::directory_iterator(d / "configs")) {
-          const std::string name = e.path().filename().string();
-          const size_t digits = name.find_first_not_of("0123456789");
-          if (digits == 0 || digits == std::string::npos || name.substr(digits) != ".yaml") continue;  // temporaries
-          if (!fs::is_regular_file(e.symlink_status()))
-            throw MergeRefused(e.path().string() + ": not a regular file (expected a run's resolved config)");
-          for (const fs::path& have : {out / "configs" / name, plan.configs.count(name) ? plan.configs[name] : fs::path()})
-            if (!have.empty() && fs::exists(have, ec) && !same_bytes(have, e.path()))
-              throw MergeRefused(have.string() + " differs from " + e.path().string() +
-                                 " (expected the same resolved config; a file cut short? delete " + have.string() +
-                                 " and merge again)");
-          plan.configs.emplace(name, e.path());
-        }
-      if (!fs::is_directory(d / "runs", ec)) continue;
-      for (const auto& e : fs::directory_iterator(d / "runs")) {
-        const std::string name = e.path().filename().string();
-        if (fs::is_directory(e.symlink_status()) && index_of.count(name)) {
-          if (const std::string problem = finished_run_problem(e.path()); !problem.empty()) {
-            plan.not_copied.push_back(problem);
-            continue;
-          }
-          // the run ran its shard's resolved config, byte for byte
-          const fs::path ran = e.path() / "config.yaml", given = d / "configs" / config_name(index_of[name]);
-          std::string ran_text, given_text;
-          if (!read_text_if_exists(ran, ran_text) || !read_text_if_exists(given, given_text)) {
-            plan.not_copied.push_back((read_text_if_exists(ran, ran_text) ? given : ran).string() +
-                                      ": missing; delete " + e.path().string() + " to run it again");
-            continue;
-          }
-          if (ran_text != given_text)
-            throw MergeRefused(ran.string() + " differs from " + given.string() +
-                               " (the run did not run its batch's resolved config; delete " + e.path().string() +
-                               " to run it again)");
-          for (const fs::path& have : {out / "runs" / name, plan.runs.count(name) ? plan.runs[name] : fs::path()})
-            if (!have.empty() && fs::is_directory(have, ec))
-              if (const std::string diff = run_difference(have, e.path()); !diff.empty())
-                throw MergeRefused("two copies of run " + name + " differ: " + diff +
-                                   " (expected the same bytes; delete the damaged one and merge again)");
-          plan.runs.emplace(name, e.path());
-        } else if (name.ends_with(".failed") && index_of.count(name.substr(0, name.size() - 7)) &&
-                   fs::is_regular_file(e.symlink_status())) {
-          plan.failed.emplace(name.substr(0, name.size() - 7), e.path());
-        }
-      }
-    }
+    check_out_files();
+    const Plan plan = make_plan();
 
     // written: each file under a temporary name, then renamed
     const auto write_if_absent = [&](const fs::path& file, const std::string& text) {

@@ -36,9 +36,10 @@ struct Snapshot {
 };
 
 // `dir` may be written by slurm: absent (created), empty, or a batch folder of this batch.
-void prepare_batch_folder(const fs::path& dir, const std::string& what) {
+void prepare_batch_folder(const fs::path& dir, const std::string& what, bool create) {
   switch (folder_kind(dir)) {
     case FolderKind::Absent: {
+      if (!create) return;
       std::error_code ec;
       fs::create_directories(dir, ec);
       if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
@@ -55,36 +56,63 @@ void prepare_batch_folder(const fs::path& dir, const std::string& what) {
   }
 }
 
-// A file the folder must hold with exactly this text: written if absent (temp, then rename), refused if different.
-void ensure_same(const fs::path& file, const std::string& text, const std::string& what, bool sync = true) {
+// A file the folder must hold with exactly this text: refused if different, else written if
+// absent (temp, then rename) unless only checking.
+void ensure_same(const fs::path& file, const std::string& text, const std::string& what, bool write, bool sync = true) {
   std::string old;
   if (read_text_if_exists(file, old)) {
     if (old != text) throw SlurmRefused(file.string() + ": " + what + "; use another -o folder");
     return;
   }
-  write_text_atomic(file, text, sync);
+  if (write) write_text_atomic(file, text, sync);
 }
 
-// The batch as submitted, in a locked folder: the build, the digest of the resolved configs, the
-// batch file's text, the manifest, and (for a shard) the resolved config of each of its runs,
-// which is what its task's workers run; `battswarm batch` refuses a folder whose files differ.
-void write_snapshot(const fs::path& dir, const Snapshot& snap, const BatchSpec& spec, const Shard* shard) {
-  ensure_version_record(dir);
+// The batch as submitted: the build, the digest of the resolved configs, the batch file's text,
+// the manifest, and (for a shard) the resolved config of each of its runs, which is what its
+// task's workers run; `battswarm batch` refuses a folder whose files differ. With write=false
+// only checks what the folder already holds (before its lock is taken, so a refusal writes nothing).
+void write_snapshot(const fs::path& dir, const Snapshot& snap, const BatchSpec& spec, const Shard* shard, bool write) {
+  if (write) {
+    ensure_version_record(dir);
+  } else if (std::string found; read_text_if_exists(dir / "version.yaml", found)) {
+    check_same_version(dir / "version.yaml", found, version_record(),
+                       "this build's; submit with the build that wrote the folder, or use another -o folder");
+  }
   ensure_same(dir / kResolvedFile, snap.resolved,
-              "the folder holds this batch resolved to other configs (did its base change since?)");
+              "the folder holds this batch resolved to other configs (did its base change since?)", write);
   ensure_same(dir / "batch.yaml", snap.batch_text,
-              "the folder holds a different batch (batch.yaml differs from " + snap.batch_path + ")");
-  ensure_same(dir / "manifest.csv", snap.manifest, "the folder holds a different batch's manifest");
+              "the folder holds a different batch (batch.yaml differs from " + snap.batch_path + ")", write);
+  ensure_same(dir / "manifest.csv", snap.manifest, "the folder holds a different batch's manifest", write);
   if (!shard) return;
   std::error_code ec;
-  fs::create_directories(dir / "configs", ec);
+  if (write) fs::create_directories(dir / "configs", ec);
   if (ec) throw std::runtime_error("cannot create " + (dir / "configs").string() + ": " + ec.message());
   for (const BatchRun& r : spec.runs) {
     if (!shard->contains(r.index)) continue;
     char name[32];
     std::snprintf(name, sizeof name, "%06d.yaml", r.index);  // as `batch` names it
     ensure_same(dir / "configs" / name, dump_run_config(r.config),
-                "run " + r.id + "'s resolved config differs (did the base change since the folder was written?)", false);
+                "run " + r.id + "'s resolved config differs (did the base change since the folder was written?)", write,
+                false);
+  }
+}
+
+// Refuses, before anything is written, a layout the folders cannot take.
+void check_layout(const fs::path& out, const Snapshot& snap, const BatchSpec& spec, int array) {
+  prepare_batch_folder(out, "the output folder of `battswarm slurm`", false);
+  std::string old_script;
+  const fs::path script = out / "slurm.sbatch";
+  if (read_text_if_exists(script, old_script))
+    if (const int old = slurm_script_shards(old_script); old > 0 && old != array)
+      throw SlurmRefused(script.string() + " lays the batch out in " + std::to_string(old) + " shards (got --array " +
+                         std::to_string(array) + ", expected " + std::to_string(old) +
+                         ": its shard folders hold runs by that layout; or use another -o folder)");
+  write_snapshot(out, snap, spec, nullptr, false);
+  for (int k = 0; k < array; ++k) {
+    const fs::path dir = shard_dir(out, k);
+    prepare_batch_folder(dir, "a shard folder", false);
+    const Shard shard{k, array};
+    write_snapshot(dir, snap, spec, &shard, false);
   }
 }
 
@@ -189,27 +217,20 @@ int cmd_slurm(const Args& args) {
   }
   try {
     const Snapshot snap{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)};
+    check_layout(s.out_dir, snap, spec, array);
     // the output folder becomes a batch folder of this batch (merge's default output)
-    prepare_batch_folder(s.out_dir, "the output folder of `battswarm slurm`");
+    prepare_batch_folder(s.out_dir, "the output folder of `battswarm slurm`", true);
     FolderLock lock(s.out_dir, "slurm");
-    const FolderKind kind = folder_kind(s.out_dir);
-    if (kind != FolderKind::Empty && kind != FolderKind::Batch)
-      throw SlurmRefused(s.out_dir.string() + ": the folder changed while it was locked; run this again");
+    check_layout(s.out_dir, snap, spec, array);  // again, now that nobody else writes here
     const fs::path script = s.out_dir / "slurm.sbatch";
-    std::string old_script;
-    if (read_text_if_exists(script, old_script))
-      if (const int old = slurm_script_shards(old_script); old > 0 && old != array)
-        throw SlurmRefused(script.string() + " lays the batch out in " + std::to_string(old) + " shards (got --array " +
-                           std::to_string(array) + ", expected " + std::to_string(old) +
-                           ": its shard folders hold runs by that layout; or use another -o folder)");
-    write_snapshot(s.out_dir, snap, spec, nullptr);
+    write_snapshot(s.out_dir, snap, spec, nullptr, true);
     // each task's shard folder holds what it must run: the resolved configs of its runs
     for (int k = 0; k < array; ++k) {
       const fs::path dir = shard_dir(s.out_dir, k);
-      prepare_batch_folder(dir, "a shard folder");
+      prepare_batch_folder(dir, "a shard folder", true);
       FolderLock shard_lock(dir, "slurm");
       const Shard shard{k, array};
-      write_snapshot(dir, snap, spec, &shard);
+      write_snapshot(dir, snap, spec, &shard, true);
     }
     write_text_atomic(script, script_text);
     std::printf("wrote %s (%zu runs, %d array tasks, -j %d, time limit %s)\n", script.c_str(), spec.runs.size(), array,
