@@ -187,9 +187,12 @@ void check_input(const fs::path& d) {
     case FolderKind::Empty:
       throw MergeRefused(d.string() + ": the folder is empty (" + expected + ")");
     case FolderKind::Other:
-      if (fs::exists(d / "version.yaml", ec))
+      if (std::string found; read_text_if_exists(d / "version.yaml", found)) {
+        // a record of another build, or one without the line this program writes first
+        check_same_version(d / "version.yaml", found, version_record(), "this build's; merge shards of one build only");
         config_fail({(d / "version.yaml").string(), 1, 1}, "",
                     "not written by battswarm (expected the record of the build that started a batch folder)");
+      }
       if (fs::exists(d / "batch.yaml", ec))
         config_fail({(d / "version.yaml").string(), 1, 1}, "",
                     "no such file: the folder was written by a battswarm that recorded no version "
