@@ -176,12 +176,14 @@ node_idle() {
 wait_for "node $NODE to be idle" node_idle
 log "cluster up: munged ${PID[munged]}, slurmctld ${PID[slurmctld]} (port $CTLD_PORT), slurmd ${PID[slurmd]} (port $SLURMD_PORT), $CPUS CPUs"
 
-# the batch: 12 short runs (a few seconds of CPU in all), 3 per array task
+# the batch: 12 short runs (a few seconds of CPU in all), 3 per array task, under a folder whose
+# name a shell would split and run: the script must carry it quoted, and run nothing of it
 STEP="running the batch locally"
-mkdir -p "$T/batch" "$T/elsewhere"
-printf 'swarm: {size: 4}\nstop: {time_limit_s: 60}\n' > "$T/batch/base.yaml"
-printf 'name: live\nbase: base.yaml\nsweep:\n  method: [null, baseline]\n  swarm.size: [2, 6]\nseeds: 3\n' > "$T/batch/live.yaml"
-"$BIN" batch "$T/batch/live.yaml" -j 2 -o "$T/local" 2> "$T/local.log" || fail "$(tail -n 5 "$T/local.log")"
+BATCH="$T/my batch 'q' \$(touch PWNED);x"
+mkdir -p "$BATCH" "$T/elsewhere"
+printf 'swarm: {size: 4}\nstop: {time_limit_s: 60}\n' > "$BATCH/base.yaml"
+printf 'name: live\nbase: base.yaml\nsweep:\n  method: [null, baseline]\n  swarm.size: [2, 6]\nseeds: 3\n' > "$BATCH/live.yaml"
+"$BIN" batch "$BATCH/live.yaml" -j 2 -o "$T/local" 2> "$T/local.log" || fail "$(tail -n 5 "$T/local.log")"
 [ "$(grep -c ',ok,' "$T/local/runs.csv")" -eq 12 ] || fail "expected 12 ok runs in $T/local/runs.csv"
 
 # the first printed line that starts with $2, without that prefix
@@ -215,7 +217,7 @@ same_as_local() {
 }
 
 STEP="submitting the array"
-(cd "$T/batch" && "$BIN" slurm live.yaml --array 4 -j 1 -o ../cluster) > "$T/slurm.txt" || fail "battswarm slurm failed"
+(cd "$BATCH" && "$BIN" slurm live.yaml --array 4 -j 1 -o ../cluster) > "$T/slurm.txt" || fail "battswarm slurm failed"
 SLURM_TXT=$(cat "$T/slurm.txt")
 SCRIPT="$T/cluster/slurm.sbatch"
 grep -q "^#SBATCH --cpus-per-task=1$" "$SCRIPT" || fail "no --cpus-per-task=1 in $SCRIPT"
@@ -251,7 +253,7 @@ esac
 exec "$BIN" "\$@"
 EOF
 chmod +x "$T/fail.sh"
-(cd "$T/batch" && "$BIN" slurm live.yaml --array 4 -j 1 -o ../recover) > "$T/slurm.txt" || fail "battswarm slurm failed"
+(cd "$BATCH" && "$BIN" slurm live.yaml --array 4 -j 1 -o ../recover) > "$T/slurm.txt" || fail "battswarm slurm failed"
 SLURM_TXT=$(cat "$T/slurm.txt")
 JOB=$(BATTSWARM_WORKER="$T/fail.sh" submit "$(printed "$SLURM_TXT" submit:)")
 wait_for "job $JOB to end" job_ended "$JOB"
@@ -287,4 +289,5 @@ done
 (cd "$T/elsewhere" && eval "$MERGE") 2> "$T/merge.txt" || fail "merge after resubmission failed: $(cat "$T/merge.txt")"
 same_as_local "$T/recover"
 log "after resubmission the merge equals the local batch"
+[ -z "$(find "$T" -name PWNED)" ] || fail "a folder name ran as a command: $(find "$T" -name PWNED)"
 STEP="stopping the cluster"
