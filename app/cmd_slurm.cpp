@@ -1,5 +1,6 @@
 // battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]: writes DIR/slurm.sbatch, a
 // job array whose task K runs shard K/N of the batch into DIR/shard-K (docs/cluster.md).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -29,6 +30,11 @@ struct SlurmRefused : std::runtime_error {
 };
 
 fs::path shard_dir(const fs::path& out, int k) { return out / ("shard-" + std::to_string(k)); }
+
+// Tasks from the run count on have no run: no folder is written for them, and none is merged.
+int shards_with_runs(const BatchSpec& spec, int array) {
+  return static_cast<int>(std::min(spec.runs.size(), static_cast<size_t>(array)));
+}
 
 // What a folder of this batch must hold, as read and resolved at submission.
 struct Snapshot {
@@ -108,7 +114,7 @@ void check_layout(const fs::path& out, const Snapshot& snap, const BatchSpec& sp
                          std::to_string(array) + ", expected " + std::to_string(old) +
                          ": its shard folders hold runs by that layout; or use another -o folder)");
   write_snapshot(out, snap, spec, nullptr, false);
-  for (int k = 0; k < array; ++k) {
+  for (int k = 0; k < shards_with_runs(spec, array); ++k) {
     const fs::path dir = shard_dir(out, k);
     prepare_batch_folder(dir, "a shard folder", false);
     const Shard shard{k, array};
@@ -207,7 +213,7 @@ int cmd_slurm(const Args& args) {
     const std::string out_what = "the output folder (-o)";
     merge_words = {shell_word("battswarm", "the program"), shell_word("merge", "the verb"), shell_word("-o", "-o"),
                    shell_word(s.out_dir.string(), out_what)};
-    for (int i = 0; i < array; ++i) merge_words.push_back(shell_word(shard_dir(s.out_dir, i).string(), out_what));
+    for (int i = 0; i < shards_with_runs(spec, array); ++i) merge_words.push_back(shell_word(shard_dir(s.out_dir, i).string(), out_what));
   } catch (const ScriptRefused& e) {
     std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
     return 2;
@@ -225,7 +231,7 @@ int cmd_slurm(const Args& args) {
     const fs::path script = s.out_dir / "slurm.sbatch";
     write_snapshot(s.out_dir, snap, spec, nullptr, true);
     // each task's shard folder holds what it must run: the resolved configs of its runs
-    for (int k = 0; k < array; ++k) {
+    for (int k = 0; k < shards_with_runs(spec, array); ++k) {
       const fs::path dir = shard_dir(s.out_dir, k);
       prepare_batch_folder(dir, "a shard folder", true);
       FolderLock shard_lock(dir, "slurm");
