@@ -24,6 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// An error message as one line: paths from the command line may hold line breaks.
+std::string one_line(const std::string& message) { return message_text(message, size_t(1) << 20); }
+
 // Bad input: a one-line error and exit code 2.
 struct MergeRefused : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -252,7 +255,7 @@ int cmd_merge(const Args& args) {
       }
       out = args[++i];
     } else if (!args[i].empty() && args[i][0] == '-') {
-      std::fprintf(stderr, "battswarm merge: unknown option '%s'\n", args[i].c_str());
+      std::fprintf(stderr, "battswarm merge: unknown option '%s'\n", one_line(args[i]).c_str());
       return 2;
     } else {
       dirs.push_back(args[i]);
@@ -268,7 +271,7 @@ int cmd_merge(const Args& args) {
     for (const fs::path& d : dirs)
       if (fs::absolute(d).lexically_normal().parent_path() != parent) {
         std::fprintf(stderr, "battswarm merge: %s and %s are not in one folder; name the output with -o OUT\n",
-                     dirs[0].c_str(), d.c_str());
+                     one_line(dirs[0].string()).c_str(), one_line(d.string()).c_str());
         return 2;
       }
     out = parent;
@@ -451,13 +454,13 @@ int cmd_merge(const Args& args) {
     report_unfinished(out, dirs, parsed, table);
     return table.failed + table.missing > 0 ? 1 : 0;
   } catch (const MergeRefused& e) {
-    std::fprintf(stderr, "battswarm merge: %s\n", e.what());
+    std::fprintf(stderr, "battswarm merge: %s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const ConfigError& e) {  // folders of different builds (version.yaml)
-    std::fprintf(stderr, "%s\n", e.what());
+    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {  // FolderBusy, a full disk, an unreadable shard
-    std::fprintf(stderr, "battswarm merge: %s\n", e.what());
+    std::fprintf(stderr, "battswarm merge: %s\n", one_line(e.what()).c_str());
     return 1;
   }
 }

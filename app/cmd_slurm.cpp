@@ -18,6 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// An error message as one line: paths from the command line may hold line breaks.
+std::string one_line(const std::string& message) { return message_text(message, size_t(1) << 20); }
+
 bool positive_int(const std::string& s, int& out) {
   if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos) return false;
   out = std::stoi(s);
@@ -138,7 +141,7 @@ int cmd_slurm(const Args& args) {
       int& target = a == "--array" ? array : cpus;
       if (!positive_int(args[++i], target)) {
         std::fprintf(stderr, "battswarm slurm: %s: expected an integer >= 1 (got \"%s\")\n", a.c_str(),
-                     args[i].c_str());
+                     one_line(args[i]).c_str());
         return 2;
       }
     } else if ((a == "-o" || a == "--out") && has_value) {
@@ -149,16 +152,16 @@ int cmd_slurm(const Args& args) {
         std::fprintf(stderr,
                      "battswarm slurm: --time: expected a Slurm time limit, e.g. 90, 2:00:00 or 1-12:00:00 "
                      "(got \"%s\")\n",
-                     time_limit.c_str());
+                     one_line(time_limit).c_str());
         return 2;
       }
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s'\n", a.c_str());
+      std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s'\n", one_line(a).c_str());
       return 2;
     } else if (batch_path.empty()) {
       batch_path = a;
     } else {
-      std::fprintf(stderr, "battswarm slurm: unexpected argument '%s'\n", a.c_str());
+      std::fprintf(stderr, "battswarm slurm: unexpected argument '%s'\n", one_line(a).c_str());
       return 2;
     }
   }
@@ -175,13 +178,13 @@ int cmd_slurm(const Args& args) {
     if (read_text(batch_path) != batch_text)
       throw SlurmRefused(batch_path + ": the file changed while it was read; run this again");
   } catch (const ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const SlurmRefused& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 1;
   }
   if (out.empty()) out = fs::path("out") / fs::path(batch_path).stem();
@@ -215,10 +218,10 @@ int cmd_slurm(const Args& args) {
                    shell_word(s.out_dir.string(), out_what)};
     for (int i = 0; i < shards_with_runs(spec, array); ++i) merge_words.push_back(shell_word(shard_dir(s.out_dir, i).string(), out_what));
   } catch (const ScriptRefused& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 1;
   }
   try {
@@ -245,13 +248,13 @@ int cmd_slurm(const Args& args) {
     std::printf("resubmit: %s   # task K alone, after it failed or timed out\n", resubmit.text().c_str());
     std::printf("then:     %s\n", ShellLine::command(merge_words).text().c_str());
   } catch (const SlurmRefused& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const ConfigError& e) {  // a folder of another build (version.yaml)
-    std::fprintf(stderr, "%s\n", e.what());
+    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {  // FolderBusy, a full disk, an unwritable folder
-    std::fprintf(stderr, "battswarm slurm: %s\n", e.what());
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 1;
   }
   return 0;

@@ -99,3 +99,7 @@ cases:
     run: [merge, -o, m, cl/shard-0]
     message: "battswarm merge: m/configs/000001.yaml differs from cl/shard-0/configs/000001.yaml (expected the same resolved config; a file cut short? delete m/configs/000001.yaml and merge again)"
     unchanged: [m/runs, m/runs.csv, m/configs]
+  - name: merge_shard_named_with_a_newline  # the message stays one line
+    run: [merge, -o, m, "a\nb"]
+    message: "battswarm merge: a\\nb: no such folder (expected a shard folder written by battswarm batch)"
+    absent: [m]
