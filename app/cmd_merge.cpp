@@ -95,7 +95,7 @@ std::string run_difference(const fs::path& a, const fs::path& b) {
 // Copies a run folder's regular files under a temporary name, then renames it: OUT never holds
 // half a run, and a copy cut short (a full disk) is removed.
 void copy_run(const fs::path& from, const fs::path& to) {
-  const fs::path tmp = to.string() + ".tmp-merge-" + std::to_string(::getpid());
+  const fs::path tmp = to.string() + ".tmp-merge";  // one name: OUT is locked, and a killed merge's is found again
   std::error_code ec;
   fs::remove_all(tmp, ec);
   try {
@@ -112,6 +112,45 @@ void copy_run(const fs::path& from, const fs::path& to) {
     fs::remove_all(tmp, ec);
     throw;
   }
+}
+
+// "NAME.tmp-PID" for this NAME: what write_text_atomic leaves when it is killed.
+bool temporary_of(const std::string& file, const std::string& name) {
+  const std::string prefix = name + ".tmp-";
+  return file.size() > prefix.size() && file.starts_with(prefix) &&
+         file.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+}
+
+// The temporaries a killed merge leaves in OUT, matched exactly against the names it makes: a run
+// id or a user's file may hold ".tmp-" and is never one.
+std::vector<fs::path> merge_temporaries(const fs::path& out, const Manifest& manifest) {
+  std::set<std::string> ids, configs;
+  for (size_t i = 0; i < manifest.rows.size(); ++i) {
+    ids.insert(manifest.rows[i][0]);
+    configs.insert(config_name(i));
+  }
+  std::vector<fs::path> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out / "runs", ec)) {
+    const std::string n = e.path().filename().string();
+    const size_t dot = n.find(".failed.tmp-");
+    if ((n.ends_with(".tmp-merge") && ids.count(n.substr(0, n.size() - 10))) ||
+        (dot != std::string::npos && ids.count(n.substr(0, dot)) && temporary_of(n, n.substr(0, dot) + ".failed")))
+      found.push_back(e.path());
+  }
+  for (const auto& e : fs::directory_iterator(out / "configs", ec)) {
+    const std::string n = e.path().filename().string();
+    if (const size_t at = n.find(".tmp-"); at != std::string::npos && configs.count(n.substr(0, at)) &&
+                                          temporary_of(n, n.substr(0, at)))
+      found.push_back(e.path());
+  }
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    const std::string n = e.path().filename().string();
+    for (const char* own : {"version.yaml", kResolvedFile, "batch.yaml", "manifest.csv", "runs.csv", "jobs.log",
+                            "provenance.json"})
+      if (temporary_of(n, own)) found.push_back(e.path());
+  }
+  return found;
 }
 
 // The slurm.sbatch that laid the shards out (beside them, or in OUT) and its shard count.
@@ -411,9 +450,7 @@ int cmd_merge(const Args& args) {
     fs::create_directories(out / "runs");
     fs::create_directories(out / "configs");
     // what a merge killed mid-way left (we hold the lock: nobody else writes here)
-    for (const fs::path& dir : {out, out / "runs", out / "configs"})
-      for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove_all(e.path());
+    for (const fs::path& t : merge_temporaries(out, parsed)) fs::remove_all(t);
     for (const auto& [name, from] : plan.configs)
       if (!fs::exists(out / "configs" / name, ec)) write_text_atomic(out / "configs" / name, read_text(from), false);
     int copied = 0;

@@ -203,6 +203,18 @@ TEST_F(MergeSafety, AMergeKilledMidWayLeavesNothingHalfWritten) {
   }
 }
 
+TEST_F(MergeSafety, ARunWhoseIdLooksLikeATemporaryIsKept) {
+  write_file(dir / "b.yaml", "base: base.yaml\nsweep:\n  render.dir: [a.tmp-1, b]\nseeds: 1\n");
+  shard("b.yaml", 0, "s0");
+  shard("b.yaml", 1, "s1");
+  ASSERT_EQ(merge({"-o", "m", "s0", "s1"}).exit_code, 0);
+  ASSERT_TRUE(fs::is_directory(dir / "m/runs/render.dir=a.tmp-1,seed=0"));
+  const Result again = merge({"-o", "m", "s0", "s1"});
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("0 runs copied; 2 ok"), std::string::npos) << again.output;
+  EXPECT_TRUE(fs::is_directory(dir / "m/runs/render.dir=a.tmp-1,seed=0"));
+}
+
 TEST_F(MergeSafety, AnOutputBeingWrittenIsRefused) {
   shard("b.yaml", 0, "s0");
   fs::create_directories(dir / "m");
