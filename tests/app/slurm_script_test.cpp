@@ -375,7 +375,7 @@ TEST_F(SlurmArray, ATaskRunsWhatWasSubmittedOrRefuses) {
   write_file(dir / "cfg/base.yaml", "swarm: {size: 4}\nstop: {time_limit_s: 31}\n");
   EXPECT_NE(run_task(0), 0);
   EXPECT_FALSE(fs::exists(dir / "cluster/shard-0/jobs.log"));
-  EXPECT_TRUE(fs::is_empty(dir / "cluster/shard-0/runs"));
+  EXPECT_TRUE(!fs::exists(dir / "cluster/shard-0/runs") || fs::is_empty(dir / "cluster/shard-0/runs"));
   // so does one whose batch file was edited
   write_file(dir / "cfg/base.yaml", "swarm: {size: 4}\nstop: {time_limit_s: 30}\n");
   write_file(dir / "cfg/tiny.yaml", read_file(dir / "cfg/tiny.yaml") + "# edited\n");
