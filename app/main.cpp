@@ -63,7 +63,8 @@ const Verb kVerbs[] = {
     {"slurm", battswarm::cmd_slurm, "slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]   write an sbatch array script",
      "Writes DIR/slurm.sbatch: a Slurm job array whose task K runs shard K/N into DIR/shard-K.\n"
      "  --array N         array tasks (shards)\n"
-     "  -o, --out DIR     the folder (default: out/<name of BATCH.yaml without .yaml>)\n"
+     "  -o, --out DIR     the folder (default: out/<name of BATCH.yaml without .yaml>); its path\n"
+     "                    goes into #SBATCH lines: letters, digits and _ . / + , : = - only\n"
      "  -j, --cpus C      CPUs per task (--cpus-per-task), workers per shard (default 4)\n"
      "  --time T          the tasks' time limit (default: estimated from the batch's run cost)\n"
      "Prints the sbatch command, and the one that resubmits a failed task K (docs/cluster.md)."},
