@@ -371,6 +371,11 @@ int cmd_merge(const Args& args) {
         throw MergeRefused((out / "batch.yaml").string() + " differs from the merged folders' batch.yaml");
       if (read_text_if_exists(out / "manifest.csv", old) && old != manifest)
         throw MergeRefused((out / "manifest.csv").string() + " differs from the merged folders' manifest.csv");
+      // a run OUT holds already is whole, or nothing is merged into OUT
+      for (const auto& [id, index] : index_of)
+        if (fs::is_directory(out / "runs" / id, ec))
+          if (const std::string problem = finished_run_problem(out / "runs" / id); !problem.empty())
+            throw MergeRefused(problem);
     };
     const auto make_plan = [&] {
       Plan plan;

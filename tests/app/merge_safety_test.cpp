@@ -149,6 +149,17 @@ TEST_F(MergeSafety, WhatOutAlreadyHoldsIsVerifiedNotKept) {
   EXPECT_EQ(t.exit_code, 2) << t.output;
   EXPECT_NE(t.output.find("two copies of run method=null,seed=1 differ: "), std::string::npos) << t.output;
   EXPECT_EQ(tree_files(dir / "m", {FolderLock::kFileName}), before);
+  // a merged run cut short since is refused too, even when no shard given has it, before anything is written
+  write_file(run / "timeseries.csv", read_file(dir / "s1/runs/method=null,seed=1/timeseries.csv"));
+  write_file(run / "summary.csv", "method,swarm_size\nnull");
+  before = tree_files(dir / "m", {FolderLock::kFileName});
+  const Result d = merge({"-o", "m", "s0"});
+  EXPECT_EQ(d.exit_code, 2) << d.output;
+  EXPECT_NE(d.output.find("battswarm merge: m/runs/method=null,seed=1/summary.csv: cut short (no newline at the end); "
+                          "delete m/runs/method=null,seed=1 to run it again\n"),
+            std::string::npos)
+      << d.output;
+  EXPECT_EQ(tree_files(dir / "m", {FolderLock::kFileName}), before);
   // a shard run that did not run its shard's resolved config
   fs::remove_all(run);
   write_file(dir / "s1/runs/method=null,seed=1/config.yaml", read_file(dir / "s0/configs/000000.yaml"));
