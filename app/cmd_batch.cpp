@@ -50,9 +50,15 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Workers at once, at most: each is a process with its own world, so -j 100000 over a large batch
+// would fork that many (a fork bomb, not a faster batch); no node has more cores than this.
+constexpr int kMaxJobs = 1024;
+
 int parse_jobs(const std::string& s) {
-  if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos || std::stoi(s) < 1)
-    throw UsageError("-j: expected a number of workers >= 1 (got \"" + s + "\")");
+  if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos || std::stoi(s) < 1 ||
+      std::stoi(s) > kMaxJobs)
+    throw UsageError("-j: expected a number of workers from 1 to " + std::to_string(kMaxJobs) + " (got \"" +
+                     message_text(s) + "\")");
   return std::stoi(s);
 }
 

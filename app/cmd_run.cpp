@@ -2,6 +2,7 @@
 // headless. The run is written into a temporary sibling DIR.tmp-PID and renamed into place
 // when complete, so DIR never holds half a run or a mix of two runs.
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -41,16 +42,45 @@ struct FolderRefused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Whether dir holds a battswarm run (its provenance says so): the only kind --force replaces,
-// so that a mistyped -o never deletes a home folder or a batch.
-bool holds_a_run(const fs::path& dir) {
+// What in an earlier run's folder this program did not write ("" when nothing): --force replaces a
+// run's folder whole, so a user's file put there (or a folder that merely holds a run's
+// provenance.json) is never deleted with it.
+std::string foreign_file(const fs::path& dir) {
+  // the names `run`, `render`, `report`, `plot` and a batch's worker write into a run's folder
+  static const char* const kRunFiles[] = {"config.yaml", "provenance.json", "summary.csv", "summary.json",
+                                          "timeseries.csv", "rounds.csv", "robots.csv", "trajectory.bin",
+                                          "video.mp4", "report.md", "worker.log", ".battswarm.lock"};
+  const auto ours = [&](const fs::path& p, bool in_figures) {
+    const std::string n = p.filename().string();
+    if (in_figures)
+      return n.ends_with(".png") || n.ends_with(".svg") || n.ends_with(".pdf") || n.ends_with(".csv");
+    for (const char* k : kRunFiles)
+      if (n == k) return true;
+    if (n.starts_with("frame_") && n.ends_with(".png")) return true;
+    // what a render killed outright left staged: video.tmp-PID.mp4, .write-check.tmp-PID
+    const size_t at = n.find(".tmp-");
+    return at != std::string::npos && (n.starts_with("video.tmp-") || n.starts_with(".write-check.tmp-")) &&
+           at + 5 < n.size() && std::isdigit(static_cast<unsigned char>(n[at + 5]));
+  };
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const fs::path p = e.path();
+    if (e.is_directory(ec) && !e.is_symlink(ec) && p.filename() == "figures") {
+      for (const auto& f : fs::directory_iterator(p, ec))
+        if (!f.is_regular_file(ec) || f.is_symlink(ec) || !ours(f.path(), true)) return f.path().string();
+      continue;
+    }
+    if (!e.is_regular_file(ec) || e.is_symlink(ec) || !ours(p, false)) return p.string();
+  }
+  if (ec) return dir.string() + " (" + ec.message() + ")";
   std::string prov;
   try {
-    if (!read_text_if_exists(dir / "provenance.json", prov)) return false;
+    if (!read_text_if_exists(dir / "provenance.json", prov)) return (dir / "provenance.json").string() + " (missing)";
   } catch (const std::exception&) {
-    return false;
+    return (dir / "provenance.json").string() + " (unreadable)";
   }
-  return prov.find("\"kind\": \"run\"") != std::string::npos;
+  if (prov.find("\"kind\": \"run\"") == std::string::npos) return (dir / "provenance.json").string() + " (not a run's)";
+  return "";
 }
 
 // Checks DIR before any work: a new or empty folder, or (with --force) an earlier run.
@@ -63,10 +93,10 @@ void check_out_dir(const fs::path& dir, bool force) {
   if (!force)
     throw FolderRefused(dir.string() +
                         ": the folder is not empty (an earlier run?); give a new folder, or --force to replace it");
-  if (!holds_a_run(dir))
+  if (const std::string foreign = foreign_file(dir); !foreign.empty())
     throw FolderRefused(dir.string() +
-                        ": --force replaces only an earlier run's folder, and this one holds no run "
-                        "(no provenance.json of a run); remove it yourself or give another folder");
+                        ": --force replaces only an earlier run's folder, holding only what battswarm writes there, "
+                        "and this one holds " + foreign + "; remove it yourself or give another folder");
 }
 
 // Removes DIR.tmp-PID folders of earlier runs into DIR that died without cleaning up (kill -9):

@@ -144,6 +144,10 @@ int cmd_slurm(const Args& args) {
                      one_line(args[i]).c_str());
         return 2;
       }
+      if (&target == &cpus && cpus > 1024) {  // batch's -j limit: the task runs `batch -j C`
+        std::fprintf(stderr, "battswarm slurm: %s: expected a number of workers from 1 to 1024 (got %d)\n", a.c_str(), cpus);
+        return 2;
+      }
     } else if ((a == "-o" || a == "--out") && has_value) {
       out = args[++i];
     } else if (a == "--time" && has_value) {

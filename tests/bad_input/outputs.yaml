@@ -28,3 +28,36 @@ cases:
     run: [report, r]
     exit: 0
     message: "wrote r/report.md"
+  # run --force replaces a run's folder whole: only one that holds nothing but what battswarm writes
+  - name: force_over_a_run_with_a_users_file
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/notes.txt: "my notes\n"}
+    run: [run, base.yaml, -o, r, --force]
+    message: "battswarm run: r: --force replaces only an earlier run's folder, holding only what battswarm writes there, and this one holds r/notes.txt; remove it yourself or give another folder"
+    unchanged: [r]
+  - name: force_over_a_folder_with_a_copied_provenance
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {proj/provenance.json: "{\n  \"kind\": \"run\"\n}\n", proj/thesis.tex: "chapter\n"}
+    run: [run, base.yaml, -o, proj, --force]
+    message: "and this one holds proj/thesis.tex; remove it yourself"
+    unchanged: [proj]
+  - name: force_over_a_run_with_a_users_folder
+    setup: [[run, base.yaml, -o, r]]
+    after_setup: {r/figures/mine/data.txt: "x\n"}
+    run: [run, base.yaml, -o, r, --force]
+    message: "and this one holds r/figures/mine; remove it yourself"
+    unchanged: [r]
+  - name: force_over_a_run_with_its_report_and_figures
+    files: {full.yaml: "swarm: {size: 2}\nstop: {time_limit_s: 2}\n"}
+    setup: [[run, full.yaml, -o, r], [report, r], [plot, r]]
+    run: [run, full.yaml, -o, r, --force, --quiet]
+    exit: 0
+    lines: 0
+  - name: batch_too_many_workers
+    run: [batch, tiny.yaml, -o, out, -j, "100000"]
+    message: "battswarm batch: -j: expected a number of workers from 1 to 1024 (got \"100000\")"
+    absent: [out]
+  - name: slurm_too_many_workers
+    run: [slurm, tiny.yaml, --array, "2", -o, out, -j, "5000"]
+    message: "battswarm slurm: -j: expected a number of workers from 1 to 1024 (got 5000)"
+    absent: [out]
