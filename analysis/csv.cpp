@@ -343,7 +343,8 @@ void CsvTable::require_ascending(size_t c) const {
 }
 
 void write_text_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
+  // named by this process, so two writers of one file (two reports of a run) never share it
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
