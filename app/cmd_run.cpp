@@ -1,12 +1,15 @@
 // battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]: one simulation,
 // headless. The run is written into a temporary sibling DIR.tmp-PID and renamed into place
 // when complete, so DIR never holds half a run or a mix of two runs.
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -39,16 +42,45 @@ struct FolderRefused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Whether dir holds a battswarm run (its provenance says so): the only kind --force replaces,
-// so that a mistyped -o never deletes a home folder or a batch.
-bool holds_a_run(const fs::path& dir) {
+// What in an earlier run's folder this program did not write ("" when nothing): --force replaces a
+// run's folder whole, so a user's file put there (or a folder that merely holds a run's
+// provenance.json) is never deleted with it.
+std::string foreign_file(const fs::path& dir) {
+  // the names `run`, `render`, `report`, `plot` and a batch's worker write into a run's folder
+  static const char* const kRunFiles[] = {"config.yaml", "provenance.json", "summary.csv", "summary.json",
+                                          "timeseries.csv", "rounds.csv", "robots.csv", "trajectory.bin",
+                                          "video.mp4", "report.md", "worker.log", ".battswarm.lock"};
+  const auto ours = [&](const fs::path& p, bool in_figures) {
+    const std::string n = p.filename().string();
+    if (in_figures)
+      return n.ends_with(".png") || n.ends_with(".svg") || n.ends_with(".pdf") || n.ends_with(".csv");
+    for (const char* k : kRunFiles)
+      if (n == k) return true;
+    if (n.starts_with("frame_") && n.ends_with(".png")) return true;
+    // what a render killed outright left staged: video.tmp-PID.mp4, .write-check.tmp-PID
+    const size_t at = n.find(".tmp-");
+    return at != std::string::npos && (n.starts_with("video.tmp-") || n.starts_with(".write-check.tmp-")) &&
+           at + 5 < n.size() && std::isdigit(static_cast<unsigned char>(n[at + 5]));
+  };
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const fs::path p = e.path();
+    if (e.is_directory(ec) && !e.is_symlink(ec) && p.filename() == "figures") {
+      for (const auto& f : fs::directory_iterator(p, ec))
+        if (!f.is_regular_file(ec) || f.is_symlink(ec) || !ours(f.path(), true)) return f.path().string();
+      continue;
+    }
+    if (!e.is_regular_file(ec) || e.is_symlink(ec) || !ours(p, false)) return p.string();
+  }
+  if (ec) return dir.string() + " (" + ec.message() + ")";
   std::string prov;
   try {
-    if (!read_text_if_exists(dir / "provenance.json", prov)) return false;
+    if (!read_text_if_exists(dir / "provenance.json", prov)) return (dir / "provenance.json").string() + " (missing)";
   } catch (const std::exception&) {
-    return false;
+    return (dir / "provenance.json").string() + " (unreadable)";
   }
-  return prov.find("\"kind\": \"run\"") != std::string::npos;
+  if (prov.find("\"kind\": \"run\"") == std::string::npos) return (dir / "provenance.json").string() + " (not a run's)";
+  return "";
 }
 
 // Checks DIR before any work: a new or empty folder, or (with --force) an earlier run.
@@ -61,10 +93,31 @@ void check_out_dir(const fs::path& dir, bool force) {
   if (!force)
     throw FolderRefused(dir.string() +
                         ": the folder is not empty (an earlier run?); give a new folder, or --force to replace it");
-  if (!holds_a_run(dir))
+  if (const std::string foreign = foreign_file(dir); !foreign.empty())
     throw FolderRefused(dir.string() +
-                        ": --force replaces only an earlier run's folder, and this one holds no run "
-                        "(no provenance.json of a run); remove it yourself or give another folder");
+                        ": --force replaces only an earlier run's folder, holding only what battswarm writes there, "
+                        "and this one holds " + foreign + "; remove it yourself or give another folder");
+}
+
+// Removes DIR.tmp-PID folders of earlier runs into DIR that died without cleaning up (kill -9):
+// only that exact name, and only when no process PID is alive (kill(PID, 0) says ESRCH).
+void remove_stale_temp_dirs(const fs::path& dir) {
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  const std::string prefix = dir.filename().string() + ".tmp-";
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.size() > prefix.size() + 9 || name.compare(0, prefix.size(), prefix) != 0)
+      continue;
+    const std::string digits = name.substr(prefix.size());
+    if (!std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) continue;
+    const long pid = std::stol(digits);
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code st_ec;
+    if (!fs::is_directory(fs::symlink_status(it->path(), st_ec))) continue;  // only folders a run made
+    std::error_code rm_ec;
+    fs::remove_all(it->path(), rm_ec);
+  }
 }
 
 // The temporary sibling, created empty; on the same file system as DIR, so the final rename
@@ -74,6 +127,7 @@ fs::path make_temp_dir(const fs::path& dir) {
   std::error_code ec;
   if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path(), ec);
   if (ec) throw std::runtime_error("cannot create " + dir.parent_path().string() + ": " + ec.message());
+  remove_stale_temp_dirs(dir);
   fs::remove_all(tmp, ec);
   if (::mkdir(tmp.c_str(), 0755) != 0)
     throw std::runtime_error("cannot create " + tmp.string() + ": " + std::strerror(errno));
@@ -140,6 +194,9 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "usage: battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]\n");
     return 2;
   }
+  // from the start, so that a signal while the config loads or the world is built ends the run
+  // as one mid-run does (its temporary folder removed, exit 128 + signal)
+  install_stop_handlers();
   RunConfig config;
   try {
     config = load_run_config(config_path, overrides);
@@ -157,6 +214,12 @@ int cmd_run(const Args& args) {
   options.progress = !quiet;
   options.command = {"battswarm", "run"};
   options.command.insert(options.command.end(), args.begin(), args.end());
+  const auto interrupted = [&](int sig) {
+    std::fprintf(stderr, "battswarm run: %s; the run is not kept (%s left as it was)\n", RunInterrupted(sig).what(),
+                 dir.c_str());
+    return stopped_exit_code(sig);
+  };
+  if (const int sig = stop_signal()) return interrupted(sig);
   fs::path tmp;
   try {
     check_out_dir(dir, force);
@@ -168,7 +231,6 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "battswarm run: %s\n", e.what());
     return 1;
   }
-  install_stop_handlers();
   // on any failure the partial run goes with its temporary folder; DIR is as it was
   auto discard = [&] {
     std::error_code ec;
@@ -176,6 +238,7 @@ int cmd_run(const Args& args) {
   };
   try {
     const RunSummary s = run_simulation(config, tmp, options);
+    if (const int sig = stop_signal()) throw RunInterrupted(sig);  // the last moment DIR is still as it was
     commit(tmp, dir, force);
     if (!quiet)
       std::printf("%s: %s, %d robots, seed %llu: %s after %.1f s, %d resources, eta' %.4g -> %s\n",
@@ -184,8 +247,7 @@ int cmd_run(const Args& args) {
                   dir.c_str());
   } catch (const RunInterrupted& e) {
     discard();
-    std::fprintf(stderr, "battswarm run: %s; the run is not kept (%s left as it was)\n", e.what(), dir.c_str());
-    return stopped_exit_code(e.signal);
+    return interrupted(e.signal);
   } catch (const std::exception& e) {
     discard();
     std::fprintf(stderr, "battswarm run: %s; the run is not kept (%s left as it was)\n", e.what(), dir.c_str());

@@ -69,7 +69,8 @@ const Verb kVerbs[] = {
     {"slurm", battswarm::cmd_slurm, "slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]   write an sbatch array script",
      "Writes DIR/slurm.sbatch: a Slurm job array whose task K runs shard K/N into DIR/shard-K.\n"
      "  --array N         array tasks (shards)\n"
-     "  -o, --out DIR     the folder (default: out/<name of BATCH.yaml without .yaml>)\n"
+     "  -o, --out DIR     the folder (default: out/<name of BATCH.yaml without .yaml>); its path\n"
+     "                    goes into #SBATCH lines: letters, digits and _ . / + , : = - only\n"
      "  -j, --cpus C      CPUs per task (--cpus-per-task), workers per shard (default 4)\n"
      "  --time T          the tasks' time limit (default: estimated from the batch's run cost)\n"
      "Prints the sbatch command, and the one that resubmits a failed task K (docs/cluster.md)."},
@@ -88,7 +89,10 @@ const Verb kVerbs[] = {
      "Renders a recorded run (its trajectory.bin) again, without simulating: video and stills.\n"
      "The new files replace an earlier render only once all of them are whole.\n"
      "  camera=top|overview|follow   the camera\n"
-     "  key=value                    render.* overrides (render.dir, render.width, ...)"},
+     "  key=value                    render.* overrides (render.dir, render.width, ...)\n"
+     "Exit: 0 done, 1 an output failure (a full disk, an unwritable render folder), 2 bad input (a\n"
+     "trajectory cut short or damaged, or not the config's), 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP\n"
+     "(nothing replaced, no temporary file left)."},
 };
 
 void usage(FILE* out) {

@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <numbers>
@@ -22,6 +23,8 @@
 #include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "sim/placement.h"
 
 namespace battswarm {
 namespace {
@@ -1038,6 +1041,25 @@ void ConfigBuilder::validate() const {
              ", expected at most " + std::to_string(max_robots) +
              ": N*pi*(radius+0.05 m)^2 <= half of the " + f(free_area) + " m^2 placement area)");
   }
+  // and as many start spots as placement lays out there (a box narrower than the wall margin has none)
+  const size_t spots = robot_start_spots(c, size_t(sw.size));
+  if (spots < size_t(sw.size))
+    fail(sw.placement == "scatter"
+             ? std::vector<std::string>{"robot.radius", "arena.size_x", "arena.size_y", "swarm.size",
+                                        "swarm.placement", "swarm.scatter_min", "swarm.scatter_max"}
+             : std::vector<std::string>{"robot.radius", "arena.size_x", "arena.size_y", "swarm.size"},
+         std::string("more robots than start spots in the ") + (sw.placement == "scatter" ? "scatter box" : "arena") +
+             " (got " + std::to_string(sw.size) + ", expected at most " + std::to_string(spots) +
+             ": a lattice 2*radius+0.04 m apart, at least radius+0.02 m from the walls)");
+  // resources: spawning draws until a point is clear, which stays cheap while they cover a quarter of their floor
+  const ResourceRoom room = resource_room(c);
+  if (rs.on_field > room.max_on_field) {
+    char floor[32];
+    std::snprintf(floor, sizeof floor, "%.4g", room.floor_m2);
+    fail(room.keys, "more resources than fit on their floor (got " + std::to_string(rs.on_field) +
+                        ", expected at most " + std::to_string(room.max_on_field) +
+                        ": on_field*pi*(1.5*size)^2 <= the " + floor + " m^2 they are drawn on)");
+  }
 
   if (c.robot.speed > c.robot.max_wheel_speed)
     fail({"robot.max_wheel_speed", "robot.speed"},
@@ -1078,8 +1100,12 @@ void ConfigBuilder::validate() const {
            "a still after the end of the run (got render.frames_at_s[" + std::to_string(i) +
                "] = " + f(rn.frames_at_s[i]) + ", expected <= stop.time_limit_s " +
                f(c.stop.time_limit_s) + ")");
-  if (rn.video && (rn.width % 2 || rn.height % 2))
-    fail({"render.width", "render.height"},
+  // blame the odd one (of both, the one set last)
+  std::vector<std::string> odd;
+  if (rn.width % 2) odd.push_back("render.width");
+  if (rn.height % 2) odd.push_back("render.height");
+  if (rn.video && !odd.empty())
+    fail(odd,
          "H.264 video needs an even frame size (got " + std::to_string(rn.width) + "x" +
              std::to_string(rn.height) + ", expected even width and height)");
 }
