@@ -225,9 +225,11 @@ TEST(NamedInputs, AStopSignalEndsABatchWaitingOnAFifo) {
     ASSERT_FALSE(batch.exited()) << "it must wait for the FIFO's writer: " << read_file(tmp / "log");
     batch.signal_group(sig);
     EXPECT_EQ(wait_at_most(batch, std::chrono::seconds(3)), 128 + sig) << read_file(tmp / "log");
-    EXPECT_EQ(read_file(tmp / "log"), std::string("battswarm batch: stopped by ") +
-                                          (sig == SIGINT ? "SIGINT" : "SIGTERM") +
-                                          " while reading f.yaml (nothing done)\n");
+    // the batch's own stop report: what was stopped, then how to resume
+    const std::string log = read_file(tmp / "log");
+    EXPECT_EQ(log.rfind(std::string("batch f: stopped by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                            " while it was loaded; nothing was written.\nresume with: ", 0), 0u) << log;
+    EXPECT_EQ(lines(log), 2) << log;
     EXPECT_FALSE(fs::exists(tmp / "out"));
   }
   // check installs no handler: the signal's default action ends it, as for any tool
