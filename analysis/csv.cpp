@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "sim/formats.h"
+#include "sim/input_stop.h"
 #include "sim/message_text.h"
 
 namespace battswarm::analysis {
@@ -189,7 +190,10 @@ struct BoundedFile {
   size_t next(std::vector<char>& buf) {
     while (true) {
       const ssize_t n = ::read(fd, buf.data(), buf.size());
-      if (n < 0 && errno == EINTR) continue;
+      if (n < 0 && errno == EINTR) {
+        if (const int sig = input_stop_signal()) throw InputInterrupted(path, sig);  // not retried for ever
+        continue;
+      }
       if (n < 0) throw InputError(path + ": cannot read file (" + std::strerror(errno) + ")");
       total += static_cast<size_t>(n);
       if (total > max_bytes) too_large(path, max_bytes, max_bytes, true);

@@ -407,7 +407,7 @@ std::vector<const BatchRun*> prepare_folder(const BatchOptions& o, const BatchSp
     configs.push_back(dump_run_config(r.config));
     ids.push_back(r.id);
   }
-  const std::string given = read_text(o.batch_path);
+  const std::string& given = spec.text;  // the bytes loaded: the file is not read twice
   const std::string resolved = resolved_digest_text(manifest, configs, poll_stop);
 
   // checks only: the build, the batch, its resolved configs, and every result the folder holds
