@@ -98,7 +98,7 @@ cases:
     message: "--shard: bad shard (got \"111111111111111111111111111111111111111111111111111111111111... (100002 bytes)\""
   - name: bad_jobs
     run: [batch, tiny.yaml, -o, out, -j, "0"]
-    message: "-j: expected a number of workers >= 1 (got \"0\")"
+    message: "-j: expected a number of workers from 1 to 1024 (got \"0\")"
   - name: unknown_option
     run: [batch, tiny.yaml, -o, out, --frobnicate]
     message: "battswarm batch: unknown option '--frobnicate'"
