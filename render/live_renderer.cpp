@@ -68,6 +68,20 @@ void check_writable(const std::filesystem::path& dir, const std::string& tag) {
   ::unlink(probe.c_str());
 }
 
+// What in a render.dir other than the run's own folder a render does not write ("" when nothing):
+// such a folder must hold videos and stills only, so a render never replaces a user's video.mp4
+// among their files, nor another run's (a run's folder has its provenance.json).
+std::string foreign_in_render_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    const bool render_file = n == "video.mp4" || n.rfind("video.tmp-", 0) == 0 || n.rfind(".write-check.tmp-", 0) == 0 ||
+                             (n.rfind("frame_", 0) == 0 && n.size() > 10 && n.compare(n.size() - 4, 4, ".png") == 0);
+    if (!render_file || !e.is_regular_file(ec) || e.is_symlink(ec)) return e.path().string();
+  }
+  return "";
+}
+
 // Removes what a render killed outright (SIGKILL, a crash) left in dir: staged files, named
 // <stem>.tmp-PID.<ext>, of a process that no longer exists here. A live one's are kept.
 void remove_orphans(const std::filesystem::path& dir) {
@@ -102,6 +116,11 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
   // lines; the errors thrown here name the file
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   check_writable(out_dir_, temp_tag_);
+  std::error_code same_ec;
+  if (!std::filesystem::equivalent(out_dir_, run_dir, same_ec))
+    if (const std::string foreign = foreign_in_render_dir(out_dir_); !foreign.empty())
+      throw std::runtime_error(out_dir_.string() + ": render.dir holds " + foreign +
+                               ", which a render does not write; give render.dir a new folder or one of videos and stills only");
   remove_orphans(out_dir_);
   if (cfg.render.video) {
     const cv::Size size(cfg.render.width, cfg.render.height);

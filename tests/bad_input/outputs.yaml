@@ -61,3 +61,20 @@ cases:
     run: [slurm, tiny.yaml, --array, "2", -o, out, -j, "5000"]
     message: "battswarm slurm: -j: expected a number of workers from 1 to 1024 (got 5000)"
     absent: [out]
+  # render.dir other than the run's own folder holds videos and stills only: a user's video.mp4
+  # among their files, or another run's, is never replaced
+  - name: render_dir_a_users_folder
+    files: {t.yaml: "swarm: {size: 2}\nstop: {time_limit_s: 3}\noutput: {trajectory: true}\nrender: {stride_s: 1}\n"}
+    setup: [[run, t.yaml, -o, r]]
+    after_setup: {mine/video.mp4: "my holiday video\n", mine/notes.txt: "notes\n"}
+    run: [render, r, video=true, width=64, height=64, dir=../mine]
+    exit: 1
+    regex: "mine: render.dir holds .*mine/notes.txt, which a render does not write; give render.dir a new folder or one of videos and stills only"
+    unchanged: [mine]
+  - name: render_dir_another_run
+    files: {t.yaml: "swarm: {size: 2}\nstop: {time_limit_s: 3}\noutput: {trajectory: true}\nrender: {stride_s: 1, video: true, width: 64, height: 64}\n"}
+    setup: [[run, t.yaml, -o, r], [run, t.yaml, -o, r2, seed=5]]
+    run: [render, r, dir=../r2]
+    exit: 1
+    regex: "r2: render.dir holds .*r2/"
+    unchanged: [r2]
