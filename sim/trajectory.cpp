@@ -253,7 +253,6 @@ void TrajectoryReader::locate_cut() {
   uint64_t pos = offset_;
   int64_t k = 0;
   const auto at = [&] { return w + "record " + std::to_string(k) + " at byte " + std::to_string(pos) + ": "; };
-  const uint64_t max_payload = kRecordFixed + uint64_t(header_.robots) * kRobotBytes + uint64_t(limits_.max_resources) * kResourceBytes;
   while (pos < file_size_) {
     const uint64_t left = file_size_ - pos;
     unsigned char head[8];
@@ -272,11 +271,7 @@ void TrajectoryReader::locate_cut() {
                                                      : std::string("damaged end record (checksum mismatch)")));
     }
     if (marker != kRecordMagic) throw TrajectoryError(at() + "bad record marker (corrupt file)");
-    if (payload < kRecordFixed || payload > max_payload)
-      throw TrajectoryError(at() + "implausible record size (got " + std::to_string(payload) + " bytes, expected " +
-                            std::to_string(kRecordFixed) + " to " + std::to_string(max_payload) + " for " +
-                            std::to_string(header_.robots) + " robots and at most " +
-                            std::to_string(limits_.max_resources) + " resources)");
+    check_record_size(payload, at());
     if (uint64_t(payload) + 12 > left)
       throw TrajectoryError(at() + "truncated record (expected " + std::to_string(payload + 12) + " bytes, file has " +
                             std::to_string(left) + "; the file is cut short)");
@@ -285,6 +280,15 @@ void TrajectoryReader::locate_cut() {
   }
   throw TrajectoryError(at() + "no end record: the file ends after " + std::to_string(k) +
                         " whole records (cut short, or its run did not finish)");
+}
+
+void TrajectoryReader::check_record_size(uint32_t payload, const std::string& where) const {
+  const uint64_t most = kRecordFixed + uint64_t(header_.robots) * kRobotBytes + uint64_t(limits_.max_resources) * kResourceBytes;
+  if (payload < kRecordFixed || payload > most)
+    throw TrajectoryError(where + "implausible record size (got " + std::to_string(payload) + " bytes, expected " +
+                          std::to_string(kRecordFixed) + " to " + std::to_string(most) + " for " +
+                          std::to_string(header_.robots) + " robots and at most " +
+                          std::to_string(limits_.max_resources) + " resources)");
 }
 
 std::string TrajectoryReader::at() const {
@@ -307,12 +311,7 @@ bool TrajectoryReader::next(Snapshot& s) {
   if (get<uint32_t>(p) != kRecordMagic) throw TrajectoryError(at() + "bad record marker (corrupt file)");
   const uint32_t payload = get<uint32_t>(p);
   // checked against the header's swarm size and the bytes left before anything is allocated
-  const uint64_t max_payload = kRecordFixed + uint64_t(header_.robots) * kRobotBytes + uint64_t(limits_.max_resources) * kResourceBytes;
-  if (payload < kRecordFixed || payload > max_payload)
-    throw TrajectoryError(at() + "implausible record size (got " + std::to_string(payload) + " bytes, expected " +
-                          std::to_string(kRecordFixed) + " to " + std::to_string(max_payload) + " for " +
-                            std::to_string(header_.robots) + " robots and at most " +
-                            std::to_string(limits_.max_resources) + " resources)");
+  check_record_size(payload, at());
   if (uint64_t(payload) + 12 > left)
     throw TrajectoryError(at() + "truncated record (expected " + std::to_string(payload + 12) + " bytes, " +
                           std::to_string(left) + " left before the end record)");

@@ -101,6 +101,9 @@ class TrajectoryReader {
   void read_end();
   [[noreturn]] void locate_cut();  // why a file has no end record: where it was cut or broken
   std::string at() const;          // "FILE: record K at byte B: "
+  // a record's payload bytes against the header's swarm size, before anything is allocated;
+  // `where` locates the record ("FILE: record K at byte B: ")
+  void check_record_size(uint32_t payload, const std::string& where) const;
   void check_record(const Snapshot& s) const;
 
   std::filesystem::path file_;
