@@ -1,7 +1,9 @@
 // Helpers for app tests: temporary folders, files, and running the real battswarm binary.
 #pragma once
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/mount.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -168,5 +171,28 @@ inline std::vector<std::pair<std::string, std::string>> tree_files(const fs::pat
   std::sort(out.begin(), out.end());
   return out;
 }
+
+// A tmpfs mounted on a test folder (real mounts: the tests run as root on CI). `reason` says
+// why when mounting is refused.
+class Tmpfs {
+ public:
+  Tmpfs(const fs::path& at, const std::string& options, bool read_only = false) : at_(at) {
+    fs::create_directories(at);
+    if (::mount("tmpfs", at.c_str(), "tmpfs", read_only ? MS_RDONLY : 0, options.c_str()) == 0)
+      mounted_ = true;
+    else
+      reason = std::string("mount -t tmpfs -o ") + (read_only ? "ro," : "") + options + " refused: " +
+               std::strerror(errno);
+  }
+  ~Tmpfs() {
+    if (mounted_) ::umount2(at_.c_str(), MNT_DETACH);
+  }
+  bool mounted() const { return mounted_; }
+  std::string reason;
+
+ private:
+  fs::path at_;
+  bool mounted_ = false;
+};
 
 }  // namespace battswarm::testing

@@ -323,28 +323,6 @@ TEST_F(Faults, APhysicsFaultFailsTheRunAndIsCountedByTheBatch) {
   EXPECT_NE(read_file(dir / "mixed/jobs.log").find(monitor_line), std::string::npos);
 }
 
-// A tmpfs mounted on a test folder (real mounts: the tests run as root on CI). `reason` says
-// why when mounting is refused.
-class Tmpfs {
- public:
-  Tmpfs(const fs::path& at, const std::string& options, bool read_only = false) : at_(at) {
-    fs::create_directories(at);
-    if (::mount("tmpfs", at.c_str(), "tmpfs", read_only ? MS_RDONLY : 0, options.c_str()) == 0)
-      mounted_ = true;
-    else
-      reason = std::string("mount -t tmpfs -o ") + (read_only ? "ro," : "") + options + " refused: " +
-               std::strerror(errno);
-  }
-  ~Tmpfs() {
-    if (mounted_) ::umount2(at_.c_str(), MNT_DETACH);
-  }
-  bool mounted() const { return mounted_; }
-  std::string reason;
-
- private:
-  fs::path at_;
-  bool mounted_ = false;
-};
 
 // Fills a file system until `keep` bytes are left.
 void fill_until(const fs::path& dir, size_t keep) {

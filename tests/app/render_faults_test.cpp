@@ -45,24 +45,6 @@ int video_frames(const fs::path& file) {
 
 int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
 
-// A tmpfs mounted on a test folder (the tests run as root on CI); `reason` says why not.
-class Tmpfs {
- public:
-  Tmpfs(const fs::path& at, const std::string& options) : at_(at) {
-    fs::create_directories(at);
-    if (::mount("tmpfs", at.c_str(), "tmpfs", 0, options.c_str()) == 0) mounted_ = true;
-    else reason = "mount -t tmpfs -o " + options + " refused: " + std::strerror(errno);
-  }
-  ~Tmpfs() {
-    if (mounted_) ::umount2(at_.c_str(), MNT_DETACH);
-  }
-  bool mounted() const { return mounted_; }
-  std::string reason;
-
- private:
-  fs::path at_;
-  bool mounted_ = false;
-};
 
 class RenderFaults : public ::testing::Test {
  protected:
