@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${1:-20}
 BUILD_DIR=${BUILD_DIR:-build-fuzz}
-TARGETS=(config override batch csv)
+TARGETS=(config override batch csv trajectory)
 scripts/install-deps.sh fuzz
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
@@ -23,12 +23,13 @@ cmake --build "$BUILD_DIR" -j "$(nproc)" --target "${TARGETS[@]/#/fuzz_}"
 status=0
 for t in "${TARGETS[@]}"; do
   mkdir -p "$BUILD_DIR/corpus/$t" "$BUILD_DIR/findings/$t"
-  dict=tests/fuzz/yaml.dict
-  [ "$t" = csv ] && dict=tests/fuzz/csv.dict
+  dict=(-dict=tests/fuzz/yaml.dict)
+  [ "$t" = csv ] && dict=(-dict=tests/fuzz/csv.dict)
+  [ "$t" = trajectory ] && dict=()  # binary records: no text dictionary
   echo "fuzz: $t for ${SECONDS_PER_TARGET}s"
   # the first corpus folder takes new inputs, the committed one only seeds; log to a file,
   # print the last lines: libFuzzer's status lines are noise in CI logs
-  if ! "$BUILD_DIR/tests/fuzz/fuzz_$t" "$BUILD_DIR/corpus/$t" "tests/fuzz/corpus/$t" -dict="$dict" \
+  if ! "$BUILD_DIR/tests/fuzz/fuzz_$t" "$BUILD_DIR/corpus/$t" "tests/fuzz/corpus/$t" "${dict[@]}" \
       -max_total_time="$SECONDS_PER_TARGET" -timeout=30 -rss_limit_mb=2048 -max_len=65536 \
       -artifact_prefix="$BUILD_DIR/findings/$t/" -print_final_stats=1 > "$BUILD_DIR/fuzz_$t.log" 2>&1; then
     tail -n 60 "$BUILD_DIR/fuzz_$t.log"
