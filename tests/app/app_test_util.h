@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cerrno>
+#include <chrono>
+#include <thread>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -194,5 +196,24 @@ class Tmpfs {
   fs::path at_;
   bool mounted_ = false;
 };
+
+// Polls `ready` (every 5 ms) until it holds or the process ends; false if the process ended.
+template <class F> bool wait_until(Spawned& p, F ready) {
+  while (!ready()) {
+    if (p.exited()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+// Every temporary name under a folder (none may be left once a command has ended).
+inline std::vector<std::string> temp_files(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) out.push_back(e.path().string());
+  return out;
+}
 
 }  // namespace battswarm::testing

@@ -30,14 +30,6 @@ std::vector<std::string> names_in(const fs::path& dir) {
   return out;
 }
 
-// Polls `ready` (every 5 ms) until it holds or the process ends; false if the process ended.
-template <class F> bool wait_until(Spawned& p, F ready) {
-  while (!ready()) {
-    if (p.exited()) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
 
 class BatchFolderSafety : public ::testing::Test {
  protected:

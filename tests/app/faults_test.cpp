@@ -35,24 +35,7 @@ int finished_runs(const fs::path& batch) {
   return n;
 }
 
-// Every temporary name under a folder (should be none once a batch or run has ended).
-std::vector<std::string> temp_files(const fs::path& dir) {
-  std::vector<std::string> out;
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return out;
-  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) out.push_back(e.path().string());
-  return out;
-}
 
-// Polls `ready` (every 5 ms) until it holds or the process ends; false if the process ended.
-template <class F> bool wait_until(Spawned& p, F ready) {
-  while (!ready()) {
-    if (p.exited()) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
 
 // Whether two folders hold the same files with the same bytes (volatile ones aside); on a
 // difference, names the files instead of printing them.

@@ -28,15 +28,6 @@ namespace {
 using namespace battswarm::testing;
 using Clock = std::chrono::steady_clock;
 
-// Every temporary name under a folder (none may be left once a command has ended).
-std::vector<std::string> temp_files(const fs::path& dir) {
-  std::vector<std::string> out;
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return out;
-  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) out.push_back(e.path().string());
-  return out;
-}
 
 int video_frames(const fs::path& file) {
   cv::VideoCapture v(file.string(), cv::CAP_FFMPEG);

@@ -35,13 +35,6 @@ std::vector<std::string> temp_names(const fs::path& dir) {
   return out;
 }
 
-template <class F> bool wait_until(Spawned& p, F ready) {
-  while (!ready()) {
-    if (p.exited()) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
-}
 
 // A pid no process has: a child that has ended and been reaped.
 pid_t dead_pid() {
