@@ -62,11 +62,12 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-// Runs the battswarm binary with args in `cwd`, capturing its output; `prefix` runs it under
-// another program (e.g. setpriv to run as another user), whose path must be absolute.
-inline Result run_battswarm(const std::vector<std::string>& args, const fs::path& cwd = fs::current_path(),
-                            const std::vector<std::string>& prefix = {}) {
-  const fs::path log = fs::temp_directory_path() / ("battswarm-test-out-" + std::to_string(::getpid()));
+// Starts the battswarm binary with args in `cwd`, its stdout and stderr written to the files
+// `out` and `err` (created or truncated; one file may be both, a device such as /dev/full too);
+// `prefix` runs it under another program (e.g. setpriv), whose path must be absolute. Returns
+// its pid, for waitpid or wait4.
+inline pid_t fork_battswarm(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& out,
+                            const fs::path& err, const std::vector<std::string>& prefix = {}) {
   std::vector<std::string> all = prefix;
   all.push_back(BATTSWARM_BINARY);
   all.insert(all.end(), args.begin(), args.end());
@@ -75,13 +76,22 @@ inline Result run_battswarm(const std::vector<std::string>& args, const fs::path
   argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
+    const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err_fd = out == err ? out_fd : ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(out_fd, 1);
+    ::dup2(err_fd, 2);
     if (::chdir(cwd.c_str()) != 0) ::_exit(126);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
+  return pid;
+}
+
+// Runs the battswarm binary with args in `cwd`, capturing its output (stdout and stderr together).
+inline Result run_battswarm(const std::vector<std::string>& args, const fs::path& cwd = fs::current_path(),
+                            const std::vector<std::string>& prefix = {}) {
+  const fs::path log = fs::temp_directory_path() / ("battswarm-test-out-" + std::to_string(::getpid()));
+  const pid_t pid = fork_battswarm(args, cwd, log, log, prefix);
   int status = 0;
   ::waitpid(pid, &status, 0);
   Result r;

@@ -23,21 +23,7 @@ struct Split {
 // Runs the binary with stdout sent to `stdout_path` (/dev/full: every write fails) and stderr kept.
 Split run_with_stdout(const std::vector<std::string>& args, const fs::path& cwd, const std::string& stdout_path) {
   const fs::path err = fs::temp_directory_path() / ("battswarm-test-err-" + std::to_string(::getpid()));
-  std::vector<std::string> all = {BATTSWARM_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : all) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int out = ::open(stdout_path.c_str(), O_WRONLY);
-    const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(out, 1);
-    ::dup2(fd, 2);
-    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = fork_battswarm(args, cwd, stdout_path, err);
   int status = 0;
   ::waitpid(pid, &status, 0);
   Split r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(err)};

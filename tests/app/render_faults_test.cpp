@@ -305,20 +305,7 @@ TEST_F(RenderFaults, ADamagedRecordFailsTheRenderWithOneLocatedLine) {
 
 // Peak memory (kB) of one battswarm command, from wait4's rusage of that process alone.
 long peak_kb(const std::vector<std::string>& args, const fs::path& cwd, int& exit_code) {
-  std::vector<std::string> all = {BATTSWARM_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : all) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null_fd = ::open("/dev/null", O_WRONLY);
-    ::dup2(null_fd, 1);
-    ::dup2(null_fd, 2);
-    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = fork_battswarm(args, cwd, "/dev/null", "/dev/null");
   int status = 0;
   struct rusage ru {};
   ::wait4(pid, &status, 0, &ru);
