@@ -173,14 +173,19 @@ int cmd_slurm(const Args& args) {
     std::fprintf(stderr, "%s", kUsage);
     return 2;
   }
+  // each task reads the batch file again when it runs: a pipe or <(...) would be gone by then
+  if (std::error_code ec; fs::exists(batch_path, ec) && !fs::is_regular_file(batch_path, ec)) {
+    std::fprintf(stderr, "battswarm slurm: %s: not a regular file (the array's tasks read the batch file again when they "
+                 "run; give a file)\n", one_line(batch_path).c_str());
+    return 2;
+  }
   BatchSpec spec;
   std::string batch_text;
   try {
-    // the text is read on both sides of loading: the snapshot is of one version of the file
-    batch_text = read_text(batch_path);
+    // the file is read once (a FIFO or <(...) gives its bytes once): the snapshot is of the very
+    // bytes that were loaded
     spec = load_batch(batch_path);
-    if (read_text(batch_path) != batch_text)
-      throw SlurmRefused(batch_path + ": the file changed while it was read; run this again");
+    batch_text = spec.text;
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
     return 2;

@@ -78,3 +78,8 @@ cases:
     exit: 1
     regex: "r2: render.dir holds .*r2/"
     unchanged: [r2]
+  - name: slurm_batch_from_a_pipe
+    dirs: [fifo.yaml]
+    run: [slurm, fifo.yaml, --array, "2", -o, out]
+    message: "battswarm slurm: fifo.yaml: not a regular file (the array's tasks read the batch file again when they run; give a file)"
+    absent: [out]
