@@ -21,6 +21,21 @@ const std::vector<std::string>& added_summary_columns() {
   return c;
 }
 
+const std::vector<std::vector<std::string>>& summary_column_readings() {
+  static const std::vector<std::vector<std::string>> readings = [] {
+    const std::vector<std::string>& now = summary_columns();
+    std::vector<std::string> before_existed, before_added;
+    for (const auto& c : now) {
+      if (c == "resources_existed") continue;
+      before_existed.push_back(c);
+      if (std::find(added_summary_columns().begin(), added_summary_columns().end(), c) == added_summary_columns().end())
+        before_added.push_back(c);
+    }
+    return std::vector<std::vector<std::string>>{now, before_existed, before_added};
+  }();
+  return readings;
+}
+
 const std::vector<std::string>& equal_work_columns() {
   static const std::vector<std::string> c = {"equal_work_seconds", "equal_work_energy_in", "eta_prime_equal_work"};
   return c;
@@ -30,7 +45,8 @@ const std::vector<std::string>& measure_names() {
   static const std::vector<std::string> m = {
       "eta_prime",      "eta",         "resources_collected", "energy_in",          "energy_start",
       "energy_charged", "energy_used", "energy_left",         "energy_per_resource", "equal_work_seconds",
-      "equal_work_energy_in", "eta_prime_equal_work", "ticks", "sim_seconds"};
+      "equal_work_energy_in", "eta_prime_equal_work", "ticks", "sim_seconds", "resources_existed",
+      "completion"};
   return m;
 }
 
@@ -65,7 +81,7 @@ bool is_seed_key(const std::string& k) { return k == "seed"; }
 // summary columns the simulation writes as whole counts (%d, %lld, %llu): digits only
 bool is_count(const std::string& k) {
   return k == "seed" || k == "ticks" || k == "resources_collected" || k == "robots_lost" || k == "robots_retired" ||
-         k == "rounds";
+         k == "rounds" || k == "resources_existed";
 }
 
 std::string join(const std::vector<std::string>& v) {
@@ -92,11 +108,7 @@ BatchData load_batch(const std::string& dir) {
   if (!fs::exists(runs_path)) throw InputError(runs_path + ": no such file (not a batch folder)");
   const CsvTable t = CsvTable::read(runs_path, /*allow_duplicate_names=*/true);
   const auto& h = t.header();
-  // the summary columns as written today, or as batches wrote them before the added ones
-  std::vector<std::string> legacy;
-  for (const auto& c : summary_columns())
-    if (std::find(added_summary_columns().begin(), added_summary_columns().end(), c) == added_summary_columns().end())
-      legacy.push_back(c);
+  // the summary columns as written today, or as batches wrote them before columns were added
   // the manifest (if any) names the swept keys, which settles the one ambiguous header below
   const std::string man_path = (fs::path(dir) / "manifest.csv").string();
   std::optional<CsvTable> manifest;
@@ -112,7 +124,8 @@ BatchData load_batch(const std::string& dir) {
   std::optional<size_t> first_summary;
   bool chosen_matches = false;  // the chosen reading's swept keys are the manifest's
   std::vector<std::string> sc;
-  for (const std::vector<std::string>* cols : {&summary_columns(), static_cast<const std::vector<std::string>*>(&legacy)})
+  for (const std::vector<std::string>* cols = summary_column_readings().data();
+       cols != summary_column_readings().data() + summary_column_readings().size(); ++cols)
     for (size_t k = 2; h.size() >= 2 && h[0] == "run_id" && h[1] == "status" && k <= h.size(); ++k) {
       const std::vector<std::string> swept(h.begin() + 2, h.begin() + long(k));
       std::vector<std::string> rest;
@@ -134,9 +147,11 @@ BatchData load_batch(const std::string& dir) {
     }
   if (!first_summary)
     throw InputError(runs_path + ":1: header is not run_id,status,<swept keys>," + join(summary_columns()) +
-                     " (or without its last " + std::to_string(added_summary_columns().size()) +
+                     " (or without resources_existed, or without its last " +
+                     std::to_string(added_summary_columns().size() + 1) +
                      " columns, as older batches wrote it) (got " + message_text(join(h), 400) + ")");
-  b.has_added_columns = sc.size() == summary_columns().size();
+  b.has_added_columns = std::find(sc.begin(), sc.end(), "energy_start") != sc.end();
+  b.has_resources_existed = std::find(sc.begin(), sc.end(), "resources_existed") != sc.end();
   b.header = h;
   b.swept_keys.assign(h.begin() + 2, h.begin() + long(*first_summary));
   std::set<std::string> swept_set;
@@ -200,6 +215,13 @@ BatchData load_batch(const std::string& dir) {
       row.seed = static_cast<long long>(t.id(r, summary_col("seed")));
       if (row.values.at("resources_collected") > 0)
         row.values["energy_per_resource"] = row.values.at("energy_used") / row.values.at("resources_collected");
+      // the share of the task done: r over the resources that existed in this run
+      if (const auto e = row.values.find("resources_existed"); e != row.values.end()) {
+        if (e->second < row.values.at("resources_collected"))
+          throw InputError(t.where(r, summary_col("resources_existed")) +
+                           ": resources_existed is below resources_collected");
+        if (e->second > 0) row.values["completion"] = row.values.at("resources_collected") / e->second;
+      }
     } else if (row.status == "failed" || row.status == "missing") {
       // `battswarm batch` lists runs that never finished as missing; neither has a summary
       row.method = method_col >= 0 ? t.str(r, size_t(method_col)) : t.str(r, summary_col("method"));

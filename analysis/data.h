@@ -17,6 +17,8 @@ const std::vector<std::string>& summary_columns();
 // The summary columns that older batches lack (energy_start .. eta_prime_equal_work, appended
 // after rounds); such batches still load and their measures read "not recorded".
 const std::vector<std::string>& added_summary_columns();
+// The summary columns as runs.csv may carry them: today's, then each older file's (newest first).
+const std::vector<std::vector<std::string>>& summary_column_readings();
 // The equal-work columns: all three are empty in a run that never collected the count.
 const std::vector<std::string>& equal_work_columns();
 // The measures aggregated per point: eta_prime, eta, resources_collected, then the energy
@@ -49,6 +51,7 @@ struct BatchData {
   // manifest.csv's rows as (swept key -> value), for the factor levels of every run planned
   std::vector<std::map<std::string, std::string>> manifest;
   bool has_added_columns = false;       // runs.csv carries added_summary_columns()
+  bool has_resources_existed = false;   // runs.csv carries resources_existed (and so `completion`)
 };
 
 // Reads DIR/runs.csv (and DIR/manifest.csv when present). Throws InputError on a malformed file,

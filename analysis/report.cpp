@@ -231,11 +231,7 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
 std::string run_report(const std::string& dir) {
   const std::string path = (fs::path(dir) / "summary.csv").string();
   const CsvTable t = CsvTable::read(path, false, size_t(1) << 20);  // one row: 1 MiB is ample
-  std::vector<std::string> needed;  // older runs lack the added columns
-  for (const auto& c : summary_columns())
-    if (std::find(added_summary_columns().begin(), added_summary_columns().end(), c) == added_summary_columns().end())
-      needed.push_back(c);
-  t.require(needed);
+  t.require(summary_column_readings().back());  // older runs lack the added columns
   if (t.rows() != 1) throw InputError(path + ": expected one row, got " + std::to_string(t.rows()));
   // the table shows the cells as written, so each must be what its column holds (nan and inf never are)
   for (const auto& c : summary_columns()) {
@@ -250,9 +246,13 @@ std::string run_report(const std::string& dir) {
     md << "| " << c << " | " << (t.has(c) ? (t.str(0, t.col(c)).empty() ? "–" : t.str(0, t.col(c))) : "not recorded")
        << " |\n";
   const double r = t.num(0, t.col("resources_collected"));
-  md << "| r / 125 | " << f4(r / kTotalResources) << " |\n\n";
-  md << "η′ = " << t.str(0, t.col("eta_prime")) << " resources / battery with r = " << f4(r) << " ("
-     << f4(r / kTotalResources) << " of 125).\n\n";
+  const bool has_existed = t.has("resources_existed");
+  const double existed = has_existed ? t.num(0, t.col("resources_existed")) : 0.0;
+  const std::string share = existed > 0 ? f4(r / existed) : std::string("not recorded");
+  md << "| r / resources existed | " << share << " |\n\n";
+  md << "η′ = " << t.str(0, t.col("eta_prime")) << " resources / battery with r = " << f4(r);
+  if (has_existed) md << " of " << f4(existed) << " that existed (" << share << ")";
+  md << ".\n\n";
   md << "The paper's claims compare methods over swarm sizes and seeds: they need a batch folder "
         "(runs.csv) and cannot be judged from one run.\n";
   return md.str();

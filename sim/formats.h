@@ -14,7 +14,7 @@ inline const std::vector<std::string>& summary_columns() {
       "stop_reason", "resources_collected", "energy_used", "energy_left", "energy_in",
       "eta",         "eta_prime",   "robots_lost", "robots_retired", "rounds",
       "energy_start", "energy_charged", "equal_work_seconds", "equal_work_energy_in",
-      "eta_prime_equal_work"};
+      "eta_prime_equal_work", "resources_existed"};
   return cols;
 }
 

@@ -36,6 +36,7 @@ RunSummary summarize(const Model& model, const World& w, int rounds, const Equal
   s.sim_seconds = double(w.tick) * model.dt;
   s.stop_reason = stop_reason_name(w.stop);
   s.resources_collected = w.collected;
+  s.resources_existed = w.spawned;
   const EnergyTotals t = energy_totals(w);
   s.energy_used = to_fraction(t.used);
   s.energy_left = to_fraction(t.left);
@@ -157,14 +158,14 @@ void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
   {
     CsvFile f(dir / "summary.csv");
     std::fprintf(f.get(), "%s\n", formats::header_row(formats::summary_columns()).c_str());
-    std::fprintf(f.get(), "%s,%d,%llu,%lld,%.6f,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%d,%.17g,%.17g,%s,%s,%s\n",
+    std::fprintf(f.get(), "%s,%d,%llu,%lld,%.6f,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%d,%.17g,%.17g,%s,%s,%s,%d\n",
                  s.method.c_str(), s.swarm_size, (unsigned long long)s.seed, (long long)s.ticks,
                  s.sim_seconds, s.stop_reason.c_str(), s.resources_collected, s.energy_used,
                  s.energy_left, s.energy_in, s.eta, s.eta_prime, s.robots_lost, s.robots_retired,
                  s.rounds, s.energy_start, s.energy_charged,
                  optional_number(s.equal_work_seconds, "%.6f", "").c_str(),
                  optional_number(s.equal_work_energy_in, "%.17g", "").c_str(),
-                 optional_number(s.eta_prime_equal_work, "%.17g", "").c_str());
+                 optional_number(s.eta_prime_equal_work, "%.17g", "").c_str(), s.resources_existed);
     f.close();
   }
   CsvFile f(dir / "summary.json");
@@ -175,14 +176,15 @@ void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
                "  \"eta\": %.17g,\n  \"eta_prime\": %.17g,\n  \"robots_lost\": %d,\n"
                "  \"robots_retired\": %d,\n  \"rounds\": %d,\n  \"energy_start\": %.17g,\n"
                "  \"energy_charged\": %.17g,\n  \"equal_work_seconds\": %s,\n"
-               "  \"equal_work_energy_in\": %s,\n  \"eta_prime_equal_work\": %s\n}\n",
+               "  \"equal_work_energy_in\": %s,\n  \"eta_prime_equal_work\": %s,\n"
+               "  \"resources_existed\": %d\n}\n",
                s.method.c_str(), s.swarm_size, (unsigned long long)s.seed, (long long)s.ticks,
                s.sim_seconds, s.stop_reason.c_str(), s.resources_collected, s.energy_used,
                s.energy_left, s.energy_in, s.eta, s.eta_prime, s.robots_lost, s.robots_retired,
                s.rounds, s.energy_start, s.energy_charged,
                optional_number(s.equal_work_seconds, "%.6f", "null").c_str(),
                optional_number(s.equal_work_energy_in, "%.17g", "null").c_str(),
-               optional_number(s.eta_prime_equal_work, "%.17g", "null").c_str());
+               optional_number(s.eta_prime_equal_work, "%.17g", "null").c_str(), s.resources_existed);
   f.close();
 }
 

@@ -27,6 +27,7 @@ struct RunSummary {
   double sim_seconds = 0;
   std::string stop_reason;
   int resources_collected = 0;
+  int resources_existed = 0;  // resources put in the arena by the end (on_field, then respawns)
   double energy_used = 0, energy_left = 0, energy_in = 0;  // battery fractions, swarm totals
   double eta = 0, eta_prime = 0;
   int robots_lost = 0, robots_retired = 0;

@@ -29,14 +29,15 @@ TEST(BatchFiles, RunsCsvJoinsManifestAndSummariesInManifestOrder) {
   EXPECT_EQ(t.ok, 1);
   EXPECT_EQ(t.failed, 1);
   EXPECT_EQ(t.missing, 1);
-  const std::string empty19 = std::string(18, ',');  // the summary columns less method
+  const std::string empty20 = std::string(19, ',');  // the summary columns less method
   EXPECT_EQ(t.csv,
             "run_id,status,method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,"
             "energy_used,energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds,"
-            "energy_start,energy_charged,equal_work_seconds,equal_work_energy_in,eta_prime_equal_work\n"
-            "\"method=null,seed=0\",failed,null," + empty19 + "\n"
-            "\"method=well,seed=0\",ok,well,,0,,,,,,,,,12.5,,,,,,,,\n"
-            "\"method=ill,seed=0\",missing,ill," + empty19 + "\n");
+            "energy_start,energy_charged,equal_work_seconds,equal_work_energy_in,eta_prime_equal_work,"
+            "resources_existed\n"
+            "\"method=null,seed=0\",failed,null," + empty20 + "\n"
+            "\"method=well,seed=0\",ok,well,,0,,,,,,,,,12.5,,,,,,,,,\n"
+            "\"method=ill,seed=0\",missing,ill," + empty20 + "\n");
   const RunsTable only_second = runs_csv(dir.path(), parse_manifest(manifest), [](int i) { return i == 1; });
   EXPECT_EQ(only_second.ok, 1);
   EXPECT_EQ(only_second.failed + only_second.missing, 0);

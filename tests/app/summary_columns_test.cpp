@@ -106,5 +106,21 @@ TEST(SummaryColumns, NeverReachedIsEmptyInCsvAndNullInJson) {
   }
 }
 
+// resources_existed counts what was put in the arena: all of on_field + respawn_until when the
+// run collected everything, else the 25 on the field plus one respawn per collection so far.
+TEST(SummaryColumns, ResourcesExistedCountsWhatWasPutInTheArena) {
+  TempDir tmp;
+  const Row all = run_and_summarize(tmp / "all", {"method=baseline", "resources.respawn_until=25"});
+  EXPECT_EQ(all.at("stop_reason"), "all_collected");
+  EXPECT_EQ(all.at("resources_existed"), "50");
+  EXPECT_EQ(all.at("resources_collected"), "50");
+  EXPECT_EQ(json_value(read_file(tmp / "all" / "summary.json"), "resources_existed"), "50");
+  const Row cut = run_and_summarize(tmp / "cut", {"method=baseline", "stop.time_limit_s=200"});
+  EXPECT_EQ(cut.at("stop_reason"), "time_limit");
+  const long long r = std::stoll(cut.at("resources_collected"));
+  ASSERT_LT(r, 100);
+  EXPECT_EQ(std::stoll(cut.at("resources_existed")), 25 + r);
+}
+
 }  // namespace
 }  // namespace battswarm
