@@ -41,7 +41,7 @@ TEST_P(RunEveryMethod, WritesEveryFileWithItsSchema) {
   EXPECT_EQ(first_line(summary),
             "method,swarm_size,seed,ticks,sim_seconds,stop_reason,resources_collected,energy_used,"
             "energy_left,energy_in,eta,eta_prime,robots_lost,robots_retired,rounds,energy_start,"
-            "energy_charged,equal_work_seconds,equal_work_energy_in,eta_prime_equal_work");
+            "energy_charged,equal_work_seconds,equal_work_energy_in,eta_prime_equal_work,resources_existed");
   EXPECT_EQ(summary.substr(summary.find('\n') + 1, method.size() + 3), method + ",8,");
   const std::string prov = read_file(out / "provenance.json");
   for (const char* key : {"\"git_commit\"", "\"git_dirty\"", "\"seed\": 5", "\"ode\"", "\"opencv4\"",
