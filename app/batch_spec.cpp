@@ -87,7 +87,7 @@ bool overlapping(const std::string& a, const std::string& b) {
          (longer.size() == shorter.size() || longer[shorter.size()] == '.');
 }
 
-const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos"};
+const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos", "slurm"};
 
 std::string join_list(const std::vector<std::string>& v) {
   std::string out;
@@ -309,6 +309,8 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
                   "expected at most 100 letters, digits, _ . + or - (got " + describe_node(doc, n) + ")");
     spec.name = given;
   }
+
+  if (top.count("slurm")) spec.slurm = read_slurm_section(doc, top["slurm"].value);
 
   // the base config: a file relative to the batch file, then the inline run config on top
   ConfigBuilder base;

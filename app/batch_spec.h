@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/slurm_options.h"
 #include "sim/config.h"
 
 namespace battswarm {
@@ -27,6 +28,7 @@ struct BatchSpec {
   std::string name;                     // `name:` or the file stem
   std::vector<std::string> swept_keys;  // in sweep order, zip groups in place
   std::vector<BatchRun> runs;           // manifest order
+  SlurmOptions slurm;                   // `slurm:`: only `battswarm slurm` reads it; no run changes
 };
 
 // A batch file expands to at most this many runs: loading and validating them all takes about

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <unistd.h>
@@ -16,6 +18,7 @@
 #include "app/commands.h"
 #include "app/folder_lock.h"
 #include "app/provenance.h"
+#include "app/slurm_query.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
 
@@ -165,8 +168,35 @@ std::pair<fs::path, int> find_slurm_script(const fs::path& out, const std::vecto
   return {{}, 0};
 }
 
+// The array task logs beside a script (its --output, slurm-JOB_TASK.out): task -> the newest job's.
+std::map<int, std::pair<long long, fs::path>> task_logs(const fs::path& dir) {
+  std::map<int, std::pair<long long, fs::path>> logs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    long long job = 0;
+    int task = 0, used = 0;
+    if (std::sscanf(n.c_str(), "slurm-%lld_%d.out%n", &job, &task, &used) == 2 && size_t(used) == n.size())
+      if (!logs.count(task) || logs[task].first < job) logs[task] = {job, e.path()};
+  }
+  return logs;
+}
+
+// Whether a task log ends with slurmstepd's "CANCELLED AT ... DUE TO TIME LIMIT" (its last 64 KiB).
+bool stopped_at_time_limit(const fs::path& log) {
+  std::ifstream in(log, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size <= 0) return false;
+  in.seekg(std::max<std::streamoff>(0, size - 65536));
+  std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return tail.find("DUE TO TIME LIMIT") != std::string::npos;
+}
+
 // Lists the shards whose runs are not all done, each with its resubmit command; without a
-// `battswarm slurm` script, the runs themselves.
+// `battswarm slurm` script, the runs themselves. Where squeue answers, a task still in the queue
+// is named as such and given no resubmit command (a second copy would fight it for its shard); a
+// task its log says hit the time limit gets one with twice the limit.
 void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, const Manifest& manifest,
                        const RunsTable& table) {
   if (table.failed_rows.empty() && table.missing_rows.empty()) return;
@@ -188,15 +218,37 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
   for (int r : table.failed_rows) ++failed[r % shards];
   for (int r : table.missing_rows) ++missing[r % shards];
   int resubmits = 0;
+  const std::map<int, std::pair<long long, fs::path>> logs = task_logs(script.parent_path());
+  std::map<long long, std::optional<std::map<int, std::string>>> queue;  // job -> its tasks in the queue
+  std::string script_text;
+  read_text_if_exists(script, script_text);
   for (int k = 0; k < shards; ++k) {
     if (failed[k] + missing[k] == 0) continue;
     const fs::path folder = script.parent_path() / ("shard-" + std::to_string(k));
     bool given = false;
     for (const fs::path& d : dirs) given = given || same_folder(d, folder);
     std::error_code ec;
+    const auto log = logs.find(k);
+    if (log != logs.end()) {
+      const long long job = log->second.first;
+      if (!queue.count(job)) queue[job] = slurm_queued_tasks(std::to_string(job));
+      if (const auto& q = queue[job]; q && q->count(k)) {
+        std::fprintf(stderr, "shard %d: still in the queue: task %lld_%d is %s; merge again when it has ended\n", k, job,
+                     k, q->at(k).c_str());
+        continue;
+      }
+    }
+    bool timed_out = false;
     // `battswarm slurm` writes each shard folder at submission; its task's batch starts jobs.log
     if (!fs::exists(folder, ec)) {
       std::fprintf(stderr, "shard %d: missing: %s does not exist; %d runs\n", k, folder.c_str(), total[k]);
+    } else if (folder_kind(folder) == FolderKind::Empty) {
+      std::fprintf(stderr, "shard %d: not started: %s is empty (its task never ran, or failed before it began); %d runs\n",
+                   k, folder.c_str(), total[k]);
+    } else if (log != logs.end() && stopped_at_time_limit(log->second.second)) {
+      timed_out = true;
+      std::fprintf(stderr, "shard %d: stopped at its time limit (%s): %d failed, %d not finished of %d runs in %s\n", k,
+                   log->second.second.c_str(), failed[k], missing[k], total[k], folder.c_str());
     } else if (!fs::exists(folder / "jobs.log", ec)) {
       std::fprintf(stderr, "shard %d: not started: %s has no jobs.log (its task never ran, or refused to start); %d runs\n",
                    k, folder.c_str(), total[k]);
@@ -208,7 +260,12 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
                    missing[k], total[k], folder.c_str());
     }
     try {
-      std::fprintf(stderr, "  resubmit: %s\n", slurm_resubmit_command(script, std::to_string(k)).text().c_str());
+      const std::optional<long long> limit = slurm_time_minutes(slurm_script_time(script_text));
+      if (timed_out && limit)  // the shard resumes: its finished runs are kept, so twice the limit is ample
+        std::fprintf(stderr, "  resubmit: %s\n",
+                     slurm_resubmit_command(script, std::to_string(k), slurm_time_text(2 * *limit)).text().c_str());
+      else
+        std::fprintf(stderr, "  resubmit: %s\n", slurm_resubmit_command(script, std::to_string(k)).text().c_str());
     } catch (const ScriptRefused& e) {
       std::fprintf(stderr, "  resubmit: task %d of %s (no shell line: %s)\n", k, script.c_str(), e.what());
     }
@@ -316,6 +373,23 @@ int cmd_merge(const Args& args) {
     out = parent;
   }
   try {
+    // A shard folder of a `battswarm slurm` layout that is absent or empty was never started by its
+    // task: it is left out here and listed below with its resubmit command, not refused. With no
+    // shard left, the slurm folder's own snapshot stands in, so runs.csv lists every run as missing.
+    if (const auto [script, shards] = find_slurm_script(out, dirs); shards > 0) {
+      std::vector<fs::path> present;
+      for (const fs::path& d : dirs) {
+        const fs::path full = fs::absolute(d).lexically_normal();
+        const std::string name = full.filename().string();
+        int k = -1, used = 0;
+        const bool shard_name = std::sscanf(name.c_str(), "shard-%d%n", &k, &used) == 1 && size_t(used) == name.size() &&
+                                k >= 0 && k < shards && full.parent_path() == script.parent_path();
+        const FolderKind kind = folder_kind(d);
+        if (!(shard_name && (kind == FolderKind::Absent || kind == FolderKind::Empty))) present.push_back(d);
+      }
+      if (present.empty() && folder_kind(out) == FolderKind::Batch) present.push_back(out);
+      if (!present.empty()) dirs = present;
+    }
     // every folder must be a batch folder of the same build, batch and resolved configs
     for (const fs::path& d : dirs) check_input(d);
     std::vector<std::string> versions, batches, manifests, digests;

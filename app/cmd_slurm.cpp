@@ -10,6 +10,7 @@
 #include "app/batch_spec.h"
 #include "app/commands.h"
 #include "app/folder_lock.h"
+#include "app/slurm_query.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
 
@@ -20,12 +21,6 @@ namespace fs = std::filesystem;
 
 // An error message as one line: paths from the command line may hold line breaks.
 std::string one_line(const std::string& message) { return message_text(message, size_t(1) << 20); }
-
-bool positive_int(const std::string& s, int& out) {
-  if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-  out = std::stoi(s);
-  return out >= 1;
-}
 
 // Bad input found while writing: a one-line error and exit code 2.
 struct SlurmRefused : std::runtime_error {
@@ -125,42 +120,34 @@ void check_layout(const fs::path& out, const Snapshot& snap, const BatchSpec& sp
   }
 }
 
-constexpr char kUsage[] = "usage: battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]\n";
+constexpr char kUsage[] =
+    "usage: battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T] [cluster options] (battswarm slurm --help)\n";
 
 }  // namespace
 
 int cmd_slurm(const Args& args) {
-  std::string batch_path, time_limit;
+  std::string batch_path;
   fs::path out;
-  int array = 0, cpus = 4;
+  std::vector<size_t> flag_at;  // where each cluster flag starts: applied over the batch's slurm: section
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
+    try {
+      SlurmOptions probe;
+      const size_t at = i;
+      if (read_slurm_flag(args, i, probe)) {
+        flag_at.push_back(at);
+        continue;
+      }
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+      return 2;
+    }
     const bool has_value = i + 1 < args.size() && !args[i + 1].empty();  // "" would mean the default
-    // -j as in `battswarm batch`; --cpus is its older name
-    if ((a == "--array" || a == "--cpus" || a == "-j" || a == "--jobs") && has_value) {
-      int& target = a == "--array" ? array : cpus;
-      if (!positive_int(args[++i], target)) {
-        std::fprintf(stderr, "battswarm slurm: %s: expected an integer >= 1 (got \"%s\")\n", a.c_str(),
-                     one_line(args[i]).c_str());
-        return 2;
-      }
-      if (&target == &cpus && cpus > 1024) {  // batch's -j limit: the task runs `batch -j C`
-        std::fprintf(stderr, "battswarm slurm: %s: expected a number of workers from 1 to 1024 (got %d)\n", a.c_str(), cpus);
-        return 2;
-      }
-    } else if ((a == "-o" || a == "--out") && has_value) {
+    if ((a == "-o" || a == "--out") && has_value) {
       out = args[++i];
-    } else if (a == "--time" && has_value) {
-      time_limit = args[++i];
-      if (!valid_slurm_time(time_limit)) {
-        std::fprintf(stderr,
-                     "battswarm slurm: --time: expected a Slurm time limit, e.g. 90, 2:00:00 or 1-12:00:00 "
-                     "(got \"%s\")\n",
-                     one_line(time_limit).c_str());
-        return 2;
-      }
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s'\n", one_line(a).c_str());
+      std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s' (see battswarm slurm --help)\n",
+                   one_line(a).c_str());
       return 2;
     } else if (batch_path.empty()) {
       batch_path = a;
@@ -169,7 +156,7 @@ int cmd_slurm(const Args& args) {
       return 2;
     }
   }
-  if (batch_path.empty() || array == 0) {
+  if (batch_path.empty()) {
     std::fprintf(stderr, "%s", kUsage);
     return 2;
   }
@@ -196,11 +183,42 @@ int cmd_slurm(const Args& args) {
     std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 1;
   }
+  SlurmOptions opts = spec.slurm;
+  for (size_t at : flag_at) read_slurm_flag(args, at, opts);  // checked above: cannot throw
+  if (!opts.array) {
+    std::fprintf(stderr, "battswarm slurm: expected --array N (or slurm.array in %s)\n%s", one_line(batch_path).c_str(),
+                 kUsage);
+    return 2;
+  }
+  const int array = *opts.array;
+  const int runs = static_cast<int>(spec.runs.size());
+  const int per_shard = (runs + array - 1) / array;
+  // the cluster's own limits, where its commands answer: a script it would reject or never start
+  // is refused here, not discovered in the queue
+  if (const std::optional<int> max_array = slurm_max_array_size(); max_array && array > *max_array) {
+    std::fprintf(stderr, "battswarm slurm: --array %d: above this cluster's MaxArraySize %d (sbatch would reject the "
+                 "script; use --array %d or less, each task then runs more runs)\n", array, *max_array, *max_array);
+    return 2;
+  }
+  const std::optional<int> node_cpus = slurm_max_node_cpus();
+  int cpus = opts.cpus.value_or(std::max(1, std::min({4, per_shard, node_cpus.value_or(4)})));
+  if (node_cpus && cpus > *node_cpus) {
+    std::fprintf(stderr, "battswarm slurm: -j %d: no node of this cluster has more than %d CPUs (the tasks would pend "
+                 "for ever with Reason=PartitionConfig; use -j %d or less)\n", cpus, *node_cpus, *node_cpus);
+    return 2;
+  }
+  if (array > runs)
+    std::fprintf(stderr, "battswarm slurm: warning: --array %d is above the batch's %d runs: tasks %d-%d have no run and "
+                 "end at once\n", array, runs, runs, array - 1);
+  if (opts.cpus && cpus > per_shard)
+    std::fprintf(stderr, "battswarm slurm: warning: -j %d is above the %d runs of a shard: %d of each task's CPUs stay "
+                 "idle\n", cpus, per_shard, cpus - per_shard);
+  const std::string time_limit = opts.time;
   if (out.empty()) out = fs::path("out") / fs::path(batch_path).stem();
   SlurmScript s;
-  std::string script_text;
+  std::string script_text, merge_text;
   std::vector<ShellWord> merge_words;
-  ShellLine submit, resubmit;
+  ShellLine submit, resubmit, submit_both;
   try {
     // the whole script and every printed line first: a string that cannot go into them is
     // refused before anything is written
@@ -212,6 +230,7 @@ int cmd_slurm(const Args& args) {
     s.runs = spec.runs.size();
     s.tasks = array;
     s.cpus = cpus;
+    s.options = opts;
     const double worst = worst_case_task_seconds(spec, array, cpus);
     char note[160];
     std::snprintf(note, sizeof note, "%s; worst case %.0f s per task at -j %d", time_limit.empty() ? "estimated" : "--time",
@@ -219,11 +238,14 @@ int cmd_slurm(const Args& args) {
     s.time_limit = time_limit.empty() ? slurm_time_limit(worst) : time_limit;
     s.time_note = s.time_limit + " (" + note + ")";
     script_text = slurm_script_text(s);
+    if (opts.merge_job) merge_text = slurm_merge_script_text(s);
     const fs::path script = s.out_dir / "slurm.sbatch";
     submit = slurm_submit_command(script);
+    submit_both = slurm_submit_with_merge_command(script, s.out_dir / "merge.sbatch");
     resubmit = slurm_resubmit_command(script, "K");
     const std::string out_what = "the output folder (-o)";
-    merge_words = {shell_word("battswarm", "the program"), shell_word("merge", "the verb"), shell_word("-o", "-o"),
+    // the binary by its path: `battswarm` is seldom on PATH (a build folder)
+    merge_words = {shell_word(s.binary.string(), "the battswarm binary"), shell_word("merge", "the verb"), shell_word("-o", "-o"),
                    shell_word(s.out_dir.string(), out_what)};
     for (int i = 0; i < shards_with_runs(spec, array); ++i) merge_words.push_back(shell_word(shard_dir(s.out_dir, i).string(), out_what));
   } catch (const ScriptRefused& e) {
@@ -251,9 +273,15 @@ int cmd_slurm(const Args& args) {
       write_snapshot(dir, snap, spec, &shard, true);
     }
     write_text_atomic(script, script_text);
+    if (opts.merge_job) write_text_atomic(s.out_dir / "merge.sbatch", merge_text);
     std::printf("wrote %s (%zu runs, %d array tasks, -j %d, time limit %s)\n", script.c_str(), spec.runs.size(), array,
                 cpus, s.time_note.c_str());
-    std::printf("submit:   %s\n", submit.text().c_str());
+    if (opts.merge_job) {
+      std::printf("wrote %s (merge, plot and report, after the array)\n", (s.out_dir / "merge.sbatch").c_str());
+      std::printf("submit:   %s\n", submit_both.text().c_str());
+    } else {
+      std::printf("submit:   %s\n", submit.text().c_str());
+    }
     std::printf("resubmit: %s   # task K alone, after it failed or timed out\n", resubmit.text().c_str());
     std::printf("then:     %s\n", ShellLine::command(merge_words).text().c_str());
   } catch (const SlurmRefused& e) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <utility>
 
@@ -60,6 +61,19 @@ std::string provenance_json(const Provenance& p) {
   j += "\n  },\n";
   j += "  \"compiler\": \"" BATTSWARM_COMPILER "\",\n";
   j += "  \"host\": \"" + json_escape(host_name()) + "\",\n";
+  // inside a Slurm job: which job and array task made it (a requeued task counts its restarts)
+  if (const char* job = std::getenv("SLURM_JOB_ID"); job && *job) {
+    j += "  \"slurm\": {";
+    bool first_id = true;
+    for (const auto& [key, var] : {std::pair{"job_id", "SLURM_JOB_ID"}, {"array_job_id", "SLURM_ARRAY_JOB_ID"},
+                                   {"array_task_id", "SLURM_ARRAY_TASK_ID"}, {"restart_count", "SLURM_RESTART_COUNT"},
+                                   {"cluster", "SLURM_CLUSTER_NAME"}, {"node", "SLURMD_NODENAME"}})
+      if (const char* v = std::getenv(var); v && *v) {
+        j += std::string(first_id ? "" : ",") + "\n    \"" + key + "\": \"" + json_escape(v) + "\"";
+        first_id = false;
+      }
+    j += "\n  },\n";
+  }
   j += "  \"command\": [";
   for (size_t i = 0; i < p.command.size(); ++i)
     j += (i ? ", \"" : "\"") + json_escape(p.command[i]) + "\"";

@@ -12,12 +12,14 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "app/batch_spec.h"
+#include "app/slurm_options.h"
 #include "sim/config.h"
 
 namespace battswarm {
@@ -68,10 +70,40 @@ class SbatchValue {
   std::string text_;
   friend SbatchValue sbatch_value(std::string_view s, std::string_view what);
   friend SbatchValue sbatch_value(long long n);
+  friend SbatchValue sbatch_value(std::string_view s, std::string_view what, Lit more);
 };
 // Throws ScriptRefused naming `what` ("the output folder -o ...") for any other character.
 SbatchValue sbatch_value(std::string_view s, std::string_view what);
 SbatchValue sbatch_value(long long n);
+// The same, also allowing the characters of `more` (a literal: "@" for a mail address, "&|[]*!"
+// for a --constraint expression), none of which sbatch reads specially in a directive.
+SbatchValue sbatch_value(std::string_view s, std::string_view what, Lit more);
+
+// The name of an extra `#SBATCH --NAME[=VALUE]` directive: [a-z][a-z0-9-]*, given without "--".
+class SbatchOption {
+ public:
+  const std::string& text() const { return text_; }
+
+ private:
+  explicit SbatchOption(std::string t) : text_(std::move(t)) {}
+  std::string text_;
+  friend SbatchOption sbatch_option(std::string_view s, std::string_view what);
+};
+SbatchOption sbatch_option(std::string_view s, std::string_view what);
+
+// A set-up line the user wrote to run before battswarm (`module load ode`, `source env/bin/activate`):
+// shell code by intent, so it is written as given, but as one printable line (no line break,
+// control byte or invalid UTF-8 can smuggle a second line in).
+class SetupLine {
+ public:
+  const std::string& text() const { return text_; }
+
+ private:
+  explicit SetupLine(std::string t) : text_(std::move(t)) {}
+  std::string text_;
+  friend SetupLine setup_line(std::string_view s, std::string_view what);
+};
+SetupLine setup_line(std::string_view s, std::string_view what);
 
 // One word of a bash line, also the lines printed for a user to paste: as it is when it holds
 // only [A-Za-z0-9_./=:,+@%-], otherwise in single quotes. Control bytes (line breaks among them),
@@ -102,6 +134,7 @@ class ShellLine {
  private:
   void add(Lit l) { text_ += l.text(); }
   void add(const ShellWord& w) { text_ += w.text(); }
+  void add(const ShellLine& l) { text_ += l.text(); }
   std::string text_;
 };
 
@@ -135,7 +168,14 @@ class ScriptText {
     (add_sbatch(value), ...);
     text_ += '\n';
   }
+  // "#SBATCH --NAME" or "#SBATCH --NAME=VALUE": a user's extra directive
+  void sbatch_extra(const SbatchOption& option, const SbatchValue* value) {
+    text_ += "#SBATCH --" + option.text();
+    if (value) text_ += "=" + value->text();
+    text_ += '\n';
+  }
   void shell(const ShellLine& line) { text_ += line.text() + '\n'; }
+  void setup(const SetupLine& line) { text_ += line.text() + '\n'; }
   const std::string& text() const { return text_; }
 
  private:
@@ -156,10 +196,21 @@ struct SlurmScript {
   int cpus = 1;   // --cpus-per-task and the batch's -j
   std::string time_limit;
   std::string time_note;  // one line on how the limit was chosen
+  SlurmOptions options;   // the cluster's directives and set-up lines (cpus/array/time above win)
 };
 // Throws ScriptRefused when a path or name cannot go where it must (the output folder into
-// #SBATCH lines, the binary and batch file into the shell line).
+// #SBATCH lines, the binary and batch file into the shell line, an option into its directive).
 std::string slurm_script_text(const SlurmScript& s);
+
+// merge.sbatch: one small job, meant to start after the array ends (--dependency=afterany), that
+// merges the shards into the output folder, then plots and reports it. It ends non-zero when
+// tasks failed, and its log then names their resubmit commands (merge prints them).
+std::string slurm_merge_script_text(const SlurmScript& s);
+
+// What to paste to submit both: the array, then merge.sbatch after it (`--parsable` gives the
+// array's job id).
+ShellLine slurm_submit_with_merge_command(const std::filesystem::path& script,
+                                          const std::filesystem::path& merge_script);
 
 // The shard count of a script slurm_script_text wrote, or 0 when the text is not one.
 int slurm_script_shards(const std::string& script_text);
@@ -168,5 +219,14 @@ int slurm_script_shards(const std::string& script_text);
 // timed-out task again). Throw ScriptRefused for a path a shell line cannot carry.
 ShellLine slurm_submit_command(const std::filesystem::path& script);
 ShellLine slurm_resubmit_command(const std::filesystem::path& script, const std::string& task);
+// The same with a longer limit, for a task that Slurm stopped at its time limit.
+ShellLine slurm_resubmit_command(const std::filesystem::path& script, const std::string& task, const std::string& time);
+
+// A Slurm time limit in minutes (90, 2:00:00, 1-12:00:00; seconds round up), nullopt for
+// UNLIMITED or text that is not a limit; and minutes written back as Slurm writes them.
+std::optional<long long> slurm_time_minutes(const std::string& text);
+std::string slurm_time_text(long long minutes);
+// The --time of a script slurm_script_text wrote, or "" when the text holds none.
+std::string slurm_script_time(const std::string& script_text);
 
 }  // namespace battswarm
