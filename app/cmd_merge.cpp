@@ -219,7 +219,13 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
   for (int r : table.missing_rows) ++missing[r % shards];
   int resubmits = 0;
   const std::map<int, std::pair<long long, fs::path>> logs = task_logs(script.parent_path());
+  // the array jobs these shards ran in, newest first: every task of a submission shares its job id
+  // (a pending task has no log yet), and a resubmitted task has its own
+  std::set<long long, std::greater<>> jobs;
+  for (const auto& [task, log] : logs) jobs.insert(log.first);
   std::map<long long, std::optional<std::map<int, std::string>>> queue;  // job -> its tasks in the queue
+  for (long long job : jobs)
+    if (queue.size() < 16) queue[job] = slurm_queued_tasks(std::to_string(job));
   std::string script_text;
   read_text_if_exists(script, script_text);
   for (int k = 0; k < shards; ++k) {
@@ -229,15 +235,14 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
     for (const fs::path& d : dirs) given = given || same_folder(d, folder);
     std::error_code ec;
     const auto log = logs.find(k);
-    if (log != logs.end()) {
-      const long long job = log->second.first;
-      if (!queue.count(job)) queue[job] = slurm_queued_tasks(std::to_string(job));
-      if (const auto& q = queue[job]; q && q->count(k)) {
+    bool queued = false;
+    for (const auto& [job, q] : queue)
+      if (!queued && q && q->count(k)) {
         std::fprintf(stderr, "shard %d: still in the queue: task %lld_%d is %s; merge again when it has ended\n", k, job,
                      k, q->at(k).c_str());
-        continue;
+        queued = true;
       }
-    }
+    if (queued) continue;
     bool timed_out = false;
     // `battswarm slurm` writes each shard folder at submission; its task's batch starts jobs.log
     if (!fs::exists(folder, ec)) {

@@ -235,7 +235,16 @@ int cmd_slurm(const Args& args) {
     char note[160];
     std::snprintf(note, sizeof note, "%s; worst case %.0f s per task at -j %d", time_limit.empty() ? "estimated" : "--time",
                   worst, cpus);
-    s.time_limit = time_limit.empty() ? slurm_time_limit(worst) : time_limit;
+    // the grace signal comes this long before the limit: an estimated limit adds it on top, so
+    // the work still gets its whole estimate; a given limit keeps at least half for the work
+    const double grace = opts.signal_grace_s;
+    s.time_limit = time_limit.empty() ? slurm_time_limit(worst + grace / 2.0) : time_limit;
+    if (const std::optional<long long> minutes = slurm_time_minutes(s.time_limit);
+        minutes && opts.signal_grace_s > 0 && 2.0 * opts.signal_grace_s > *minutes * 60.0) {
+      s.options.signal_grace_s = static_cast<int>(*minutes * 30);
+      std::fprintf(stderr, "battswarm slurm: note: the grace signal comes %d s before the limit (not %d s: half of %s)\n",
+                   s.options.signal_grace_s, opts.signal_grace_s, s.time_limit.c_str());
+    }
     s.time_note = s.time_limit + " (" + note + ")";
     script_text = slurm_script_text(s);
     if (opts.merge_job) merge_text = slurm_merge_script_text(s);

@@ -224,7 +224,8 @@ TEST_F(SlurmArray, ScriptHasAbsolutePathsTimeAndCpusOfJ) {
   const std::string script = read_file(dir / "cluster/slurm.sbatch");
   const std::string out = fs::canonical(dir / "cluster").string();
   EXPECT_NE(script.find("#SBATCH --cpus-per-task=2\n"), std::string::npos) << script;
-  EXPECT_NE(script.find("#SBATCH --time=0:02:00\n"), std::string::npos) << script;  // 3 tiny runs
+  // 3 tiny runs (a few s) plus the 120 s grace signal on top: 2 x (worst + 60) + 60 s, in minutes
+  EXPECT_NE(script.find("#SBATCH --time=0:04:00\n"), std::string::npos) << script;
   EXPECT_NE(script.find("#SBATCH --output=" + out + "/slurm-%A_%a.out\n"), std::string::npos) << script;
   EXPECT_NE(script.find("exec " + std::string(BATTSWARM_BINARY) + " batch " + fs::canonical(dir / "cfg/tiny.yaml").string() +
                         " -o " + out + "/shard-"),

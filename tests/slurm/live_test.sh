@@ -216,15 +216,33 @@ same_as_local() {
   diff -r "$T/local/configs" "$1/configs" > "$T/diff.txt" || fail "configs differ: $(head -n 5 "$T/diff.txt")"
 }
 
-STEP="submitting the array"
+STEP="asking for what the cluster cannot give"
+# the cluster's own limits, read from it: MaxArraySize (1001 by default) and the node's CPUs
+code=0
+(cd "$BATCH" && "$BIN" slurm live.yaml --array 2000 -o ../toolarge) 2> "$T/refused.txt" || code=$?
+[ "$code" -eq 2 ] && grep -q "above this cluster's MaxArraySize 1001" "$T/refused.txt" ||
+  fail "--array 2000 was not refused for MaxArraySize (exit $code): $(cat "$T/refused.txt")"
+code=0
+(cd "$BATCH" && "$BIN" slurm live.yaml --array 4 -j $((CPUS + 1)) -o ../toowide) 2> "$T/refused.txt" || code=$?
+[ "$code" -eq 2 ] && grep -q "no node of this cluster has more than $CPUS CPUs" "$T/refused.txt" ||
+  fail "-j $((CPUS + 1)) was not refused on a $CPUS-CPU node (exit $code): $(cat "$T/refused.txt")"
+[ ! -e "$T/toolarge" ] && [ ! -e "$T/toowide" ] || fail "a refused slurm wrote its folder"
+
+STEP="submitting the array and its merge job"
 (cd "$BATCH" && "$BIN" slurm live.yaml --array 4 -j 1 -o ../cluster) > "$T/slurm.txt" || fail "battswarm slurm failed"
 SLURM_TXT=$(cat "$T/slurm.txt")
 SCRIPT="$T/cluster/slurm.sbatch"
 grep -q "^#SBATCH --cpus-per-task=1$" "$SCRIPT" || fail "no --cpus-per-task=1 in $SCRIPT"
 LIMIT=$(sed -n 's/^#SBATCH --time=//p' "$SCRIPT")
 [ -n "$LIMIT" ] || fail "no --time in $SCRIPT"
-JOB=$(submit "$(printed "$SLURM_TXT" submit:)")
-[ -n "$JOB" ] || fail "no job id from $(printed "$SLURM_TXT" submit:)"
+# the printed line submits the array, then merge.sbatch with --dependency=afterany on it
+SUBMIT_OUT=$(cd "$T/elsewhere" && eval "$(printed "$SLURM_TXT" submit:)" && echo "array job ${jid%%;*}") ||
+  fail "'$(printed "$SLURM_TXT" submit:)' failed: $SUBMIT_OUT"
+JOB=$(sed -n 's/^array job \([0-9]*\)$/\1/p' <<< "$SUBMIT_OUT")
+MERGE_JOB=$(sed -n 's/^Submitted batch job \([0-9]*\)$/\1/p' <<< "$SUBMIT_OUT")
+[ -n "$JOB" ] && [ -n "$MERGE_JOB" ] || fail "no job ids from the submit line: $SUBMIT_OUT"
+grep -q "Dependency=afterany:${JOB}_\*" <<< "$(scontrol show job "$MERGE_JOB" -o)" ||
+  fail "merge job $MERGE_JOB does not wait for array $JOB: $(scontrol show job "$MERGE_JOB" -o)"
 wait_for "job $JOB to end" job_ended "$JOB"
 STATES=$(task_states "$JOB")
 log "job $JOB ended: $(tr '\n' ' ' <<< "$STATES")"
@@ -235,6 +253,16 @@ JOB_INFO=$(scontrol show job "$JOB" -o | sed -n 1p)
 grep -q "TimeLimit=$(printf '%02d:%02d:%02d' "$h" "$((10#$m))" "$((10#$s))") " <<< "$JOB_INFO" ||
   fail "job's TimeLimit is not the script's $LIMIT: $JOB_INFO"
 grep -q "NumCPUs=1 " <<< "$JOB_INFO" || fail "a task did not get 1 CPU: $JOB_INFO"
+merge_job_ended() { grep -qE "JobState=(COMPLETED|FAILED|CANCELLED|TIMEOUT)" <<< "$(scontrol show job "$MERGE_JOB" -o 2> /dev/null || true)"; }
+wait_for "merge job $MERGE_JOB to end" merge_job_ended
+grep -q "JobState=COMPLETED" <<< "$(scontrol show job "$MERGE_JOB" -o)" ||
+  fail "merge job failed: $(cat "$T"/cluster/slurm-merge-*.out)"
+[ -f "$T/cluster/report.md" ] && [ -d "$T/cluster/figures" ] || fail "the merge job wrote no report or figures"
+same_as_local "$T/cluster"
+FIRST_RUN=$(sed -n '2{s/^"//;s/",.*//;p}' "$T/local/manifest.csv")
+grep -q "\"array_job_id\": \"$JOB\"" "$T/cluster/runs/$FIRST_RUN/provenance.json" ||
+  fail "run $FIRST_RUN's provenance names no array job $JOB"
+log "merge job $MERGE_JOB merged, plotted and reported after the array; runs record their job ids"
 
 STEP="merging the array's shards"
 MERGE=$(printed "$SLURM_TXT" then:)
@@ -253,7 +281,7 @@ esac
 exec "$BIN" "\$@"
 EOF
 chmod +x "$T/fail.sh"
-(cd "$BATCH" && "$BIN" slurm live.yaml --array 4 -j 1 -o ../recover) > "$T/slurm.txt" || fail "battswarm slurm failed"
+(cd "$BATCH" && "$BIN" slurm live.yaml --array 4 -j 1 --no-merge-job -o ../recover) > "$T/slurm.txt" || fail "battswarm slurm failed"
 SLURM_TXT=$(cat "$T/slurm.txt")
 JOB=$(BATTSWARM_WORKER="$T/fail.sh" submit "$(printed "$SLURM_TXT" submit:)")
 wait_for "job $JOB to end" job_ended "$JOB"
@@ -289,5 +317,55 @@ done
 (cd "$T/elsewhere" && eval "$MERGE") 2> "$T/merge.txt" || fail "merge after resubmission failed: $(cat "$T/merge.txt")"
 same_as_local "$T/recover"
 log "after resubmission the merge equals the local batch"
+
+STEP="merging while tasks are still in the queue"
+# every run sleeps first: two tasks run (2 CPUs), the others pend; merge must not advise
+# resubmitting a running one, since a second copy would fight the first for its shard
+printf '#!/bin/sh\nsleep 20\nexec "%s" "$@"\n' "$BIN" > "$T/slow.sh"
+chmod +x "$T/slow.sh"
+(cd "$BATCH" && "$BIN" slurm live.yaml --array 4 -j 1 --no-merge-job -o ../queued) > "$T/slurm.txt" || fail "battswarm slurm failed"
+SLURM_TXT=$(cat "$T/slurm.txt")
+JOB=$(BATTSWARM_WORKER="$T/slow.sh" submit "$(printed "$SLURM_TXT" submit:)")
+running() { grep -q "JobState=RUNNING" <<< "$(scontrol show job "$JOB" -o 2> /dev/null || true)" && compgen -G "$T/queued/slurm-${JOB}_*.out" > /dev/null; }
+wait_for "job $JOB to run" running
+code=0
+(cd "$T/elsewhere" && eval "$(printed "$SLURM_TXT" then:)") 2> "$T/merge.txt" || code=$?
+REPORT=$(cat "$T/merge.txt")
+[ "$code" -eq 1 ] || fail "merge during the job exited $code, expected 1: $REPORT"
+grep -qE "^shard [0-3]: still in the queue: task ${JOB}_[0-3] is RUNNING" <<< "$REPORT" ||
+  fail "merge did not see the running tasks in the queue: $REPORT"
+for k in 0 1 2 3; do
+  if grep -q "^shard $k: still in the queue: task ${JOB}_$k is RUNNING" <<< "$REPORT"; then
+    ! grep -q "resubmit: sbatch --array=$k " <<< "$REPORT" || fail "merge advised resubmitting running task $k: $REPORT"
+  fi
+done
+scancel --quiet "$JOB"
+log "merge named the tasks still in the queue: $(grep -c 'still in the queue' <<< "$REPORT") of 4"
+
+STEP="requeueing a running task"
+# Slurm stops a requeued task with SIGTERM: its batch keeps what finished, and the task's second
+# start resumes the shard; with --open-mode=append its log keeps both attempts
+(cd "$BATCH" && "$BIN" slurm live.yaml --array 1 -j 1 --requeue --no-merge-job -o ../requeued) > "$T/slurm.txt" ||
+  fail "battswarm slurm failed"
+SLURM_TXT=$(cat "$T/slurm.txt")
+grep -q "^#SBATCH --requeue$" "$T/requeued/slurm.sbatch" || fail "no --requeue in the script"
+printf '#!/bin/sh\nsleep 2\nexec "%s" "$@"\n' "$BIN" > "$T/slow.sh"
+JOB=$(BATTSWARM_WORKER="$T/slow.sh" submit "$(printed "$SLURM_TXT" submit:)")
+first_run_done() { compgen -G "$T/requeued/shard-0/runs/*/summary.csv" > /dev/null; }
+wait_for "a first run of job $JOB" first_run_done
+scontrol requeue "$JOB" || fail "scontrol requeue $JOB failed"
+# Slurm holds a requeued batch job back (Reason=BeginTime, about two minutes): let it start now
+pending_again() { grep -q "JobState=PENDING" <<< "$(scontrol show job "$JOB" -o 2> /dev/null || true)"; }
+wait_for "job $JOB to pend again" pending_again
+scontrol update JobId="$JOB" StartTime=now || fail "could not release requeued job $JOB"
+requeued_done() { grep -q "JobState=COMPLETED" <<< "$(scontrol show job "$JOB" -o 2> /dev/null || true)"; }
+wait_for "requeued job $JOB to complete" requeued_done
+grep -q "Restarts=1" <<< "$(scontrol show job "$JOB" -o)" || fail "job $JOB was not restarted: $(scontrol show job "$JOB" -o)"
+TASK_LOG=$(compgen -G "$T/requeued/slurm-${JOB}_0.out")
+grep -q "stopped by SIGTERM" "$TASK_LOG" || fail "the first attempt's stop is not in the appended log: $(cat "$TASK_LOG")"
+[ "$(grep -c ',ok,' "$T/requeued/shard-0/runs.csv")" -eq 12 ] || fail "the requeued shard did not finish its 12 runs"
+grep -q '"restart_count": "1"' "$T"/requeued/shard-0/runs/*/provenance.json ||
+  fail "no run records the restart (SLURM_RESTART_COUNT)"
+log "requeued job $JOB: SIGTERM kept the finished runs, the restart resumed the shard, the log kept both"
 [ -z "$(find "$T" -name PWNED)" ] || fail "a folder name ran as a command: $(find "$T" -name PWNED)"
 STEP="stopping the cluster"
