@@ -12,6 +12,9 @@
 #include <optional>
 #include <set>
 
+#include <fcntl.h>
+#include <linux/fs.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include "app/batch_files.h"
@@ -95,8 +98,25 @@ std::string run_difference(const fs::path& a, const fs::path& b) {
   return "";
 }
 
+// A copy-on-write clone of `from` as the new file `to`; false (and nothing left) where the
+// filesystem cannot clone.
+bool reflink(const fs::path& from, const fs::path& to) {
+  const int in = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) return false;
+  const int out = ::open(to.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  const bool ok = out >= 0 && ::ioctl(out, FICLONE, in) == 0;
+  if (out >= 0) ::close(out);
+  ::close(in);
+  if (!ok && out >= 0) ::unlink(to.c_str());
+  return ok;
+}
+
 // Copies a run folder's regular files under a temporary name, then renames it: OUT never holds
-// half a run, and a copy cut short (a full disk) is removed.
+// half a run, and a copy cut short (a full disk) is removed. Each file is a reflink where the
+// filesystem has them (btrfs, XFS, and NFS 4.2 / Lustre servers through copy_file_range): the
+// blocks are shared copy-on-write, so the merge costs no data copy, yet OUT's file stays its own.
+// Not hard links: a shard file edited in place would change the merged result with it, which
+// merge's own checks of what OUT holds would then miss.
 void copy_run(const fs::path& from, const fs::path& to) {
   const fs::path tmp = to.string() + ".tmp-merge";  // one name: OUT is locked, and a killed merge's is found again
   std::error_code ec;
@@ -108,7 +128,7 @@ void copy_run(const fs::path& from, const fs::path& to) {
     fs::create_directories(tmp);
     for (const auto& [rel, file] : files) {
       fs::create_directories((tmp / rel).parent_path());
-      fs::copy_file(file, tmp / rel);
+      if (!reflink(file, tmp / rel)) fs::copy_file(file, tmp / rel);  // ext4, tmpfs: a plain copy
     }
     fs::rename(tmp, to);
   } catch (...) {
