@@ -1,6 +1,11 @@
 // battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]: writes DIR/slurm.sbatch, a
 // job array whose task K runs shard K/N of the batch into DIR/shard-K (docs/cluster.md).
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
+
+#include <spawn.h>
+#include <sys/wait.h>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -120,6 +125,89 @@ void check_layout(const fs::path& out, const Snapshot& snap, const BatchSpec& sp
   }
 }
 
+// The number in environment variable `name`, or 0 when it is unset or not a plain count.
+int env_count(const char* name) {
+  const char* v = std::getenv(name);
+  if (!v || !*v || std::strlen(v) > 6 || std::strspn(v, "0123456789") != std::strlen(v)) return 0;
+  return std::atoi(v);
+}
+
+// `slurm --inside-allocation`: the shards run now, one `srun` step each, spread over the current
+// allocation (what SIERRA does with GNU parallel, for clusters that prefer one big job to an
+// array): as many shards as the allocation has tasks (SLURM_NTASKS), each step on one node with
+// its CPUs, then the merge into the output folder. Steps write exactly the shard folders an array
+// would, from the same snapshot, so a failed step is resumed by running the same command again.
+int run_inside_allocation(const BatchSpec& spec, const std::string& batch_path, const std::string& batch_text,
+                          fs::path out, const SlurmOptions& opts) {
+  if (!std::getenv("SLURM_JOB_ID")) {
+    std::fprintf(stderr, "battswarm slurm: --inside-allocation: not inside a Slurm allocation (no SLURM_JOB_ID; run it "
+                 "under salloc or in an sbatch script)\n");
+    return 2;
+  }
+  const int steps = std::max(1, env_count("SLURM_NTASKS"));
+  const int shards = static_cast<int>(std::min<size_t>(spec.runs.size(), static_cast<size_t>(steps)));
+  const int cpus = opts.cpus.value_or(std::max(1, env_count("SLURM_CPUS_PER_TASK")));
+  if (out.empty()) out = fs::path("out") / fs::path(batch_path).stem();
+  out = fs::absolute(out).lexically_normal();
+  const std::string binary = fs::read_symlink("/proc/self/exe").string();
+  const std::string batch_file = fs::absolute(batch_path).lexically_normal().string();
+  try {
+    const Snapshot snap{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)};
+    check_layout(out, snap, spec, steps);
+    prepare_batch_folder(out, "the output folder of `battswarm slurm`", true);
+    FolderLock lock(out, "slurm");
+    check_layout(out, snap, spec, steps);
+    write_snapshot(out, snap, spec, nullptr, true);
+    for (int k = 0; k < shards; ++k) {
+      prepare_batch_folder(shard_dir(out, k), "a shard folder", true);
+      FolderLock shard_lock(shard_dir(out, k), "slurm");
+      const Shard shard{k, steps};
+      write_snapshot(shard_dir(out, k), snap, spec, &shard, true);
+    }
+  } catch (const SlurmRefused& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    return 1;
+  }
+  std::fprintf(stderr, "slurm %s: %zu runs in %d srun steps of %d CPUs in job %s -> %s\n", spec.name.c_str(),
+               spec.runs.size(), shards, cpus, std::getenv("SLURM_JOB_ID"), out.c_str());
+  std::vector<pid_t> pids;
+  for (int k = 0; k < shards; ++k) {
+    const std::string c = std::to_string(cpus);
+    std::vector<std::string> argv = {"srun", "--exclusive", "--nodes=1", "--ntasks=1", "--cpus-per-task=" + c,
+                                     "--job-name=" + spec.name + "-" + std::to_string(k), binary, "batch", batch_file,
+                                     "-o", shard_dir(out, k).string(), "--shard",
+                                     std::to_string(k) + "/" + std::to_string(steps), "-j", c};
+    std::vector<char*> cargv;
+    for (std::string& s : argv) cargv.push_back(s.data());
+    cargv.push_back(nullptr);
+    pid_t pid = 0;
+    if (const int err = ::posix_spawnp(&pid, "srun", nullptr, nullptr, cargv.data(), environ); err != 0) {
+      std::fprintf(stderr, "battswarm slurm: cannot start srun: %s\n", std::strerror(err));
+      for (pid_t p : pids) ::waitpid(p, nullptr, 0);
+      return 1;
+    }
+    pids.push_back(pid);
+  }
+  int failed_steps = 0;
+  for (pid_t p : pids) {
+    int status = 0;
+    ::waitpid(p, &status, 0);
+    failed_steps += !(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  if (failed_steps > 0)
+    std::fprintf(stderr, "slurm %s: %d of %d steps failed; merging what finished (run the same command again to "
+                 "resume the rest)\n", spec.name.c_str(), failed_steps, shards);
+  Args merge = {"-o", out.string()};
+  for (int k = 0; k < shards; ++k) merge.push_back(shard_dir(out, k).string());
+  return cmd_merge(merge);
+}
+
 constexpr char kUsage[] =
     "usage: battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T] [cluster options] (battswarm slurm --help)\n";
 
@@ -185,6 +273,7 @@ int cmd_slurm(const Args& args) {
   }
   SlurmOptions opts = spec.slurm;
   for (size_t at : flag_at) read_slurm_flag(args, at, opts);  // checked above: cannot throw
+  if (opts.inside_allocation) return run_inside_allocation(spec, batch_path, batch_text, out, opts);
   if (!opts.array) {
     std::fprintf(stderr, "battswarm slurm: expected --array N (or slurm.array in %s)\n%s", one_line(batch_path).c_str(),
                  kUsage);

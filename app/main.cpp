@@ -84,6 +84,8 @@ const Verb kVerbs[] = {
      "  --requeue         let Slurm requeue a task (its shard resumes; logs are appended)\n"
      "  --signal-grace S  SIGTERM each task S s before its limit, so it stops cleanly (default 120; 0: off)\n"
      "  --no-merge-job    do not write merge.sbatch (merge, plot and report after the array)\n"
+     "  --inside-allocation  run now, inside salloc or an sbatch job: one srun step per task of the\n"
+     "                    allocation (SLURM_NTASKS), each a shard, then the merge into DIR\n"
      "Prints the submit line (the array, then merge.sbatch with --dependency=afterany), and the one\n"
      "that resubmits a failed task K (docs/cluster.md).\n"
      "Exit: 0 written, 1 environment (a busy or unwritable folder, a full disk), 2 bad input or a\n"

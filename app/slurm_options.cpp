@@ -173,6 +173,7 @@ bool read_slurm_flag(const std::vector<std::string>& args, size_t& i, SlurmOptio
   else if (a == "--requeue") o.requeue = true;
   else if (a == "--no-requeue") o.requeue = false;
   else if (a == "--no-merge-job") o.merge_job = false;
+  else if (a == "--inside-allocation") o.inside_allocation = true;
   else return false;
   return true;
 }

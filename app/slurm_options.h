@@ -27,6 +27,7 @@ struct SlurmOptions {
   bool requeue = false;            // #SBATCH --requeue: a preempted or failed node's task is requeued
   int signal_grace_s = 120;        // SIGTERM to the task this long before its limit; 0: none
   bool merge_job = true;           // write merge.sbatch, to run with --dependency=afterany on the array
+  bool inside_allocation = false;  // run the shards now, one srun step each, in the current allocation
 };
 
 // The `slurm:` section of a batch file, strictly: unknown keys, wrong types and values that
@@ -40,7 +41,7 @@ const std::vector<std::string>& slurm_section_keys();
 // one. Throws std::invalid_argument("--flag: ...") for a bad or missing value. The flags:
 // --partition --account --qos --mem --constraint --gres --mail-user --mail-type VALUE,
 // --sbatch "--opt=value" and --setup "LINE" (each repeatable), -j/--jobs/--cpus C, --array N,
-// --time T, --max-running N, --requeue, --signal-grace S, --no-merge-job.
+// --time T, --max-running N, --requeue, --signal-grace S, --no-merge-job, --inside-allocation.
 bool read_slurm_flag(const std::vector<std::string>& args, size_t& i, SlurmOptions& o);
 
 }  // namespace battswarm

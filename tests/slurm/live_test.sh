@@ -342,6 +342,19 @@ done
 scancel --quiet "$JOB"
 log "merge named the tasks still in the queue: $(grep -c 'still in the queue' <<< "$REPORT") of 4"
 
+STEP="running inside one allocation"
+# one job of two tasks instead of an array: the shards run as srun steps, then merge into the folder
+ALLOC_OUT=$(cd "$T/elsewhere" && sbatch -n 2 -c 1 --output="$T/alloc.out" \
+  --wrap "cd $(printf %q "$BATCH") && $(printf %q "$BIN") slurm live.yaml --inside-allocation -o ../alloc") ||
+  fail "sbatch --wrap failed: $ALLOC_OUT"
+ALLOC_JOB=$(sed -n 's/^Submitted batch job \([0-9]*\)$/\1/p' <<< "$ALLOC_OUT")
+alloc_ended() { grep -qE "JobState=(COMPLETED|FAILED|CANCELLED|TIMEOUT)" <<< "$(scontrol show job "$ALLOC_JOB" -o 2> /dev/null || true)"; }
+wait_for "allocation job $ALLOC_JOB to end" alloc_ended
+grep -q "JobState=COMPLETED" <<< "$(scontrol show job "$ALLOC_JOB" -o)" || fail "allocation job failed: $(cat "$T/alloc.out")"
+grep -q "12 runs in 2 srun steps of 1 CPUs in job $ALLOC_JOB" "$T/alloc.out" || fail "no 2-step line: $(cat "$T/alloc.out")"
+same_as_local "$T/alloc"
+log "inside one allocation: 2 srun steps, merged equal to the local batch"
+
 STEP="requeueing a running task"
 # Slurm stops a requeued task with SIGTERM: its batch keeps what finished, and the task's second
 # start resumes the shard; with --open-mode=append its log keeps both attempts
