@@ -66,6 +66,7 @@ add_custom_target(battswarm_version ALL
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(analysis)
+add_subdirectory(viewer)
 add_subdirectory(app)
 
 enable_testing()

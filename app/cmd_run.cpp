@@ -46,10 +46,10 @@ struct FolderRefused : std::runtime_error {
 // run's folder whole, so a user's file put there (or a folder that merely holds a run's
 // provenance.json) is never deleted with it.
 std::string foreign_file(const fs::path& dir) {
-  // the names `run`, `render`, `report`, `plot` and a batch's worker write into a run's folder
+  // the names `run`, `render`, `report`, `plot`, `view` and a batch's worker write into a run's folder
   static const char* const kRunFiles[] = {"config.yaml", "provenance.json", "summary.csv", "summary.json",
                                           "timeseries.csv", "rounds.csv", "robots.csv", "trajectory.bin",
-                                          "video.mp4", "report.md", "worker.log", ".battswarm.lock"};
+                                          "video.mp4", "report.md", "view.html", "worker.log", ".battswarm.lock"};
   const auto ours = [&](const fs::path& p, bool in_figures) {
     const std::string n = p.filename().string();
     if (in_figures)

@@ -93,6 +93,17 @@ const Verb kVerbs[] = {
      "Exit: 0 done, 1 an output failure (a full disk, an unwritable render folder), 2 bad input (a\n"
      "trajectory cut short or damaged, or not the config's), 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP\n"
      "(nothing replaced, no temporary file left)."},
+    {"view", battswarm::cmd_view, "view RUN_DIR [-o FILE] [--stride S] [--window A:B] [--robots LIST]   browser replay",
+     "Writes one self-contained HTML page (default RUN_DIR/view.html) that replays a recorded run\n"
+     "(its trajectory.bin, timeseries.csv, rounds.csv) in a browser, offline: 3D arena, timeline,\n"
+     "chart, robot inspection (docs/view.md).\n"
+     "  -o, --out FILE    the page\n"
+     "  --stride S        seconds between the page's samples (default: every recorded sample)\n"
+     "  --window A:B      only the samples from A to B seconds\n"
+     "  --robots LIST     only these robots, e.g. 0-15,40\n"
+     "  --max-mb N        the page's size limit (default 20): over it, a coarser stride, said on stderr\n"
+     "Exit: 0 done, 1 an output failure or a build without three.js, 2 bad input (a trajectory cut\n"
+     "short or damaged, a bad CSV, a bad option)."},
 };
 
 void usage(FILE* out) {

@@ -8,6 +8,7 @@
 
 #include "app/batch_files.h"
 #include "battswarm_libs.h"
+#include "battswarm_three.h"
 #include "battswarm_version.h"
 
 namespace battswarm {
@@ -107,6 +108,8 @@ std::string version_text() {
   t += std::string("git commit ") + BATTSWARM_GIT_COMMIT + (BATTSWARM_GIT_DIRTY ? " (with uncommitted changes)" : "") + "\n";
   t += "compiler " BATTSWARM_COMPILER "\n";
   for (const auto& [name, version] : kLibraries) t += std::string(name) + " " + version + "\n";
+  // not in kLibraries: the viewer's page changes no run output, so batches need not match on it
+  t += std::string("three.js ") + (*BATTSWARM_THREE_VERSION ? BATTSWARM_THREE_VERSION " (battswarm view)" : "none (built without npm: battswarm view unavailable)") + "\n";
   return t;
 }
 

@@ -11,7 +11,7 @@ namespace {
 
 using namespace battswarm::testing;
 
-const char* const kVerbs[] = {"run", "check", "show", "batch", "merge", "slurm", "plot", "report", "render"};
+const char* const kVerbs[] = {"run", "check", "show", "batch", "merge", "slurm", "plot", "report", "render", "view"};
 
 TEST(Help, EveryVerbAnswersHelpWithItsUsageAndFlags) {
   std::map<std::string, std::string> help;
