@@ -223,7 +223,8 @@ function start() {
         if (!n) continue;
         const dh = n / N * h;
         g.fillStyle = css(s);
-        g.fillRect(px * w / cols, y - dh, Math.ceil(w / cols), dh);
+        const x0 = Math.floor(px * w / cols);
+        g.fillRect(x0, y - dh, Math.floor((px + 1) * w / cols) - x0 + 1, dh);
         y -= dh;
       }
     }
@@ -428,7 +429,7 @@ function start() {
       const p = new THREE.Vector3(x, y, z).project(camera), rect = renderer.domElement.getBoundingClientRect();
       return [rect.left + (p.x + 1) / 2 * rect.width, rect.top + (1 - p.y) / 2 * rect.height];
     },
-    capHeight: rh + 0.002,
+    capHeight: rh + 0.002, camera, controls,
     render: () => { renderer.render(scene, camera); dirty = false; },
   };
 }

@@ -4,6 +4,7 @@
 // timeseries.csv, and a clicked robot's battery against the trajectory.
 // Usage: node view_browser_test.mjs BINARY SOURCE_DIR NPM_DIR WORK_DIR
 //        node view_browser_test.mjs --measure PAGE.html NPM_DIR   (size and load time of a page)
+//        node view_browser_test.mjs --screenshot PAGE.html NPM_DIR OUT.png [ROBOT]   (the README's picture)
 // Exit 77 (ctest: skipped) with the reason when Chromium, puppeteer-core or three.js is missing.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -139,6 +140,24 @@ if (process.argv[2] === '--measure') {
   const v = await page.evaluate(() => ({ frames: battswarmView.frames, robots: battswarmView.meta.robots.length, script: battswarmView.loadMs }));
   console.log(`${file}: ${(fs.statSync(file).size / 1e6).toFixed(2)} MB, ${v.robots} robots, ${v.frames} samples, ` +
               `loaded in ${loadMs} ms (script ${v.script.toFixed(0)} ms)${problems.length ? '; ' + problems.join('; ') : ''}`);
+  await browser.close();
+  process.exit(problems.length ? 1 : 0);
+}
+
+// the README's picture: the demo run halfway, one robot followed with its panel and trail
+if (process.argv[2] === '--screenshot') {
+  const [, , , file, npmDir, out, id] = process.argv;
+  const { browser, page, problems } = await openPage(loadPuppeteer(npmDir), file);
+  await page.setViewport({ width: 1200, height: 700, deviceScaleFactor: 1 });
+  await page.evaluate((id) => {
+    const v = battswarmView;
+    document.getElementById('follow').checked = false;
+    v.overview();
+    v.camera.position.lerp(v.controls.target, 0.35);  // closer than the overview: robots show
+    v.controls.update();
+    v.seek(v.frames / 2), v.select(id), v.render();
+  }, +(id || 0));
+  await page.screenshot({ path: out });
   await browser.close();
   process.exit(problems.length ? 1 : 0);
 }
