@@ -1,5 +1,5 @@
-// battswarm view RUN_DIR [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]:
-// one self-contained HTML page that replays a recorded run in a browser, offline (viewer/).
+// battswarm view RUN_DIR [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N],
+// or view BATCH_DIR --where KEY=VALUE,... (exactly one finished run must match): one self-contained HTML page that replays a recorded run in a browser, offline (viewer/).
 // Every input is checked before anything is written; the page replaces FILE in one rename.
 #include <cerrno>
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/csv.h"
+#include "app/batch_select.h"
 #include "app/commands.h"
 #include "sim/config_yaml.h"
 #include "sim/message_text.h"
@@ -25,7 +26,8 @@ namespace fs = std::filesystem;
 
 int usage() {
   std::fprintf(stderr,
-               "usage: battswarm view RUN_DIR [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]\n");
+               "usage: battswarm view RUN_DIR | BATCH_DIR --where KEY=VALUE,... [-o FILE] [--stride S] [--window A:B] "
+               "[--robots LIST] [--max-mb N]\n");
   return 2;
 }
 
@@ -76,17 +78,21 @@ std::string parse_ids(const std::string& text, std::vector<int>& ids) {
 
 int cmd_view(const Args& args) {
   if (args.empty()) return usage();
-  std::string run_arg, out_arg;
+  std::string run_arg, out_arg, where;
+  bool where_given = false;
   viewer::Options opt;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool has_value = i + 1 < args.size();
     const auto value = [&]() -> const std::string& { return args[++i]; };
-    if (a == "-o" || a == "--out" || a == "--stride" || a == "--window" || a == "--robots" || a == "--max-mb") {
+    if (a == "-o" || a == "--out" || a == "--stride" || a == "--window" || a == "--robots" || a == "--max-mb" ||
+        a == "--where") {
       if (!has_value) return refuse(a + ": missing value");
       const std::string& v = value();
       double x = 0;
-      if (a == "-o" || a == "--out") {
+      if (a == "--where") {
+        where = v, where_given = true;
+      } else if (a == "-o" || a == "--out") {
         if (v.empty()) return refuse(a + ": empty file name");
         out_arg = v;
       } else if (a == "--stride") {
@@ -110,7 +116,7 @@ int cmd_view(const Args& args) {
       }
     } else if (!a.empty() && a[0] == '-') {
       return refuse("unknown option '" + message_text(a) +
-                    "' (expected -o, --stride, --window, --robots, --max-mb; battswarm help view)");
+                    "' (expected -o, --stride, --window, --robots, --max-mb, --where; battswarm help view)");
     } else if (run_arg.empty()) {
       run_arg = a;
     } else {
@@ -118,13 +124,38 @@ int cmd_view(const Args& args) {
     }
   }
   if (run_arg.empty()) return usage();
-  const fs::path run_dir = run_arg;
+  fs::path run_dir = run_arg;
+  std::error_code ec;
+  const bool batch = fs::exists(run_dir / "manifest.csv", ec) && !fs::exists(run_dir / "config.yaml", ec);
+  if (batch && !where_given)
+    return refuse(run_dir.string() + " is a batch folder: pick one of its runs with --where KEY=VALUE,... (or give a run folder, " +
+                  (run_dir / "runs" / "<run_id>").string() + ")");
+  if (!batch && where_given)
+    return refuse("--where: " + run_dir.string() + " is not a batch folder (no manifest.csv; --where picks a run of a batch)");
+  if (batch) {
+    // exactly one finished run of the batch must match
+    std::vector<SelectedRun> runs;
+    int skipped = 0;
+    try {
+      runs = select_runs(run_dir, where, "view", &skipped);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    } catch (const std::runtime_error& e) {
+      return refuse(e.what());
+    }
+    if (runs.size() != 1) {
+      std::string ids;
+      for (size_t i = 0; i < runs.size() && i < 3; ++i) ids += (i ? ", " : "") + runs[i].run_id;
+      return refuse("--where " + message_text(where) + ": " + std::to_string(runs.size()) + " finished runs of " +
+                    run_dir.string() + " match (expected exactly one" +
+                    (runs.size() > 1 ? "; add keys: " + ids + (runs.size() > 3 ? ", ..." : "") : "") +
+                    (skipped ? "; " + std::to_string(skipped) + " matching runs are not finished" : "") + ")");
+    }
+    run_dir = runs[0].dir;
+  }
   const fs::path config_file = run_dir / "config.yaml";
   const fs::path traj_file = run_dir / "trajectory.bin";
-  std::error_code ec;
-  if (fs::exists(run_dir / "manifest.csv", ec) && !fs::exists(config_file, ec))
-    return refuse(run_dir.string() + " is a batch folder (expected a run folder, e.g. " +
-                  (run_dir / "runs" / "<run_id>").string() + ")");
   if (!fs::exists(config_file, ec))
     return refuse(config_file.string() + ": no such file (is " + run_dir.string() + " a run folder?)");
   if (!fs::exists(traj_file, ec))

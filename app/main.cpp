@@ -97,6 +97,7 @@ const Verb kVerbs[] = {
      "Writes one self-contained HTML page (default RUN_DIR/view.html) that replays a recorded run\n"
      "(its trajectory.bin, timeseries.csv, rounds.csv) in a browser, offline: 3D arena, timeline,\n"
      "chart, robot inspection (docs/view.md).\n"
+     "  BATCH_DIR --where KEY=VALUE,...   the one finished run of a batch with these manifest values\n"
      "  -o, --out FILE    the page\n"
      "  --stride S        seconds between the page's samples (default: every recorded sample)\n"
      "  --window A:B      only the samples from A to B seconds\n"

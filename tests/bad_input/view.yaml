@@ -40,12 +40,33 @@ cases:
     dirs: [r]
     run: [view, r]
     message: "battswarm view: r/config.yaml: no such file (is r a run folder?)"
-  - name: view_a_batch_folder
+  - name: view_a_batch_folder_without_where
     setup: []
     unchanged: []
     files: {b/manifest.csv: "run_id,seed\nseed=1,1\n"}
     run: [view, b]
-    message: "battswarm view: b is a batch folder (expected a run folder, e.g. b/runs/<run_id>)"
+    message: "battswarm view: b is a batch folder: pick one of its runs with --where KEY=VALUE,... (or give a run folder, b/runs/<run_id>)"
+  - name: view_where_matches_two_runs
+    files: {b.yaml: "name: b\nbase: base.yaml\nrun: {output: {trajectory: true}}\nsweep: {method: [baseline, null]}\nseeds: 2\n"}
+    setup: [[batch, b.yaml, -j, "2", -o, bb]]
+    unchanged: [bb/runs]
+    run: [view, bb, --where, method=null]
+    message: "battswarm view: --where method=null: 2 finished runs of bb match (expected exactly one; add keys: method=null,seed=0, method=null,seed=1)"
+  - name: view_where_matches_none
+    files: {b.yaml: "name: b\nbase: base.yaml\nrun: {output: {trajectory: true}}\nsweep: {method: [baseline, null]}\nseeds: 1\n"}
+    setup: [[batch, b.yaml, -j, "2", -o, bb]]
+    unchanged: [bb/runs]
+    run: [view, bb, --where, "method=liu"]
+    message: "battswarm view: --where method=liu: 0 finished runs of bb match (expected exactly one)"
+  - name: view_where_unknown_key
+    files: {b.yaml: "name: b\nbase: base.yaml\nrun: {output: {trajectory: true}}\nsweep: {method: [baseline, null]}\nseeds: 1\n"}
+    setup: [[batch, b.yaml, -j, "2", -o, bb]]
+    unchanged: [bb/runs]
+    run: [view, bb, --where, "methd=null"]
+    message: "battswarm view: --where: unknown key 'methd' (did you mean method?); this batch's keys are method, seed"
+  - name: view_where_on_a_run_folder
+    run: [view, r, --where, seed=0]
+    message: "battswarm view: --where: r is not a batch folder (no manifest.csv; --where picks a run of a batch)"
   - name: view_timeseries_cut_short  # its last line without its newline
     truncate: {r/timeseries.csv: 1}
     unchanged: []
@@ -79,7 +100,7 @@ cases:
     message: "battswarm view: --max-mb: not a page size (got '0', expected megabytes from 1 to 2000)"
   - name: view_unknown_option
     run: [view, r, --fps, "30"]
-    message: "battswarm view: unknown option '--fps' (expected -o, --stride, --window, --robots, --max-mb; battswarm help view)"
+    message: "battswarm view: unknown option '--fps' (expected -o, --stride, --window, --robots, --max-mb, --where; battswarm help view)"
   - name: view_missing_value
     run: [view, r, -o]
     message: "battswarm view: -o: missing value"

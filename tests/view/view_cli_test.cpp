@@ -128,6 +128,19 @@ TEST_F(View, RobotsWindowAndStrideKeepWhatTheySay) {
   EXPECT_NE(a.output.find("5 robots, 21 of 101 samples (every 2 s)"), std::string::npos) << a.output;
 }
 
+TEST_F(View, WherePicksTheOneMatchingRunOfABatch) {
+  write_file(tmp / "b.yaml", "name: b\nbase: " + std::string(BATTSWARM_SOURCE_DIR) +
+                                 "/configs/paper.yaml\nrun: {stop: {time_limit_s: 10}, swarm: {size: 4}, output: {trajectory: true}}\n"
+                                 "sweep: {method: [baseline, null]}\nseeds: 2\n");
+  const Result b = run_battswarm({"batch", (tmp / "b.yaml").string(), "-j", "2", "-o", (tmp / "bb").string()});
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const Result a = run_battswarm({"view", (tmp / "bb").string(), "--where", "method=null,seed=1"});
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const std::string html = read_file(tmp / "bb/runs/method=null,seed=1/view.html");
+  EXPECT_NE(html.find("\"method\":\"null\",\"seed\":1,"), std::string::npos);
+  EXPECT_FALSE(fs::exists(tmp / "bb/runs/method=null,seed=0/view.html"));
+}
+
 TEST(ViewVersion, VersionNamesThreeJs) {
   const Result v = run_battswarm({"--version"});
   ASSERT_EQ(v.exit_code, 0);
