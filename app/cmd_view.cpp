@@ -184,7 +184,7 @@ int cmd_view(const Args& args) {
   // the inputs are good: only now does a build without three.js say so
   if (!viewer::available()) {
     std::fprintf(stderr,
-                 "battswarm view: this battswarm was built without three.js (no npm or node at build time): "
+                 "battswarm view: this battswarm was built without three.js (no npm or node at build time, or -DBATTSWARM_VIEWER=OFF): "
                  "install them (scripts/install-deps.sh) and build again, which runs npm ci into the build tree\n");
     return 1;
   }
