@@ -192,7 +192,8 @@ test('the page in Chromium: offline, no errors, robots drawn where trajectory.bi
     const meta = await page.evaluate(() => battswarmView.meta);
     assert.equal(meta.frames, traj.length);
     assert.deepEqual(meta.palette, palette, 'the page has the palette of sim/state_palette.h');
-    await page.evaluate(() => battswarmView.topView());
+    // the top view at one key
+    await page.keyboard.press('t');
     const capZ = await page.evaluate(() => battswarmView.capHeight);
     const rr = meta.robot_radius, rs = meta.resource_size;
     let checked = 0;
@@ -274,10 +275,26 @@ test('scrubbing to a time shows the r of timeseries.csv; a clicked robot shows i
     await page.click('#robot-id', { clickCount: 3 });
     await page.keyboard.type('3');
     await page.keyboard.press('Enter');
-    await page.evaluate(() => document.getElementById('robot-id').dispatchEvent(new Event('change')));
     assert.equal(await page.evaluate(() => battswarmView.selected()), 3);
     assert.equal((await page.evaluate(() => battswarmView.panel())).battery, traj[f + 1].robots[3].battery.toFixed(4));
     await page.screenshot({ path: path.join(workDir, 'inspect.png') });
+
+    // the wheel zooms: the camera comes closer to its target
+    const distance = () => page.evaluate(() => battswarmView.camera.position.distanceTo(battswarmView.controls.target));
+    const far = await distance();
+    await page.mouse.move(400, 300);
+    await page.mouse.wheel({ deltaY: -400 });
+    assert.ok((await distance()) < far * 0.95, 'the wheel zooms in');
+    // play runs the timeline forward (at 1000x the 300 s run takes 0.3 s; at 100x, 3 s); pause stops it
+    await page.select('#speed', '100');
+    await page.evaluate(() => battswarmView.seek(0));
+    await page.click('#play');
+    await page.waitForFunction(() => battswarmView.frame() >= 10, { timeout: 20000 });
+    await page.click('#play');
+    const played = await page.evaluate(() => battswarmView.frame());
+    assert.ok(played < traj.length - 1, `paused before the end (frame ${played})`);
+    await new Promise((done) => setTimeout(done, 300));
+    assert.equal(await page.evaluate(() => battswarmView.frame()), played, 'paused');
     assert.deepEqual(problems, [], 'no console errors');
   } finally {
     await browser.close();
