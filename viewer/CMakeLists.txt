@@ -22,8 +22,9 @@ if(BATTSWARM_VIEWER AND BATTSWARM_NPM AND BATTSWARM_NODE)
     COMMAND ${CMAKE_COMMAND} -E make_directory ${VIEWER_NPM_DIR}
     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/package.json
             ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json ${VIEWER_NPM_DIR}
-    COMMAND ${BATTSWARM_NPM} ci --no-audit --no-fund --loglevel=error --prefix ${VIEWER_NPM_DIR}
+    COMMAND ${CMAKE_COMMAND} -DNPM=${BATTSWARM_NPM} -DNPM_DIR=${VIEWER_NPM_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/npm_ci.cmake
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/package.json ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+            ${CMAKE_CURRENT_SOURCE_DIR}/npm_ci.cmake
     COMMENT "npm ci: three.js ${BATTSWARM_THREE_VERSION}, esbuild, puppeteer-core into the build tree"
     VERBATIM)
   # one minified script: app.js and the parts of three.js it imports (the whole library is 2 MB)
