@@ -93,7 +93,7 @@ const Verb kVerbs[] = {
      "Exit: 0 done, 1 an output failure (a full disk, an unwritable render folder), 2 bad input (a\n"
      "trajectory cut short or damaged, or not the config's), 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP\n"
      "(nothing replaced, no temporary file left)."},
-    {"view", battswarm::cmd_view, "view RUN_DIR [-o FILE] [--stride S] [--window A:B] [--robots LIST]   browser replay",
+    {"view", battswarm::cmd_view, "view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST]   browser replay",
      "Writes one self-contained HTML page (default RUN_DIR/view.html) that replays a recorded run\n"
      "(its trajectory.bin, timeseries.csv, rounds.csv) in a browser, offline: 3D arena, timeline,\n"
      "chart, robot inspection (docs/view.md).\n"
