@@ -6,6 +6,7 @@
 
 #include "app/batch_files.h"
 #include "sim/message_text.h"
+#include "sim/nearest_name.h"
 
 namespace battswarm {
 
@@ -33,32 +34,7 @@ bool same_value(const std::string& cell, const std::string& wanted) {
   return as_number(cell, a) && as_number(wanted, b) && a == b;
 }
 
-// Edits (insert, delete, replace, swap two neighbours) that turn a into b: "rnu" -> "run" is one.
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (size_t i = 1; i <= a.size(); ++i)
-    for (size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[a.size()][b.size()];
-}
-
 }  // namespace
-
-std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates) {
-  std::string best;
-  size_t best_d = name.size() / 3 + 1;  // more than a third differs: no suggestion
-  for (const auto& c : candidates)
-    if (const size_t d = edit_distance(name, c); d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  return best;
-}
 
 std::map<std::string, std::string> parse_where(const std::string& where, const std::string& verb) {
   const std::string who = "battswarm " + verb + ": --where: ";

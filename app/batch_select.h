@@ -32,8 +32,4 @@ std::map<std::string, std::string> parse_where(const std::string& where, const s
 std::vector<SelectedRun> select_runs(const std::filesystem::path& batch_dir, const std::string& where,
                                      const std::string& verb, int* skipped = nullptr);
 
-// The candidate nearest to `name` by edit distance, or "" when none is close (more than a third
-// of the name's letters differ): for "did you mean" hints.
-std::string nearest_name(const std::string& name, const std::vector<std::string>& candidates);
-
 }  // namespace battswarm

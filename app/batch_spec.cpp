@@ -10,6 +10,7 @@
 
 #include "app/batch_files.h"
 #include "app/stop_signals.h"
+#include "sim/nearest_name.h"
 #include "render/outputs.h"
 #include "sim/config_yaml.h"
 
@@ -273,12 +274,33 @@ bool is_batch(const YamlDoc& doc) {
   return false;
 }
 
+void refuse_batch_for_run(const YamlDoc& doc) {
+  if (!doc.root().IsMap()) return;
+  for (auto it = doc.root().begin(); it != doc.root().end(); ++it) {
+    const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
+    if (k == "base" || k == "run" || k == "sweep" || k == "seeds")
+      config_fail(doc.pos(it->first), k,
+                  "a batch key: this is a batch file, not a run config; run it with battswarm batch " +
+                      message_text(doc.source(), 200));
+  }
+}
+
+void refuse_run_for_batch(const YamlDoc& doc) {
+  if (!doc.root().IsMap() || doc.root().size() == 0 || is_batch(doc)) return;
+  for (auto it = doc.root().begin(); it != doc.root().end(); ++it)
+    if (!it->first.IsScalar() || !is_config_key(it->first.Scalar())) return;
+  config_fail(doc.pos(doc.root()), "",
+              "a run config, not a batch (it has none of base, run, sweep, seeds); run it with battswarm run " +
+                  message_text(doc.source(), 200));
+}
+
 BatchSpec load_batch(const std::string& path, size_t max_runs) {
   return load_batch(YamlDoc::from_file(path), max_runs);
 }
 
 BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
   const std::string& path = doc.source();
+  refuse_run_for_batch(doc);
   if (!doc.root().IsMap())
     config_fail(doc.pos(doc.root()), "", "expected a batch mapping with base/run, sweep, seeds (got " +
                                              describe_node(doc, doc.root()) + ")");
@@ -287,7 +309,8 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
     if (std::find(kBatchKeys.begin(), kBatchKeys.end(), e.key) == kBatchKeys.end())
       config_fail(doc.pos(e.key_node), e.key,
                   "unknown batch key (expected one of " + join_list(kBatchKeys) +
-                      (is_config_key(e.key) ? "; run config keys go under run:" : "") + ")");
+                      (is_config_key(e.key) ? "; run config keys go under run:" : "") + ")" +
+                      did_you_mean(e.key, kBatchKeys));
     top[e.key] = e;
   }
   BatchSpec spec;

@@ -58,6 +58,12 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs = kMaxBatchRuns);
 // True when a parsed YAML file is a batch (has a top-level base, run, sweep or seeds key).
 bool is_batch_file(const std::string& path);
 bool is_batch(const YamlDoc& doc);
+// A file given to the wrong verb, refused with a ConfigError that names the right one:
+// "FILE:L:C: sweep: a batch key: this is a batch file, not a run config; run it with battswarm
+// batch FILE" (a batch given to run), or "FILE:1:1: a run config, not a batch (...); run it with
+// battswarm run FILE" (a mapping of run config keys only, given to batch).
+void refuse_batch_for_run(const YamlDoc& doc);
+void refuse_run_for_batch(const YamlDoc& doc);
 
 // The id of one run: "key=value" per swept key then "seed=N", unsafe characters as '_'.
 std::string make_run_id(const std::vector<std::string>& keys,

@@ -85,7 +85,7 @@ BatchOptions parse_options(const Args& args) {
       } catch (const ConfigError& e) {
         throw UsageError(e.what());
       }
-    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'" + option_hint("batch", a));
     else if (o.batch_path.empty()) o.batch_path = a;
     else throw UsageError("unexpected argument '" + a + "' (one batch file only)");
   }

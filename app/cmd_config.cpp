@@ -20,7 +20,8 @@ bool parse(const char* verb, const Args& args, ConfigArgs& out) {
   for (const std::string& a : args) {
     if (a == "--keys" && std::string(verb) == "show") out.keys = true;
     else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "battswarm %s: unknown option '%s'\n", verb, message_text(a).c_str());
+      std::fprintf(stderr, "battswarm %s: unknown option '%s'%s\n", verb, message_text(a).c_str(),
+                   option_hint(verb, a).c_str());
       return false;
     } else if (a.find('=') != std::string::npos) out.overrides.push_back(a);
     else if (out.path.empty()) out.path = a;

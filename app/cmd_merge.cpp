@@ -376,7 +376,8 @@ int cmd_merge(const Args& args) {
       }
       out = args[++i];
     } else if (!args[i].empty() && args[i][0] == '-') {
-      std::fprintf(stderr, "battswarm merge: unknown option '%s'\n", one_line(args[i]).c_str());
+      std::fprintf(stderr, "battswarm merge: unknown option '%s'%s\n", one_line(args[i]).c_str(),
+                   option_hint("merge", args[i]).c_str());
       return 2;
     } else {
       dirs.push_back(args[i]);

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "app/batch_files.h"
+#include "app/batch_spec.h"
 #include "app/commands.h"
 #include "app/provenance.h"
 #include "app/run_simulation.h"
@@ -181,7 +182,8 @@ int cmd_run(const Args& args) {
     } else if (a.find('=') != std::string::npos) {
       overrides.push_back(a);
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "battswarm run: unknown option '%s' (see battswarm run --help)\n", a.c_str());
+      std::fprintf(stderr, "battswarm run: unknown option '%s' (see battswarm run --help)%s\n", a.c_str(),
+                   option_hint("run", a).c_str());
       return 2;
     } else if (config_path.empty()) {
       config_path = a;
@@ -199,7 +201,10 @@ int cmd_run(const Args& args) {
   install_stop_handlers();
   RunConfig config;
   try {
-    config = load_run_config(config_path, overrides);
+    // read once (a FIFO gives its bytes once), then told apart from a batch file
+    const YamlDoc doc = YamlDoc::from_file(config_path);
+    refuse_batch_for_run(doc);
+    config = load_run_config(doc, overrides);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

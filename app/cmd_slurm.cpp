@@ -234,8 +234,8 @@ int cmd_slurm(const Args& args) {
     if ((a == "-o" || a == "--out") && has_value) {
       out = args[++i];
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s' (see battswarm slurm --help)\n",
-                   one_line(a).c_str());
+      std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s' (see battswarm slurm --help)%s\n",
+                   one_line(a).c_str(), option_hint("slurm", a).c_str());
       return 2;
     } else if (batch_path.empty()) {
       batch_path = a;

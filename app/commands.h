@@ -20,4 +20,8 @@ int cmd_report(const Args& args);  // report DIR | report DIR... [-o FILE] (a st
 int cmd_render(const Args& args);  // render RUN_DIR [camera=...] [key=value ...]
 int cmd_view(const Args& args);    // view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]
 
+// "; did you mean --resume?" for an option `option` that verb `verb` does not take, from the
+// options its help lists (battswarm help VERB); "" when none is near.
+std::string option_hint(const std::string& verb, const std::string& option);
+
 }  // namespace battswarm

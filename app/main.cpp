@@ -5,6 +5,8 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -16,6 +18,7 @@
 #include "app/stop_signals.h"
 #include "sim/input_stop.h"
 #include "sim/message_text.h"
+#include "sim/nearest_name.h"
 
 namespace {
 
@@ -42,10 +45,12 @@ const Verb kVerbs[] = {
      "Validates a run or batch config (and overrides) without running anything.\n"
      "  key=value      overrides (run configs only)\n"
      "Exit: 0 valid, 2 bad input, with FILE:LINE:COL: key: what is wrong."},
-    {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...]         print the resolved config",
-     "Prints the fully resolved config (defaults, base files and overrides applied) as YAML.\n"
+    {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...] | show --keys   print the resolved config",
+     "Prints the fully resolved config (defaults, base files and overrides applied) as YAML; for a\n"
+     "batch file, its manifest (one line per run: run_id, the swept values, seed).\n"
      "  key=value      overrides\n"
-     "  --keys         every key with its type, default and range, as a Markdown table"},
+     "  --keys         every key with its type, default and range, as a Markdown table\n"
+     "Exit: 0 shown, 2 bad input, with FILE:LINE:COL: key: what is wrong."},
     {"batch", battswarm::cmd_batch,
      "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]   a sweep of runs",
      "Every run of a batch (sweeps, zips, seeds), each in its own worker process. Finished runs\n"
@@ -128,6 +133,12 @@ void usage(FILE* out) {
   for (const Verb& v : kVerbs) std::fprintf(out, "  battswarm %s\n", v.usage);
 }
 
+std::vector<std::string> verb_list() {
+  std::vector<std::string> names;
+  for (const Verb& v : kVerbs) names.push_back(v.name);
+  return names;
+}
+
 // "run, check, show, ...": the verbs, for a one-line error
 std::string verb_names() {
   std::string s;
@@ -148,6 +159,30 @@ int help(const Verb& v) {
 
 bool is_help(const char* a) { return !std::strcmp(a, "--help") || !std::strcmp(a, "-h"); }
 
+}  // namespace
+
+std::string battswarm::option_hint(const std::string& verb, const std::string& option) {
+  const Verb* v = find_verb(verb);
+  if (!v) return "";
+  // every "-x" or "--name" word of the verb's usage line and help text
+  std::vector<std::string> options;
+  const std::string text = std::string(v->usage) + "\n" + v->help;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '-' || (i > 0 && !std::strchr(" [(|,\n", text[i - 1]))) continue;
+    size_t j = i + 1 + (i + 1 < text.size() && text[i + 1] == '-');
+    const size_t start = j;
+    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '-')) ++j;
+    if (j > start && std::isalpha(static_cast<unsigned char>(text[start]))) {
+      const std::string o = text.substr(i, j - i);
+      if (std::find(options.begin(), options.end(), o) == options.end()) options.push_back(o);
+    }
+    i = j;
+  }
+  return did_you_mean(option.substr(0, option.find('=')), options);
+}
+
+namespace {
+
 // The verb (or --version, help) and its exit code, before stdout is checked.
 int dispatch(int argc, char** argv, std::string& verb) {
   if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
@@ -159,8 +194,9 @@ int dispatch(int argc, char** argv, std::string& verb) {
     verb = "help";
     if (argc >= 3 && !std::strcmp(argv[1], "help")) {
       if (const Verb* v = find_verb(argv[2])) return help(*v);
-      std::fprintf(stderr, "battswarm help: unknown verb '%s' (expected one of %s)\n",
-                   battswarm::message_text(argv[2]).c_str(), verb_names().c_str());
+      std::fprintf(stderr, "battswarm help: unknown verb '%s' (expected one of %s)%s\n",
+                   battswarm::message_text(argv[2]).c_str(), verb_names().c_str(),
+                   battswarm::did_you_mean(argv[2], verb_list()).c_str());
       return 2;
     }
     usage(argc < 2 ? stderr : stdout);
@@ -168,8 +204,9 @@ int dispatch(int argc, char** argv, std::string& verb) {
   }
   const Verb* v = find_verb(argv[1]);
   if (!v) {
-    std::fprintf(stderr, "battswarm: unknown verb '%s' (expected one of %s; battswarm --help)\n",
-                 battswarm::message_text(argv[1]).c_str(), verb_names().c_str());
+    std::fprintf(stderr, "battswarm: unknown verb '%s' (expected one of %s; battswarm --help)%s\n",
+                 battswarm::message_text(argv[1]).c_str(), verb_names().c_str(),
+                 battswarm::did_you_mean(argv[1], verb_list()).c_str());
     return 2;
   }
   verb = v->name;

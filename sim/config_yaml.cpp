@@ -24,6 +24,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "sim/nearest_name.h"
 #include "sim/placement.h"
 
 namespace battswarm {
@@ -135,6 +136,12 @@ bool in_range(double v, const Range& r) { return v >= r.min && v <= r.max; }
 std::string expected_in(const Range& r) {
   const std::string t = range_text(r);
   return t.empty() ? "any value" : (t[0] == '[' ? "a value in " + t : "a value " + t);
+}
+
+// "; did you mean swarm.size?" for key `key` under section `path`, among that section's `names`.
+std::string suggestion(const std::string& path, const std::string& key, const std::vector<std::string>& names) {
+  const std::string near = nearest_name(key, names);
+  return near.empty() ? "" : "; did you mean " + (path.empty() ? near : path + "." + near) + "?";
 }
 
 // The key names a struct's visit_fields() lists, for "unknown key (expected one of ...)".
@@ -292,7 +299,7 @@ template <class S> void Reader::read_section(const YAML::Node& n, const std::str
   for (const YamlEntry& e : mapping_entries(doc, n, path)) {
     if (std::find(names.begin(), names.end(), e.key) == names.end())
       config_fail(doc.pos(e.key_node), join(path, e.key),
-                  "unknown key (expected one of " + join_list(names) + ")");
+                  "unknown key (expected one of " + join_list(names) + ")" + suggestion(path, e.key, names));
     lv.values[e.key] = e;
   }
   visit_fields(lv, s);
@@ -835,7 +842,7 @@ void ConfigBuilder::apply_mapping(const YamlDoc& doc, const YAML::Node& mapping,
     for (const YamlEntry& e : mapping_entries(doc, mapping, "")) {
       if (std::find(names.begin(), names.end(), e.key) == names.end())
         config_fail(doc.pos(e.key_node), e.key,
-                    "unknown key (expected one of " + join_list(names) + ")");
+                    "unknown key (expected one of " + join_list(names) + ")" + suggestion("", e.key, names));
       lv.values[e.key] = e;
     }
     visit_fields(lv, config);
@@ -859,8 +866,12 @@ void ConfigBuilder::set(const std::string& key_path, const YamlDoc& doc, const Y
       const std::string rest = parent.empty() ? k.path : (k.path.rfind(parent + ".", 0) == 0 ? k.path.substr(parent.size() + 1) : "");
       if (!rest.empty() && rest.find('.') == std::string::npos) near.push_back(rest);
     }
+    // the suggestion is a whole key path: a typo anywhere in it ("swarm.sise", "swram.size")
+    std::vector<std::string> paths;
+    for (const ConfigKey& k : config_keys()) paths.push_back(k.path);
     config_fail(key_pos, key_path, "unknown key (expected one of " + join_list(near) +
-                                       (parent.empty() ? "" : " under " + parent) + ")");
+                                       (parent.empty() ? "" : " under " + parent) + ")" +
+                                       did_you_mean(key_path, paths));
   }
   Reader rd{*this, doc};
   SetAction a{rd, value};

@@ -3,6 +3,7 @@
 
 #include "app/batch_files.h"
 #include "app/batch_select.h"
+#include "sim/nearest_name.h"
 #include "tests/app/app_test_util.h"
 
 namespace battswarm::testing {

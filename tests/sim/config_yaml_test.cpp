@@ -298,7 +298,7 @@ TEST(ConfigYaml, MessagesAreValidUtf8WhateverTheInputHeld) {
   // a whole message: an override's key (not YAML text, so not refused as such) escaped
   const std::string e = error_of("", {"swarm.s\xff" "ze=1"});
   EXPECT_EQ(e, "<override>:1:1: swarm.s\\xffze: unknown key (expected one of size, placement, scatter_min, "
-               "scatter_max, fidelity under swarm)");
+               "scatter_max, fidelity under swarm); did you mean swarm.size?");
 }
 
 TEST(ConfigYaml, ListsAreBoundedAtLoad) {
