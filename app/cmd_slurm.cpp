@@ -296,12 +296,19 @@ int cmd_slurm(const Args& args) {
                  "for ever with Reason=PartitionConfig; use -j %d or less)\n", cpus, *node_cpus, *node_cpus);
     return 2;
   }
-  if (array > runs)
-    std::fprintf(stderr, "battswarm slurm: warning: --array %d is above the batch's %d runs: tasks %d-%d have no run and "
-                 "end at once\n", array, runs, runs, array - 1);
-  if (opts.cpus && cpus > per_shard)
-    std::fprintf(stderr, "battswarm slurm: warning: -j %d is above the %d runs of a shard: %d of each task's CPUs stay "
-                 "idle\n", cpus, per_shard, cpus - per_shard);
+  // said once the script is written: a refusal stays one line
+  std::vector<std::string> warnings;
+  char line[256];
+  if (array > runs) {
+    std::snprintf(line, sizeof line, "--array %d is above the batch's %d runs: tasks %d-%d have no run and end at once",
+                  array, runs, runs, array - 1);
+    warnings.push_back(line);
+  }
+  if (opts.cpus && cpus > per_shard) {
+    std::snprintf(line, sizeof line, "-j %d is above the %d runs of a shard: %d of each task's CPUs stay idle", cpus,
+                  per_shard, cpus - per_shard);
+    warnings.push_back(line);
+  }
   const std::string time_limit = opts.time;
   if (out.empty()) out = fs::path("out") / fs::path(batch_path).stem();
   SlurmScript s;
@@ -331,8 +338,8 @@ int cmd_slurm(const Args& args) {
     if (const std::optional<long long> minutes = slurm_time_minutes(s.time_limit);
         minutes && opts.signal_grace_s > 0 && 2.0 * opts.signal_grace_s > *minutes * 60.0) {
       s.options.signal_grace_s = static_cast<int>(*minutes * 30);
-      std::fprintf(stderr, "battswarm slurm: note: the grace signal comes %d s before the limit (not %d s: half of %s)\n",
-                   s.options.signal_grace_s, opts.signal_grace_s, s.time_limit.c_str());
+      warnings.push_back("the grace signal comes " + std::to_string(s.options.signal_grace_s) + " s before the limit (not " +
+                         std::to_string(opts.signal_grace_s) + " s: half of " + s.time_limit + ")");
     }
     s.time_note = s.time_limit + " (" + note + ")";
     script_text = slurm_script_text(s);
@@ -374,6 +381,7 @@ int cmd_slurm(const Args& args) {
     if (opts.merge_job) write_text_atomic(s.out_dir / "merge.sbatch", merge_text);
     std::printf("wrote %s (%zu runs, %d array tasks, -j %d, time limit %s)\n", script.c_str(), spec.runs.size(), array,
                 cpus, s.time_note.c_str());
+    for (const std::string& w : warnings) std::fprintf(stderr, "battswarm slurm: warning: %s\n", w.c_str());
     if (opts.merge_job) {
       std::printf("wrote %s (merge, plot and report, after the array)\n", (s.out_dir / "merge.sbatch").c_str());
       std::printf("submit:   %s\n", submit_both.text().c_str());

@@ -150,10 +150,15 @@ bool read_slurm_flag(const std::vector<std::string>& args, size_t& i, SlurmOptio
   const auto count = [&](int min, int max) {
     const std::string& v = value();
     int n = 0;
-    if (!(min == 0 && v == "0") && !read_count(v, max, n))
-      throw std::invalid_argument(a + ": expected an integer from " + std::to_string(min) + " to " + std::to_string(max) +
-                                  " (got \"" + message_text(v) + "\")");
-    return n;
+    if (min == 0 && v == "0") return 0;
+    if (read_count(v, max, n)) return n;
+    const bool digits = !v.empty() && v.size() <= 7 && v.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits || std::stol(v) < min)
+      throw std::invalid_argument(a + ": expected an integer >= " + std::to_string(min) + " (got \"" + message_text(v) + "\")");
+    // -j as `battswarm batch` says it: the task runs `batch -j C`
+    if (max == 1024)
+      throw std::invalid_argument(a + ": expected a number of workers from 1 to 1024 (got " + v + ")");
+    throw std::invalid_argument(a + ": expected at most " + std::to_string(max) + " (got " + v + ")");
   };
   if (a.rfind("--", 0) == 0) {
     std::string key = a.substr(2);
