@@ -13,8 +13,10 @@
 #include "analysis/csv.h"
 #include "analysis/data.h"
 #include "analysis/factors.h"
+#include "analysis/proportion.h"
 #include "analysis/sensitivity.h"
 #include "sim/message_text.h"
+#include "sim/state_palette.h"
 
 namespace battswarm::analysis {
 
@@ -26,19 +28,18 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kMaxThresholdRobots = 16;  // more robots make the thresholds figure unreadable
 
-struct Figure {
-  Chart chart;
-  std::vector<Chart> panels;  // when not empty, the figure is these panels (chart unused)
-  int columns = 2;
-  std::vector<std::string> csv_header;
-  std::vector<std::vector<std::string>> csv_rows;
-};
+using Figure = FigureData;
 
-void emit(const Figure& fig, const std::string& dir, const std::string& name,
-          const std::vector<std::string>& formats, PlotResult& res) {
-  const fs::path out = fs::path(dir) / "figures";
+}  // namespace
+
+void emit_figure(const FigureData& given, const std::string& dir, const std::string& out_dir,
+                 const std::string& name, const std::vector<std::string>& formats, PlotResult& res) {
+  const fs::path out = out_dir.empty() ? fs::path(dir) / "figures" : fs::path(out_dir);
   fs::create_directories(out);
   const std::string base = (out / name).string();
+  FigureData fig = given;
+  fig.chart = single_level_layout(fig.chart);
+  for (auto& p : fig.panels) p = single_level_layout(p);
   int series = 0, legend = 0;
   std::string where;
   if (fig.panels.empty()) {
@@ -66,13 +67,62 @@ void emit(const Figure& fig, const std::string& dir, const std::string& name,
                       where);
 }
 
+std::string figures_dir_refusal(const std::string& out_dir) {
+  const fs::path out(out_dir);
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(out, ec);
+  if (!fs::exists(st)) return "";
+  if (!fs::is_directory(st)) return out_dir + ": exists and is not a folder; give another -o DIR";
+  std::set<std::string> ours;
+  std::string list;
+  if (fs::is_regular_file(fs::symlink_status(out / kFiguresListName, ec))) {
+    list = read_text_bounded((out / kFiguresListName).string(), kMaxProvenanceBytes);
+    std::string line;
+    for (char ch : list)
+      if (ch == '\n') ours.insert(line), line.clear();
+      else line += ch;
+  }
+  // sorted, so the foreign file named is the same on every machine
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(out, ec)) entries.push_back(e.path());
+  if (ec) return out_dir + ": cannot list it (" + ec.message() + ")";
+  std::sort(entries.begin(), entries.end());
+  for (const auto& p : entries) {
+    const std::string n = p.filename().string();
+    if (n == kFiguresListName) continue;
+    if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !ours.count(n))
+      return out_dir + ": holds " + p.string() +
+             ", which no earlier battswarm plot wrote; -o writes into a new or empty folder or one of earlier "
+             "battswarm figures (it never replaces a user's file), so give another -o DIR";
+  }
+  return "";
+}
+
+void record_figures(const std::string& out_dir, const std::vector<std::string>& written) {
+  const fs::path list = fs::path(out_dir) / kFiguresListName;
+  std::set<std::string> names;
+  std::string text;
+  if (fs::exists(list)) text = read_text_bounded(list.string(), kMaxProvenanceBytes);
+  std::string line;
+  for (char ch : text)
+    if (ch == '\n') names.insert(line), line.clear();
+    else line += ch;
+  for (const auto& w : written) names.insert(fs::path(w).filename().string());
+  std::string out;
+  for (const auto& n : names)
+    if (!n.empty()) out += n + "\n";
+  write_text_atomic(list.string(), out);
+}
+
+namespace {
+
 // ---- batch figures ----
 
 struct BatchFigureSpec {
   std::string name;
   std::vector<std::string> methods;  // empty: every method in the data
   std::string measure;
-  double scale = 1;                  // divides the measure (r / 125)
+  double scale = 1;                  // divides the measure
   std::string ylabel;
   bool fidelity_overlay = false;     // one series per fidelity, planar dashed (fig1_fidelity)
 };
@@ -82,14 +132,23 @@ const std::vector<BatchFigureSpec>& batch_specs() {
       {"fig1", {"well", "ill", "null", "baseline"}, "eta_prime", 1, "η′ (resources / battery)", false},
       {"fig2", {"labella", "labella+null", "liu", "liu+null"}, "eta_prime", 1, "η′ (resources / battery)", false},
       {"eta", {}, "eta", 1, "η (resources / s)", false},
-      {"collected", {}, "resources_collected", kTotalResources, "resources collected / 125", false},
+      {"collected", {}, "completion", 1, "completion (r / resources that existed)", false},
       {"fig1_fidelity", {"well", "ill", "null", "baseline"}, "eta_prime", 1, "η′ (resources / battery)", true},
   };
   return specs;
 }
 
-std::optional<Figure> batch_figure(const BatchFigureSpec& spec, const BatchData& batch,
+std::optional<Figure> batch_figure(const BatchFigureSpec& given, const BatchData& batch,
                                    const std::vector<Group>& groups, std::vector<std::string>& notes) {
+  BatchFigureSpec spec = given;
+  if (spec.measure == "completion" && !batch.has_resources_existed) {
+    // an older runs.csv: the resources that existed are unknown, and dividing by a constant would guess
+    notes.push_back(spec.name + ": " + (fs::path(batch.dir) / "runs.csv").string() +
+                    " has no resources_existed column (an older batch), so completion is unknown; drawing r "
+                    "(resources collected) instead");
+    spec.measure = "resources_collected";
+    spec.ylabel = "resources collected";
+  }
   std::set<std::string> present;
   for (const auto& g : groups)
     if (g.n_ok > 0) present.insert(g.key.method);
@@ -137,9 +196,11 @@ std::optional<Figure> batch_figure(const BatchFigureSpec& spec, const BatchData&
     Series s;
     s.label = method_label(m);
     s.color = method_color(m);
-    s.dashed = method_dashed(m);
     s.markers = true;
     s.width = 1.1;
+    style_series(s, i);
+    // fig2 pairs each method with its +null by colour, and tells them apart by dash
+    if (spec.name == "fig2") s.line_style = method_dashed(m) ? 1 : 0;
     if (spec.fidelity_overlay) {
       // the fidelity by dash (planar dashed, full solid), other swept keys in brackets
       std::vector<std::string> keys_left = batch.extra_keys, values_left = extra;
@@ -147,20 +208,25 @@ std::optional<Figure> batch_figure(const BatchFigureSpec& spec, const BatchData&
       values_left.erase(values_left.begin() + long(fid_col));
       const std::string ex = extras_label(keys_left, values_left);
       s.label += ", " + extra[fid_col] + (ex.empty() ? "" : " (" + ex + ")");
-      s.dashed = extra[fid_col] == "planar";
+      s.line_style = extra[fid_col] == "planar" ? 1 : 0;
     } else {
       const std::string ex = extras_label(batch.extra_keys, extra);
       if (!ex.empty()) s.label += " (" + ex + ")";
       // repeated methods (other swept keys) fade so that they stay apart
       s.alpha = std::max(0.35, 1.0 - 0.3 * nth_of_method[m]++);
     }
-    s.x_dodge = k > 1 ? 0.06 * (i - (k - 1) / 2.0) : 0;
+    s.x_dodge = dodge_offset(i, k, 0.06, 0.24);  // 8 series span a quarter octave at most
     for (const auto& g : groups) {
       if (g.key.method != m || g.key.extra != extra) continue;
-      const Stats& st = g.stats.at(spec.measure);
+      Stats st = g.stats.at(spec.measure);
+      if (is_proportion(spec.measure)) {
+        const Interval ci = proportion_ci(g.samples.at(spec.measure).values);  // inside [0, 1]
+        st.ci_low = ci.low;
+        st.ci_high = ci.high;
+      }
       const double sc = spec.scale;
       s.x.push_back(double(g.key.swarm_size));
-      s.y.push_back(g.n_ok ? st.mean / sc : kNaN);
+      s.y.push_back(g.n_ok && st.n ? st.mean / sc : kNaN);
       s.lo.push_back(st.ci_low / sc);
       s.hi.push_back(st.ci_high / sc);
       std::vector<std::string> row = {m};
@@ -213,10 +279,10 @@ std::optional<Figure> sensitivity_figure(const BatchData& batch, const std::vect
       Series s;
       s.label = method_label(methods[size_t(i)]);
       s.color = method_color(methods[size_t(i)]);
-      s.dashed = method_dashed(methods[size_t(i)]);
       s.markers = true;
       s.width = 1.1;
-      s.x_dodge = k > 1 ? 0.5 / k * (i - (k - 1) / 2.0) : 0;
+      style_series(s, i);
+      s.x_dodge = dodge_offset(i, k, 0.12, 0.4);  // within 0.4 of a category's width
       for (size_t level = 0; level < f.levels.size(); ++level) {
         s.x.push_back(double(level));
         s.y.push_back(kNaN);
@@ -405,10 +471,12 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
 }
 
 std::optional<Figure> states_figure(const CsvTable& ts, std::vector<std::string>& notes) {
-  const std::vector<std::pair<std::string, Rgb>> states = {
-      {"searching", oi::kSkyBlue}, {"collecting", oi::kYellow}, {"retreating", oi::kVermillion},
-      {"charging", oi::kOrange},   {"resting", oi::kGreen},     {"retired", oi::kPurple},
-      {"lost", oi::kBlack}};
+  // the one palette (sim/state_palette.h), as the video's LEDs and the viewer show the states
+  std::vector<std::pair<std::string, Rgb>> states;
+  for (int k = 0; k < kNumStates; ++k) {
+    const Srgb8 c = kStateColors[size_t(k)];
+    states.push_back({state_name(RobotState(k)), Rgb{c.r / 255.0, c.g / 255.0, c.b / 255.0}});
+  }
   Figure fig;
   fig.chart.xlabel = "time (s)";
   fig.chart.ylabel = "robots";
@@ -491,7 +559,8 @@ const std::vector<std::string>& figure_formats() {
   return f;
 }
 
-PlotResult plot_dir(const std::string& dir, const std::string& figure, const std::vector<std::string>& formats) {
+PlotResult plot_dir(const std::string& dir, const std::string& figure, const std::vector<std::string>& formats,
+                    const std::string& out_dir) {
   const DirKind kind = detect_dir(dir);
   const auto& names = figure_names(kind);
   const char* kind_name = kind == DirKind::Batch ? "a batch folder" : "a run folder";
@@ -523,11 +592,11 @@ PlotResult plot_dir(const std::string& dir, const std::string& figure, const std
           continue;
         }
       }
-      if (auto fig = batch_figure(spec, batch, groups, res.notes)) emit(*fig, dir, spec.name, formats, res);
+      if (auto fig = batch_figure(spec, batch, groups, res.notes)) emit_figure(*fig, dir, out_dir, spec.name, formats, res);
     }
     if (wanted("sensitivity")) {
       try {
-        if (auto fig = sensitivity_figure(batch, groups, res.notes)) emit(*fig, dir, "sensitivity", formats, res);
+        if (auto fig = sensitivity_figure(batch, groups, res.notes)) emit_figure(*fig, dir, out_dir, "sensitivity", formats, res);
       } catch (const InputError& e) {
         if (figure == "sensitivity") throw;
         res.notes.push_back(std::string(e.what()) + " (not drawn)");
@@ -551,13 +620,14 @@ PlotResult plot_dir(const std::string& dir, const std::string& figure, const std
       res.notes.push_back(std::string(name) + ": skipped, " + ts_path + " has no rows");
       continue;
     }
-    emit(std::string(name) == "resources" ? resources_figure(*ts) : energy_figure(*ts), dir, name, formats, res);
+    emit_figure(std::string(name) == "resources" ? resources_figure(*ts) : energy_figure(*ts), dir, out_dir, name,
+                formats, res);
   }
   if (rd)
-    if (auto fig = thresholds_figure(*rd, t_end, res.notes)) emit(*fig, dir, "thresholds", formats, res);
+    if (auto fig = thresholds_figure(*rd, t_end, res.notes)) emit_figure(*fig, dir, out_dir, "thresholds", formats, res);
   if (wanted("states") && ts->rows() == 0) res.notes.push_back("states: skipped, " + ts_path + " has no rows");
   else if (wanted("states"))
-    if (auto fig = states_figure(*ts, res.notes)) emit(*fig, dir, "states", formats, res);
+    if (auto fig = states_figure(*ts, res.notes)) emit_figure(*fig, dir, out_dir, "states", formats, res);
   return res;
 }
 

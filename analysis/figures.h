@@ -23,11 +23,33 @@ struct PlotResult {
   int series_drawn = 0, legend_entries = 0;  // summed over the figures drawn
 };
 
-// Draws `figure` ("all" or one name of figure_names(kind)) in `formats`. Throws InputError on an
-// unknown figure or format (for this kind of folder) and on malformed input files. A figure whose
-// methods (or rows) are absent from the data is skipped with a note.
+// Draws `figure` ("all" or one name of figure_names(kind)) in `formats` into `out_dir` (empty:
+// DIR/figures). Throws InputError on an unknown figure or format (for this kind of folder) and on
+// malformed input files. A figure whose methods (or rows) are absent from the data is skipped with
+// a note.
 PlotResult plot_dir(const std::string& dir, const std::string& figure,
-                    const std::vector<std::string>& formats);
+                    const std::vector<std::string>& formats, const std::string& out_dir = "");
+
+// One figure and the data behind it, as every figure writer hands it to emit_figure.
+struct FigureData {
+  Chart chart;
+  std::vector<Chart> panels;  // when not empty, the figure is these panels (chart unused)
+  int columns = 2;
+  std::vector<std::string> csv_header;
+  std::vector<std::vector<std::string>> csv_rows;
+};
+
+// Writes `fig` as OUT/NAME.{formats} and OUT/NAME.csv (OUT: out_dir, or DIR/figures when empty),
+// a chart of one x value laid out by single_level_layout; adds the files and a note to `res`.
+void emit_figure(const FigureData& fig, const std::string& dir, const std::string& out_dir, const std::string& name,
+                 const std::vector<std::string>& formats, PlotResult& res);
+
+// plot -o OUT: "" when OUT may take figures (absent, an empty folder, or one holding only files an
+// earlier `plot -o` listed in OUT/.battswarm-figures), else why not, naming the first foreign file.
+std::string figures_dir_refusal(const std::string& out_dir);
+// Adds `written` (files in OUT) to OUT/.battswarm-figures, the list figures_dir_refusal trusts.
+void record_figures(const std::string& out_dir, const std::vector<std::string>& written);
+inline constexpr const char* kFiguresListName = ".battswarm-figures";
 
 // Display name, colour and dash of a method, shared by every figure and the report.
 std::string method_label(const std::string& method);

@@ -36,13 +36,24 @@ struct Ticks {
 struct Frame {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pt; y0 is the top
   double xmin = 0, xmax = 1, ymin = 0, ymax = 1;  // data units (log2 of x when log2x)
-  bool log2x = false, categorical = false;
+  bool log2x = false, categorical = false, log10y = false;  // ymin, ymax: log10 of y when log10y
   double px(double x) const {
     const double u = log2x ? std::log2(x) : x;
     return x0 + (u - xmin) / (xmax - xmin) * (x1 - x0);
   }
-  double py(double y) const { return y1 - (y - ymin) / (ymax - ymin) * (y1 - y0); }
+  double py(double y) const {
+    if (log10y && !(y > 0)) return y1 + (y1 - y0);  // below the frame: clipped away
+    const double u = log10y ? std::log10(y) : y;
+    return y1 - (u - ymin) / (ymax - ymin) * (y1 - y0);
+  }
 };
+
+// the text of an SVG being drawn: labels are collected here and written as <text> elements
+struct TextItem {
+  std::string text;
+  double x = 0, y = 0, angle = 0, size = 0, ax = 0;  // pt, degrees; ax as draw_text's
+};
+thread_local std::vector<TextItem>* g_svg_text = nullptr;
 
 void set_font(cairo_t* cr, double size) {
   cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -85,6 +96,15 @@ double text_width(cairo_t* cr, const std::string& s, double size) {
 
 // draws s with its baseline at y; ax = 0 left, 0.5 centre, 1 right aligned at x
 void draw_text(cairo_t* cr, const std::string& s, double x, double y, double size, double ax) {
+  if (g_svg_text) {
+    // Cairo 1.16's SVG surface has no text mode (glyphs become paths): keep the label as text
+    double dx = x, dy = y;
+    cairo_user_to_device(cr, &dx, &dy);
+    cairo_matrix_t m;
+    cairo_get_matrix(cr, &m);
+    g_svg_text->push_back({s, dx, dy, std::atan2(m.yx, m.xx) * 180 / M_PI, size, ax});
+    return;
+  }
   double cx = x - ax * text_width(cr, s, size);
   for (const auto& [t, sup] : runs_of(s)) {
     set_font(cr, sup ? size * 0.7 : size);
@@ -141,13 +161,36 @@ void y_extent(const Chart& c, double& lo, double& hi) {
     lo = std::min(lo, 0.0);
     return;
   }
-  for (const auto& s : c.series)
+  auto take = [&](double v) {
+    if (std::isfinite(v) && (!c.log10y || v > 0)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  for (const auto& s : c.series) {
     for (size_t i = 0; i < s.y.size(); ++i)
-      for (double v : {s.y[i], i < s.lo.size() ? s.lo[i] : kNaN, i < s.hi.size() ? s.hi[i] : kNaN})
-        if (std::isfinite(v)) {
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-        }
+      for (double v : {s.y[i], i < s.lo.size() ? s.lo[i] : kNaN, i < s.hi.size() ? s.hi[i] : kNaN}) take(v);
+    for (double v : s.dot_y) take(v);
+  }
+}
+
+// ticks of a log10 axis over [lo, hi] (log10 units): decades, or 1-2-5 steps on a short range
+Ticks log10_ticks(double lo, double hi) {
+  Ticks t;
+  for (const auto& mants : std::vector<std::vector<double>>{{1}, {1, 2, 5}, {1, 1.5, 2, 3, 4, 5, 6, 7, 8, 9}}) {
+    t = {};
+    for (double e = std::floor(lo) - 1; e <= std::ceil(hi) + 1e-9; ++e)
+      for (double m : mants) {
+        const double v = m * std::pow(10, e), u = std::log10(v);
+        if (u < lo - 1e-9 || u > hi + 1e-9) continue;
+        t.at.push_back(v);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        t.labels.push_back(buf);
+      }
+    if (t.at.size() >= 3) break;
+  }
+  return t;
 }
 
 // where a chart sits on the page (pt): the whole figure, or one panel of it
@@ -163,6 +206,7 @@ struct Layout {
   double legend_x = 0, legend_y = 0, legend_w = 0, legend_h = 0;  // pt, the legend's box
   int legend_cols = 1;
   double legend_col_w = 0;
+  bool xlabels_slanted = false;  // category labels too wide for their slot, drawn at 45 degrees
 };
 
 std::vector<const Series*> legend_entries(const Chart& c) {
@@ -174,14 +218,56 @@ std::vector<const Series*> legend_entries(const Chart& c) {
 
 void set_color(cairo_t* cr, Rgb c, double alpha = 1) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
+int line_style_of(const Series& s) { return s.line_style >= 0 ? s.line_style % kLineStyles : (s.dashed ? 1 : 0); }
+
 void set_series_stroke(cairo_t* cr, const Series& s, double miter) {
+  // dash patterns (pt): solid, dashed, dotted, dash-dot, long dash, dash-dot-dot, short dash, long dash-dot
+  static const std::vector<std::vector<double>> kDashes = {
+      {}, {3.0, 1.8}, {1.0, 1.2}, {3.0, 1.2, 1.0, 1.2}, {5.5, 1.8}, {3.0, 1.2, 1.0, 1.2, 1.0, 1.2}, {1.8, 1.2},
+      {5.5, 1.5, 1.0, 1.5}};
+  const auto& dash = kDashes[size_t(line_style_of(s))];
   set_color(cr, s.color, s.alpha);
   cairo_set_line_width(cr, s.width);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, s.dashed ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_cap(cr, dash.empty() ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
   cairo_set_miter_limit(cr, miter);
-  const double dash[] = {3.0, 1.8};
-  cairo_set_dash(cr, dash, s.dashed ? 2 : 0, 0);
+  cairo_set_dash(cr, dash.data(), int(dash.size()), 0);
+}
+
+// adds marker `shape` centred at (x, y) as a sub-path; r: the circle's radius (pt), other shapes
+// scaled to a similar area
+void marker_path(cairo_t* cr, int shape, double x, double y, double r) {
+  const int k = shape % kMarkerShapes;
+  cairo_new_sub_path(cr);
+  auto polygon = [&](std::initializer_list<std::pair<double, double>> pts) {
+    bool first = true;
+    for (const auto& [u, v] : pts) {
+      (first ? cairo_move_to : cairo_line_to)(cr, x + u * r, y + v * r);
+      first = false;
+    }
+    cairo_close_path(cr);
+  };
+  switch (k) {
+    case 0: case 5: cairo_arc(cr, x, y, r, 0, 2 * M_PI); cairo_close_path(cr); break;
+    case 1: case 6: polygon({{-0.9, -0.9}, {0.9, -0.9}, {0.9, 0.9}, {-0.9, 0.9}}); break;
+    case 2: case 7: polygon({{0, -1.3}, {1.15, 0.75}, {-1.15, 0.75}}); break;
+    case 3: polygon({{0, -1.3}, {1.1, 0}, {0, 1.3}, {-1.1, 0}}); break;
+    default: polygon({{0, 1.3}, {1.15, -0.75}, {-1.15, -0.75}}); break;
+  }
+}
+
+// one path of all of a series' markers: filled shapes filled and outlined, open ones white inside
+void stroke_markers(cairo_t* cr, const Series& s, double miter) {
+  const bool open = s.marker_shape % kMarkerShapes >= 5;
+  if (open) cairo_set_source_rgb(cr, 1, 1, 1);
+  else set_color(cr, s.color, s.alpha);
+  cairo_fill_preserve(cr);
+  set_color(cr, s.color, s.alpha);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  cairo_set_line_width(cr, open ? 0.6 : 0.3);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+  cairo_set_miter_limit(cr, miter);
+  cairo_stroke(cr);
 }
 
 void reset_stroke(cairo_t* cr, double width) {
@@ -194,7 +280,7 @@ void reset_stroke(cairo_t* cr, double width) {
 
 double dodged(const Frame& f, const Series& s, double x) {
   if (f.log2x) return x * std::exp2(s.x_dodge);
-  return f.categorical ? x + s.x_dodge : x;
+  return x + s.x_dodge;  // categories' widths, or the linear axis's own units
 }
 
 // thin grey dashed reference lines across the plot area, under the data
@@ -239,6 +325,39 @@ void draw_data(cairo_t* cr, const Chart& c, const Frame& f) {
     cairo_restore(cr);
     return;
   }
+  // the runs behind the points first, faint, under every series' line
+  for (const auto& s : c.series) {
+    if (s.dot_x.empty()) continue;
+    for (size_t i = 0; i < s.dot_x.size() && i < s.dot_y.size(); ++i) {
+      if (!std::isfinite(s.dot_y[i])) continue;
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, f.px(dodged(f, s, s.dot_x[i])), f.py(s.dot_y[i]), 0.7, 0, 2 * M_PI);
+    }
+    set_color(cr, s.color, 0.3 * s.alpha);
+    cairo_fill(cr);
+  }
+  for (const auto& s : c.series) {
+    if (!s.band) continue;
+    // the band: hi from left to right, lo back, over each run of points with both ends
+    for (size_t i = 0; i < s.x.size();) {
+      auto ok = [&](size_t j) { return j < s.lo.size() && j < s.hi.size() && std::isfinite(s.lo[j]) && std::isfinite(s.hi[j]); };
+      if (!ok(i)) { ++i; continue; }
+      size_t j = i;
+      while (j < s.x.size() && ok(j)) ++j;
+      for (size_t q = i; q < j; ++q) {
+        (q == i ? cairo_move_to : cairo_line_to)(cr, f.px(dodged(f, s, s.x[q])), f.py(s.hi[q]));
+        if (s.step && q + 1 < j) cairo_line_to(cr, f.px(dodged(f, s, s.x[q + 1])), f.py(s.hi[q]));
+      }
+      for (size_t q = j; q-- > i;) {
+        if (s.step && q + 1 < j) cairo_line_to(cr, f.px(dodged(f, s, s.x[q + 1])), f.py(s.lo[q]));
+        cairo_line_to(cr, f.px(dodged(f, s, s.x[q])), f.py(s.lo[q]));
+      }
+      cairo_close_path(cr);
+      i = j;
+    }
+    set_color(cr, s.color, 0.22 * s.alpha);
+    cairo_fill(cr);
+  }
   for (const auto& s : c.series) {
     // one path per series: NaN points break it into sub-paths
     bool pen = false;
@@ -262,7 +381,7 @@ void draw_data(cairo_t* cr, const Chart& c, const Frame& f) {
     cairo_stroke(cr);
     reset_stroke(cr, kBarWidth);
     set_color(cr, s.color, s.alpha);
-    for (size_t i = 0; i < s.x.size(); ++i) {
+    for (size_t i = 0; i < s.x.size() && !s.band; ++i) {
       if (i >= s.lo.size() || i >= s.hi.size() || !std::isfinite(s.lo[i]) || !std::isfinite(s.hi[i])) continue;
       const double x = f.px(dodged(f, s, s.x[i]));
       cairo_move_to(cr, x, f.py(s.lo[i]));
@@ -273,13 +392,12 @@ void draw_data(cairo_t* cr, const Chart& c, const Frame& f) {
       }
     }
     cairo_stroke(cr);
-    if (s.markers)
-      for (size_t i = 0; i < s.x.size(); ++i) {
-        if (!std::isfinite(s.y[i])) continue;
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, f.px(dodged(f, s, s.x[i])), f.py(s.y[i]), kMarkerR, 0, 2 * M_PI);
-        cairo_fill(cr);
-      }
+    if (s.markers) {
+      for (size_t i = 0; i < s.x.size(); ++i)
+        if (std::isfinite(s.y[i])) marker_path(cr, s.marker_shape, f.px(dodged(f, s, s.x[i])), f.py(s.y[i]), kMarkerR);
+      stroke_markers(cr, s, kMarkerMiter);
+      reset_stroke(cr, kBarWidth);
+    }
   }
   cairo_restore(cr);
 }
@@ -300,9 +418,8 @@ void draw_legend_entry(cairo_t* cr, const Chart& c, const Series& s, double x, d
     cairo_set_line_width(cr, std::max(s.width, 1.0));
     cairo_stroke(cr);
     if (s.markers) {
-      set_color(cr, s.color, s.alpha);
-      cairo_arc(cr, x + kSwatch / 2, y, kMarkerR, 0, 2 * M_PI);
-      cairo_fill(cr);
+      marker_path(cr, s.marker_shape, x + kSwatch / 2, y, kMarkerR);
+      stroke_markers(cr, s, kLegendMarkerMiter);
     }
   }
   reset_stroke(cr, kAxisWidth);
@@ -328,10 +445,19 @@ void draw_panel(cairo_t* cr, const Chart& c, const Layout& L) {
     cairo_move_to(cr, x, f.y1);
     cairo_line_to(cr, x, f.y1 + kTickLen);
     cairo_stroke(cr);
-    draw_text(cr, L.xt.labels[i], x, f.y1 + kTickLen + kTickFont, kTickFont, 0.5);
+    if (L.xlabels_slanted) {
+      // right end under the tick, rising to the left
+      cairo_save(cr);
+      cairo_translate(cr, x + kTickFont * 0.3, f.y1 + kTickLen + kTickFont * 0.5);
+      cairo_rotate(cr, -M_PI / 4);
+      draw_text(cr, L.xt.labels[i], 0, 0, kTickFont, 1);
+      cairo_restore(cr);
+    } else {
+      draw_text(cr, L.xt.labels[i], x, f.y1 + kTickLen + kTickFont, kTickFont, 0.5);
+    }
   }
   for (size_t i = 0; i < L.yt.at.size(); ++i) {
-    const double y = f.py(L.yt.at[i]);
+    const double y = f.py(L.yt.at[i]);  // log10 axes keep the value, py takes its log
     cairo_move_to(cr, f.x0, y);
     cairo_line_to(cr, f.x0 - kTickLen, y);
     cairo_stroke(cr);
@@ -364,6 +490,7 @@ Layout layout(const Chart& c, cairo_t* measure, const Cell& cell = {}) {
   L.cell = cell;
   Frame& f = L.frame;
   f.log2x = c.log2x;
+  f.log10y = c.log10y;
   f.categorical = !c.xcategories.empty();
   // x window and ticks
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo;
@@ -390,14 +517,16 @@ Layout layout(const Chart& c, cairo_t* measure, const Cell& cell = {}) {
       if (e < f.xmin || e > f.xmax) continue;
       L.xt.at.push_back(e);
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%.0f", std::exp2(e));
+      std::snprintf(buf, sizeof buf, "%g", std::exp2(e));  // 0.5, 1, 2 on a log axis of nest sizes
       L.xt.labels.push_back(buf);
     }
   } else {
-    if (xlo > 0 && c.y_from_zero) xlo = 0;  // time axes start at 0
+    if (xlo > 0 && c.y_from_zero && c.x_from_zero) xlo = 0;  // time axes start at 0
     if (xhi <= xlo) xhi = xlo + 1;
-    f.xmin = xlo;
-    f.xmax = xhi;
+    // a factor's axis: half a tenth of the range of room either side for the dodged points
+    const double pad = c.x_from_zero ? 0 : 0.06 * (xhi - xlo);
+    f.xmin = xlo - pad;
+    f.xmax = xhi + pad;
     L.xt = linear_ticks(xlo, xhi, nice_step(xhi - xlo, 5));
   }
   // y window and ticks
@@ -406,14 +535,26 @@ Layout layout(const Chart& c, cairo_t* measure, const Cell& cell = {}) {
   if (!std::isfinite(ylo)) ylo = 0, yhi = 1;
   for (double y : c.hlines) ylo = std::min(ylo, y), yhi = std::max(yhi, y);
   if (std::isfinite(c.y_min) && std::isfinite(c.y_max)) ylo = c.y_min, yhi = c.y_max;
-  if (c.y_from_zero && ylo >= 0) ylo = 0;
+  if (c.log10y) {
+    // in decades, 5 % room either side; nothing drawn from 0
+    if (!(ylo > 0)) ylo = yhi > 0 ? yhi / 10 : 1;
+    if (!(yhi > 0)) yhi = ylo * 10;
+    double a = std::log10(ylo), b = std::log10(yhi);
+    if (b - a < 0.3) a -= 0.15, b += 0.15;
+    f.ymin = a - 0.05 * (b - a);
+    f.ymax = b + 0.05 * (b - a);
+    L.yt = log10_ticks(f.ymin, f.ymax);
+  }
+  if (c.y_from_zero && ylo >= 0 && !c.log10y) ylo = 0;
   if (yhi - ylo <= 0) yhi = ylo + (ylo == 0 ? 1 : std::fabs(ylo) * 0.1);
   // 5% headroom above the data (and below it, when the axis does not start at 0)
   const double yrange = yhi - ylo;
-  f.ymin = c.y_from_zero && ylo >= 0 ? 0 : ylo - 0.05 * yrange;
-  f.ymax = yhi + 0.05 * yrange;
-  const double ystep = nice_step(f.ymax - f.ymin, 4);
-  L.yt = linear_ticks(f.ymin, f.ymax, ystep);
+  if (!c.log10y) {
+    f.ymin = c.y_from_zero && ylo >= 0 ? 0 : ylo - 0.05 * yrange;
+    f.ymax = yhi + 0.05 * yrange;
+    const double ystep = nice_step(f.ymax - f.ymin, 4);
+    L.yt = linear_ticks(f.ymin, f.ymax, ystep);
+  }
   // margins from the text they hold
   double ytw = 0;
   for (const auto& s : L.yt.labels) ytw = std::max(ytw, text_width(measure, s, kTickFont));
@@ -421,6 +562,15 @@ Layout layout(const Chart& c, cairo_t* measure, const Cell& cell = {}) {
   f.x1 = cell.x + cell.w - kPad - 4;  // half a tick label of room for the last x tick
   f.y0 = cell.y + kPad + 2 + (c.title.empty() ? 0 : kLabelFont * 1.3);
   f.y1 = cell.y + cell.h - kPad - kLabelFont * 1.25 - kTickFont * 1.2 - kTickLen;
+  if (f.categorical && !L.xt.labels.empty()) {
+    // category labels wider than their slot are slanted, and the plot rises to make room
+    double widest = 0;
+    for (const auto& s : L.xt.labels) widest = std::max(widest, text_width(measure, s, kTickFont));
+    if (widest > 0.92 * (f.x1 - f.x0) / double(L.xt.labels.size())) {
+      L.xlabels_slanted = true;
+      f.y1 -= std::min(widest * M_SQRT1_2 + kTickFont * 0.2, 0.35 * cell.h) - kTickFont * 0.9;
+    }
+  }
   // legend box for one column
   const auto entries = legend_entries(c);
   if (entries.empty()) return L;
@@ -539,7 +689,96 @@ const char* legend_place_name(LegendPlace p) {
   return "?";
 }
 
+void style_series(Series& s, int i) {
+  s.marker_shape = i % kMarkerShapes;
+  s.line_style = i % kLineStyles;
+}
+
+double dodge_offset(int i, int k, double per, double max_total) {
+  if (k <= 1) return 0;
+  const double step = std::min(per, max_total / double(k - 1));
+  return step * (i - (k - 1) / 2.0);
+}
+
+Chart single_level_layout(const Chart& c) {
+  if (c.stacked || c.series.size() < 2) return c;
+  // the one x value every drawn point has
+  double only = kNaN;
+  for (const auto& s : c.series) {
+    if (s.label.empty()) return c;
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (i < s.y.size() && !std::isfinite(s.y[i])) continue;
+      if (std::isnan(only)) only = s.x[i];
+      else if (s.x[i] != only) return c;
+    }
+  }
+  if (std::isnan(only)) return c;
+  Chart out = c;
+  out.xcategories.clear();
+  out.log2x = false;
+  std::string level;
+  if (!c.xcategories.empty()) {
+    level = c.xcategories[size_t(std::lround(only))];
+  } else {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", only);
+    level = buf;
+  }
+  out.xlabel = c.xlabel + ": " + level;
+  for (size_t k = 0; k < out.series.size(); ++k) {
+    Series& s = out.series[k];
+    out.xcategories.push_back(s.label);
+    s.label.clear();  // the tick names it
+    s.x_dodge = 0;
+    for (double& x : s.x) x = double(k);
+    for (double& x : s.dot_x) x = double(k);
+  }
+  return out;
+}
+
 namespace {
+
+std::string svg_escape(const std::string& t) {
+  std::string o;
+  for (char ch : t) {
+    if (ch == '&') o += "&amp;";
+    else if (ch == '<') o += "&lt;";
+    else if (ch == '>') o += "&gt;";
+    else if (ch == '"') o += "&quot;";
+    else o += ch;
+  }
+  return o;
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", std::fabs(v) < 5e-4 ? 0.0 : v);
+  std::string s = buf;
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s;
+}
+
+// the labels as SVG <text> elements (superscripts as <tspan>s), black, in the house font
+std::string svg_text_layer(const std::vector<TextItem>& items) {
+  std::string out = "<g font-family=\"" + std::string(kFont) + "\" fill=\"rgb(0%,0%,0%)\">\n";
+  for (const auto& t : items) {
+    const char* anchor = t.ax < 0.25 ? "start" : (t.ax > 0.75 ? "end" : "middle");
+    out += "<text transform=\"translate(" + num(t.x) + "," + num(t.y) + ")" +
+           (std::fabs(t.angle) > 1e-6 ? " rotate(" + num(t.angle) + ")" : "") + "\" font-size=\"" + num(t.size) +
+           "\" text-anchor=\"" + anchor + "\">";
+    const double rise = t.size * 0.4;
+    bool up = false;
+    for (const auto& [run, sup] : runs_of(t.text)) {
+      if (sup) out += "<tspan dy=\"" + num(-rise) + "\" font-size=\"" + num(t.size * 0.7) + "\">";
+      else out += up ? "<tspan dy=\"" + num(rise) + "\">" : "<tspan>";
+      out += svg_escape(run) + "</tspan>";
+      up = sup;
+    }
+    out += "</text>\n";
+  }
+  return out + "</g>\n";
+}
 
 // writes one drawing of w x h pt in each format: PNG at kPngDpi with its pHYs chunk, SVG, PDF
 void write_formats(const std::string& base, const std::vector<std::string>& formats, double w, double h,
@@ -566,12 +805,20 @@ void write_formats(const std::string& base, const std::vector<std::string>& form
                                            : cairo_pdf_surface_create_for_stream(append_bytes, &bytes, w, h);
       check(surf, path);
       cairo_t* cr = cairo_create(surf);
+      std::vector<TextItem> text;
+      if (fmt == "svg") g_svg_text = &text;
       draw(cr);
+      g_svg_text = nullptr;
       cairo_destroy(cr);
       cairo_surface_finish(surf);
       const cairo_status_t st = cairo_surface_status(surf);
       cairo_surface_destroy(surf);
       if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(path + ": " + cairo_status_to_string(st));
+      if (fmt == "svg") {
+        const size_t end = bytes.rfind("</svg>");
+        if (end == std::string::npos) throw std::runtime_error(path + ": Cairo wrote no </svg>");
+        bytes.insert(end, svg_text_layer(text));
+      }
       write_text_atomic(path, bytes);
     } else {
       throw std::invalid_argument("unknown figure format '" + fmt + "'");
