@@ -436,8 +436,8 @@ PlotResult plot_gain(const std::string& dir, const GainPlot& p, const std::vecto
   const int k = int(d.bl.values.size());
   int missing = 0;
   for (int fi = 0; fi < int(d.fl.values.size()); ++fi) {
-    Chart c = base_chart(d, p.logx, p.logy,
-                         "gain: " + method_label(p.of) + " / " + method_label(p.over) + " (ratio of mean " + p.y + ")");
+    const std::string symbol = p.y == "eta_prime" ? "η′" : p.y == "eta" ? "η" : p.y;
+    Chart c = base_chart(d, p.logx, p.logy, symbol + " ratio: " + method_label(p.of) + " / " + method_label(p.over));
     c.hlines = {1};  // no gain
     for (int bi = 0; bi < k; ++bi) {
       Series s;
