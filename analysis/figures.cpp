@@ -26,7 +26,7 @@ namespace oi = okabe_ito;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kMaxThresholdRobots = 16;  // more robots make the thresholds figure unreadable
+constexpr int kMaxThresholdRobots = 4;  // more robots' own steps tangle: their median and quartiles instead
 
 using Figure = FigureData;
 
@@ -409,6 +409,26 @@ Figure energy_figure(const CsvTable& ts) {
   return fig;
 }
 
+// a robot's threshold as a step function: the value at time t is the last y at or before t
+double step_at(const Series& s, double t) {
+  const auto it = std::upper_bound(s.x.begin(), s.x.end(), t);
+  return it == s.x.begin() ? kNaN : s.y[size_t(it - s.x.begin()) - 1];
+}
+
+// the median and quartiles over robots at each time of `grid` (robots not yet started left out)
+void summarise(const std::vector<Series>& robots, const std::vector<double>& grid, Series& median) {
+  for (double t : grid) {
+    std::vector<double> v;
+    for (const auto& r : robots)
+      if (const double y = step_at(r, t); std::isfinite(y)) v.push_back(y);
+    std::sort(v.begin(), v.end());
+    median.x.push_back(t);
+    median.y.push_back(v.empty() ? kNaN : quantile7(v, 0.5));
+    median.lo.push_back(v.empty() ? kNaN : quantile7(v, 0.25));
+    median.hi.push_back(v.empty() ? kNaN : quantile7(v, 0.75));
+  }
+}
+
 // t_end: the run's length (s), to which each robot's last thresholds are held; NaN if unknown
 std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::vector<std::string>& notes) {
   if (rd.rows() == 0) {
@@ -418,20 +438,16 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
   const size_t c_robot = rd.col("robot"), c_round = rd.col("round"), c_leave = rd.col("t_leave_s"),
                c_ret = rd.col("t_return_s"), c_elb = rd.col("EL_before"), c_cb = rd.col("C_before"),
                c_ela = rd.col("EL_after"), c_eua = rd.col("EU_after");
-  // rounds per robot, in round order; the first kMaxThresholdRobots robot ids are shown
+  // rounds per robot, in round order
   std::map<uint64_t, std::vector<size_t>> by_robot;
   for (size_t i = 0; i < rd.rows(); ++i) by_robot[rd.id(i, c_robot)].push_back(i);
-  if (int(by_robot.size()) > kMaxThresholdRobots)
-    notes.push_back("thresholds: showing the first " + std::to_string(kMaxThresholdRobots) + " of " +
-                    std::to_string(by_robot.size()) + " robots");
   Figure fig;
   fig.chart.xlabel = "time (s)";
   fig.chart.ylabel = "threshold (battery)";
-  fig.csv_header = {"robot", "round", "t_return_s", "EL_after", "EU_after"};
   std::vector<Series> lows, ups;
-  int shown = 0;
+  std::vector<uint64_t> ids;
+  std::vector<std::vector<std::string>> robot_rows;
   for (auto& [robot, rows] : by_robot) {
-    if (shown++ >= kMaxThresholdRobots) break;
     std::sort(rows.begin(), rows.end(), [&](size_t a, size_t b) { return rd.id(a, c_round) < rd.id(b, c_round); });
     Series lo, up;
     lo.color = oi::kBlue;
@@ -452,7 +468,7 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
       lo.y.push_back(rd.num(r, c_ela));
       up.x.push_back(rd.num(r, c_ret));
       up.y.push_back(rd.num(r, c_eua));
-      fig.csv_rows.push_back({rd.str(r, c_robot), rd.str(r, c_round), rd.str(r, c_ret), rd.str(r, c_ela), rd.str(r, c_eua)});
+      robot_rows.push_back({rd.str(r, c_robot), rd.str(r, c_round), rd.str(r, c_ret), rd.str(r, c_ela), rd.str(r, c_eua)});
     }
     if (t_end > lo.x.back()) {
       lo.x.push_back(t_end);
@@ -460,13 +476,57 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
       up.x.push_back(t_end);
       up.y.push_back(up.y.back());
     }
+    ids.push_back(robot);
     lows.push_back(std::move(lo));
     ups.push_back(std::move(up));
   }
-  lows.front().label = "E^L (retreat)";
-  ups.front().label = "E^U (charge to)";
-  for (auto& s : lows) fig.chart.series.push_back(std::move(s));
-  for (auto& s : ups) fig.chart.series.push_back(std::move(s));
+  if (int(ids.size()) <= kMaxThresholdRobots) {
+    // a few robots: each one's own steps
+    fig.csv_header = {"robot", "round", "t_return_s", "EL_after", "EU_after"};
+    fig.csv_rows = std::move(robot_rows);
+    lows.front().label = "E^L (retreat)";
+    ups.front().label = "E^U (charge to)";
+    for (auto& s : lows) fig.chart.series.push_back(std::move(s));
+    for (auto& s : ups) fig.chart.series.push_back(std::move(s));
+    return fig;
+  }
+  // many robots: the median over robots with its interquartile band, and three robots drawn thin
+  std::set<double> times;
+  for (const auto& s : lows) times.insert(s.x.begin(), s.x.end());
+  const std::vector<double> grid(times.begin(), times.end());
+  Series med_lo, med_up;
+  med_lo.label = "E^L (retreat), median and quartiles";
+  med_up.label = "E^U (charge to), median and quartiles";
+  med_lo.color = oi::kBlue;
+  med_up.color = oi::kVermillion;
+  med_up.dashed = true;
+  for (Series* m : {&med_lo, &med_up}) {
+    m->step = m->band = true;
+    m->width = 1.2;
+  }
+  summarise(lows, grid, med_lo);
+  summarise(ups, grid, med_up);
+  const size_t picks[] = {0, ids.size() / 2, ids.size() - 1};  // the lowest, a middle and the highest id
+  std::string picked;
+  for (size_t k : picks) picked += (picked.empty() ? "" : ", ") + std::to_string(ids[k]);
+  notes.push_back("thresholds: " + std::to_string(ids.size()) + " robots as the median and quartiles, robots " +
+                  picked + " drawn thin");
+  fig.chart.series.push_back(med_lo);
+  fig.chart.series.push_back(med_up);
+  for (size_t k : picks) {
+    for (Series* s : {&lows[k], &ups[k]}) {
+      s->color = oi::kGrey;
+      s->width = 0.5;
+      s->alpha = 1;
+    }
+    if (k == picks[0]) lows[k].label = "robots " + picked;
+    fig.chart.series.push_back(lows[k]);
+    fig.chart.series.push_back(ups[k]);
+  }
+  fig.csv_header = {"time_s", "EL_median", "EL_q1", "EL_q3", "EU_median", "EU_q1", "EU_q3"};
+  for (size_t i = 0; i < grid.size(); ++i)
+    fig.csv_rows.push_back({fmt_num(grid[i]), fmt_num(med_lo.y[i]), fmt_num(med_lo.lo[i]), fmt_num(med_lo.hi[i]),
+                            fmt_num(med_up.y[i]), fmt_num(med_up.lo[i]), fmt_num(med_up.hi[i])});
   return fig;
 }
 

@@ -159,9 +159,10 @@ TEST(RunFigures, AllFiguresWithExpectedSeries) {
   const std::string dir = testing::temp_dir("run");
   testing::write_run(dir, 20, 4);
   const PlotResult res = plot_dir(dir, "all", figure_formats());
-  // resources 1, energy 3, thresholds E^L and E^U for 16 of 20 robots, states: 4 of 7 ever occupied
+  // resources 1, energy 3, thresholds of 20 robots: the medians of E^L and E^U and 3 robots' two
+  // lines (one legend entry for them), states: 4 of 7 ever occupied
   const std::map<std::string, std::pair<int, int>> expect = {
-      {"resources", {1, 1}}, {"energy", {3, 3}}, {"thresholds", {32, 2}}, {"states", {4, 4}}};
+      {"resources", {1, 1}}, {"energy", {3, 3}}, {"thresholds", {8, 3}}, {"states", {4, 4}}};
   for (const auto& [name, n] : expect) {
     const std::string base = dir + "/figures/" + name;
     const PngInfo png = png_info(base + ".png");
@@ -173,11 +174,20 @@ TEST(RunFigures, AllFiguresWithExpectedSeries) {
     EXPECT_TRUE(fs::exists(base + ".pdf")) << name;
   }
   EXPECT_EQ(CsvTable::read(dir + "/figures/resources.csv").rows(), 601u);
-  EXPECT_EQ(CsvTable::read(dir + "/figures/thresholds.csv").rows(), 16u * 4u);
+  const CsvTable th = CsvTable::read(dir + "/figures/thresholds.csv");
+  EXPECT_EQ(th.header(), (std::vector<std::string>{"time_s", "EL_median", "EL_q1", "EL_q3", "EU_median", "EU_q1", "EU_q3"}));
+  for (size_t r = 0; r < th.rows(); ++r) {
+    EXPECT_LE(th.num(r, th.col("EL_q1")), th.num(r, th.col("EL_median")));
+    EXPECT_LE(th.num(r, th.col("EL_median")), th.num(r, th.col("EL_q3")));
+  }
+  EXPECT_GT(th.rows(), 4u);
+  // the two interquartile bands, filled faintly under the medians
+  EXPECT_EQ(testing::count_of(read_file(dir + "/figures/thresholds.svg"), "fill-opacity:0.22;"), 2);
   // stacked states fill most of the plot area
   EXPECT_GT(png_info(dir + "/figures/states.png").inked, 0.3);
   bool capped = false;
-  for (const auto& n : res.notes) capped |= n.find("showing the first 16 of 20 robots") != std::string::npos;
+  for (const auto& n : res.notes)
+    capped |= n.find("thresholds: 20 robots as the median and quartiles, robots 0, 10, 19 drawn thin") != std::string::npos;
   EXPECT_TRUE(capped);
 }
 
