@@ -273,7 +273,7 @@ std::optional<Figure> sensitivity_figure(const BatchData& batch, const std::vect
     c.xlabel = f.name();
     c.ylabel = "gain over baseline (η′ ratio)";
     c.xcategories = f.levels;
-    c.hlines = {1, 2};  // no gain, and the paper's "two to three times"
+    c.hlines = {1};  // no gain (a line at the paper's 2x would stretch every other batch's axis to 2)
     const int k = int(methods.size());
     for (int i = 0; i < k; ++i) {
       Series s;

@@ -79,7 +79,7 @@ struct Chart {
   bool stacked = false;        // series are layers of a stacked area plot (same x for all)
   bool y_from_zero = true;     // the y axis starts at 0 when all data are >= 0
   double y_min = NAN, y_max = NAN;  // a fixed y window when both are finite (panels share one)
-  std::vector<double> hlines;  // thin grey reference lines at these y (e.g. gain 1 and 2)
+  std::vector<double> hlines;  // thin grey reference lines at these y (e.g. gain 1)
   std::vector<Series> series;
 };
 
