@@ -57,9 +57,13 @@ void emit_figure(const FigureData& given, const std::string& dir, const std::str
     }
     legend = int(labels.size());
   }
-  for (const auto& f : formats) res.written.push_back(base + "." + f);
+  std::vector<std::string> files;
+  for (const auto& f : formats) files.push_back(base + "." + f);
   write_csv(base + ".csv", fig.csv_header, fig.csv_rows);
-  res.written.push_back(base + ".csv");
+  files.push_back(base + ".csv");
+  // listed as each figure is done, so a later failure leaves a folder the next -o still takes
+  if (!out_dir.empty()) record_figures(out_dir, files);
+  res.written.insert(res.written.end(), files.begin(), files.end());
   res.series_drawn += series;
   res.legend_entries += legend;
   res.notes.push_back(name + ": " + std::to_string(series) + " series" +
@@ -188,6 +192,16 @@ std::optional<Figure> batch_figure(const BatchFigureSpec& given, const BatchData
       if (g.key.method == m && std::find(keys.begin(), keys.end(), std::make_pair(m, g.key.extra)) == keys.end())
         keys.push_back({m, g.key.extra});
   const int k = int(keys.size());
+  // a zip's keys move together: its first key names the series alone
+  std::vector<bool> named(batch.extra_keys.size(), true);
+  for (const auto& f : batch_factors(batch))
+    for (size_t j = 1; j < f.columns.size(); ++j) named[f.columns[j]] = false;
+  const auto extras_of = [&](const std::vector<std::string>& values, size_t skip) {
+    std::vector<std::string> ks, vs;
+    for (size_t c = 0; c < batch.extra_keys.size(); ++c)
+      if (named[c] && c != skip) ks.push_back(batch.extra_keys[c]), vs.push_back(values[c]);
+    return extras_label(ks, vs);
+  };
   std::map<std::string, int> nth_of_method;
   const auto fid = std::find(batch.extra_keys.begin(), batch.extra_keys.end(), kFidelityKey);
   const size_t fid_col = size_t(fid - batch.extra_keys.begin());
@@ -203,14 +217,11 @@ std::optional<Figure> batch_figure(const BatchFigureSpec& given, const BatchData
     if (spec.name == "fig2") s.line_style = method_dashed(m) ? 1 : 0;
     if (spec.fidelity_overlay) {
       // the fidelity by dash (planar dashed, full solid), other swept keys in brackets
-      std::vector<std::string> keys_left = batch.extra_keys, values_left = extra;
-      keys_left.erase(keys_left.begin() + long(fid_col));
-      values_left.erase(values_left.begin() + long(fid_col));
-      const std::string ex = extras_label(keys_left, values_left);
+      const std::string ex = extras_of(extra, fid_col);
       s.label += ", " + extra[fid_col] + (ex.empty() ? "" : " (" + ex + ")");
       s.line_style = extra[fid_col] == "planar" ? 1 : 0;
     } else {
-      const std::string ex = extras_label(batch.extra_keys, extra);
+      const std::string ex = extras_of(extra, batch.extra_keys.size());
       if (!ex.empty()) s.label += " (" + ex + ")";
       // repeated methods (other swept keys) fade so that they stay apart
       s.alpha = std::max(0.35, 1.0 - 0.3 * nth_of_method[m]++);

@@ -96,6 +96,7 @@ double text_width(cairo_t* cr, const std::string& s, double size) {
 
 // draws s with its baseline at y; ax = 0 left, 0.5 centre, 1 right aligned at x
 void draw_text(cairo_t* cr, const std::string& s, double x, double y, double size, double ax) {
+  if (s.empty()) return;
   if (g_svg_text) {
     // Cairo 1.16's SVG surface has no text mode (glyphs become paths): keep the label as text
     double dx = x, dy = y;
@@ -370,6 +371,7 @@ void draw_data(cairo_t* cr, const Chart& c, const Frame& f) {
       const double x = f.px(dodged(f, s, s.x[i])), y = f.py(s.y[i]);
       if (!pen) {
         cairo_move_to(cr, x, y);
+        cairo_line_to(cr, x, y);  // a lone point is still a stroked path: the series stays countable
         pen = true;
       } else {
         if (s.step) cairo_line_to(cr, x, f.py(prev_y));
@@ -713,6 +715,17 @@ Chart single_level_layout(const Chart& c) {
     }
   }
   if (std::isnan(only)) return c;
+  // names that would need more than a third of the height slanted stay in a legend, the
+  // categories unlabelled (the legend goes into a corner or above, never beside the data)
+  double widest = 0;
+  {
+    cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 4, 4);
+    cairo_t* cr = cairo_create(surf);
+    for (const auto& s : c.series) widest = std::max(widest, text_width(cr, s.label, kTickFont));
+    cairo_destroy(cr);
+    cairo_surface_destroy(surf);
+  }
+  const bool ticks_name = widest * M_SQRT1_2 <= kFigureHeightPt / 3;
   Chart out = c;
   out.xcategories.clear();
   out.log2x = false;
@@ -727,8 +740,8 @@ Chart single_level_layout(const Chart& c) {
   out.xlabel = c.xlabel + ": " + level;
   for (size_t k = 0; k < out.series.size(); ++k) {
     Series& s = out.series[k];
-    out.xcategories.push_back(s.label);
-    s.label.clear();  // the tick names it
+    out.xcategories.push_back(ticks_name ? s.label : "");
+    if (ticks_name) s.label.clear();  // the tick names it
     s.x_dodge = 0;
     for (double& x : s.x) x = double(k);
     for (double& x : s.dot_x) x = double(k);

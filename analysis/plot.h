@@ -85,8 +85,9 @@ struct Chart {
 
 // A chart whose series all sit at one x value (one swarm size, one level) laid out as a dot plot:
 // the series become the x categories, each tick labelled with its series' label (no legend), and
-// the x label names the one value, e.g. "swarm size (robots): 32". Other charts are returned as
-// they are.
+// the x label names the one value, e.g. "swarm size (robots): 32". Names too long to slant
+// within a third of the figure's height keep their legend entries, the ticks then unlabelled.
+// Other charts are returned as they are.
 Chart single_level_layout(const Chart& chart);
 
 // Where the legend ended up, for tests and notes.

@@ -141,7 +141,6 @@ int cmd_plot(const Args& args) {
       } else {
         res = analysis::plot_measure(dir, mp, formats, out);
       }
-      if (out_given) analysis::record_figures(out, res.written);
       for (const auto& n : res.notes) std::printf("note: %s\n", n.c_str());
       for (const auto& w : res.written) std::printf("wrote %s\n", w.c_str());
       return 0;
@@ -158,7 +157,6 @@ int cmd_plot(const Args& args) {
     for (const auto& d : dirs) {
       const std::unique_ptr<FolderLock> lock = out_given ? nullptr : lock_batch(d);
       const analysis::PlotResult res = analysis::plot_dir(d, figure, formats, out);
-      if (out_given) analysis::record_figures(out, res.written);
       for (const auto& n : res.notes) std::printf("note: %s\n", n.c_str());
       for (const auto& w : res.written) std::printf("wrote %s\n", w.c_str());
     }

@@ -207,6 +207,14 @@ TEST(PrintStyle, OneLevelIsADotPlotWithoutALegend) {
   EXPECT_EQ(testing::count_of(svg, "stroke-miterlimit:6;"), 0);
   EXPECT_NE(svg.find("<tspan>method 2</tspan>"), std::string::npos);
   EXPECT_NE(svg.find("<tspan>swarm size (robots): 32</tspan>"), std::string::npos);
+  // names too long to slant keep their legend, the ticks unlabelled
+  Chart wide = c;
+  wide.series[1].label = "Null-informed (arena.nest_size.x=0.5, energy.alpha_s=0.02, w3=0.01)";
+  const Chart kept = single_level_layout(wide);
+  EXPECT_EQ(kept.xcategories, (std::vector<std::string>{"", "", ""}));
+  EXPECT_EQ(kept.series[1].label, wide.series[1].label);
+  EXPECT_NE(render_chart(kept, dir + "/wide", {"svg"}), LegendPlace::None);
+  EXPECT_EQ(testing::count_of(read_file(dir + "/wide.svg"), "stroke-miterlimit:6;"), 3);
   // two levels: left as it is
   c.series[0].x = {64};
   EXPECT_TRUE(single_level_layout(c).xcategories.empty());

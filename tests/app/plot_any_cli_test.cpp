@@ -113,6 +113,16 @@ TEST_F(PlotAnyCli, FacetsAreSharedAxisPanels) {
   EXPECT_NE(svg.find(">0.5</tspan>"), std::string::npos);  // a log2 tick below 1 keeps its decimals
 }
 
+TEST_F(PlotAnyCli, OneSwarmSizeIsADotPlotNamedByTheZipsFirstKey) {
+  const Result r = plot({"--figure", "eta", "--format", "svg"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string svg = read_file(at("nest/figures/eta.svg"));
+  EXPECT_NE(svg.find("<tspan>swarm size (robots): 4</tspan>"), std::string::npos);
+  EXPECT_NE(svg.find(">Null-informed (arena.nest_size.x=2)</tspan>"), std::string::npos);
+  EXPECT_EQ(svg.find("nest_size.y="), std::string::npos);  // the zip partner moves with x: not repeated
+  EXPECT_EQ(count_of(svg, "stroke-miterlimit:7;"), 6);
+}
+
 TEST_F(PlotAnyCli, WrongNamesAreOneLineExitTwo) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--x", "arena.nest", "--y", "eta_prime"},
