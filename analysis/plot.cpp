@@ -178,7 +178,7 @@ void y_extent(const Chart& c, double& lo, double& hi) {
 // ticks of a log10 axis over [lo, hi] (log10 units): decades, or 1-2-5 steps on a short range
 Ticks log10_ticks(double lo, double hi) {
   Ticks t;
-  for (const auto& mants : std::vector<std::vector<double>>{{1}, {1, 2, 5}, {1, 1.5, 2, 3, 4, 5, 6, 7, 8, 9}}) {
+  for (const auto& mants : std::vector<std::vector<double>>{{1}, {1, 2, 5}, {1, 1.5, 2, 3, 5, 7}, {1, 1.5, 2, 3, 4, 5, 6, 7, 8, 9}}) {
     t = {};
     for (double e = std::floor(lo) - 1; e <= std::ceil(hi) + 1e-9; ++e)
       for (double m : mants) {

@@ -290,7 +290,7 @@ FigureData assemble(const Design& d, std::vector<Chart> charts) {
         if (std::isfinite(v) && (!c.log10y || v > 0)) lo = std::min(lo, v), hi = std::max(hi, v);
     }
   for (size_t i = 0; i < charts.size(); ++i) {
-    charts[i].title = d.facet + " = " + d.fl.values[i];
+    charts[i].title = d.facet == "method" ? method_label(d.fl.values[i]) : d.facet + " = " + d.fl.values[i];
     if (std::isfinite(lo)) charts[i].y_min = lo, charts[i].y_max = hi;
   }
   fig.panels = std::move(charts);

@@ -108,8 +108,10 @@ TEST_F(PlotAnyCli, FacetsAreSharedAxisPanels) {
   const Result r = plot({"--x", "arena.nest_size.y", "--y", "eta_prime", "--facet", "method", "--logx", "--logy"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string svg = read_file(at("nest/figures/eta_prime_vs_arena.nest_size.y_facet_method_logx_logy.svg"));
-  EXPECT_NE(svg.find(">method = baseline</tspan>"), std::string::npos);
-  EXPECT_NE(svg.find(">method = null</tspan>"), std::string::npos);
+  EXPECT_NE(svg.find(">baseline</tspan>"), std::string::npos);  // the panels' titles
+  EXPECT_NE(svg.find(">Null-informed</tspan>"), std::string::npos);
+  EXPECT_NE(svg.find(">1</tspan>"), std::string::npos);  // log10 ticks
+  EXPECT_NE(svg.find(">1.5</tspan>"), std::string::npos);
   EXPECT_NE(svg.find(">0.5</tspan>"), std::string::npos);  // a log2 tick below 1 keeps its decimals
 }
 
