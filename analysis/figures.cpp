@@ -625,6 +625,13 @@ const std::vector<std::string>& figure_names(DirKind kind) {
   return kind == DirKind::Batch ? batch : run;
 }
 
+void check_formats(const std::vector<std::string>& formats) {
+  if (formats.empty()) throw InputError("no figure format given; choose from " + join_names(figure_formats()));
+  for (const auto& f : formats)
+    if (std::find(figure_formats().begin(), figure_formats().end(), f) == figure_formats().end())
+      throw InputError("unknown figure format '" + f + "'; choose from " + join_names(figure_formats()));
+}
+
 const std::vector<std::string>& figure_formats() {
   static const std::vector<std::string> f = {"png", "svg", "pdf"};
   return f;
@@ -638,10 +645,7 @@ PlotResult plot_dir(const std::string& dir, const std::string& figure, const std
   if (figure != "all" && std::find(names.begin(), names.end(), figure) == names.end())
     throw InputError("unknown figure '" + figure + "' for " + kind_name + " (" + dir + "); choose from " +
                      join_names(names) + ", all");
-  if (formats.empty()) throw InputError("no figure format given; choose from " + join_names(figure_formats()));
-  for (const auto& f : formats)
-    if (std::find(figure_formats().begin(), figure_formats().end(), f) == figure_formats().end())
-      throw InputError("unknown figure format '" + f + "'; choose from " + join_names(figure_formats()));
+  check_formats(formats);
   auto wanted = [&](const std::string& n) { return figure == "all" || figure == n; };
   PlotResult res;
   if (kind == DirKind::Batch) {

@@ -16,6 +16,8 @@ enum class DirKind { Batch, Run };
 DirKind detect_dir(const std::string& dir);
 const std::vector<std::string>& figure_names(DirKind kind);
 const std::vector<std::string>& figure_formats();  // png, svg, pdf
+// InputError naming the choices when `formats` is empty or holds one that is not figure_formats()'.
+void check_formats(const std::vector<std::string>& formats);
 
 struct PlotResult {
   std::vector<std::string> written;  // every file written, figures and their CSVs

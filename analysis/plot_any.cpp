@@ -318,6 +318,7 @@ std::string gain_figure_name(const GainPlot& p) {
 
 PlotResult plot_measure(const std::string& dir, const MeasurePlot& given, const std::vector<std::string>& formats,
                         const std::string& out_dir) {
+  check_formats(formats);
   const BatchData b = load_batch(dir);
   MeasurePlot p = given;
   check_measure(b, "--y", p.y);
@@ -404,6 +405,7 @@ PlotResult plot_measure(const std::string& dir, const MeasurePlot& given, const 
 
 PlotResult plot_gain(const std::string& dir, const GainPlot& p, const std::vector<std::string>& formats,
                      const std::string& out_dir) {
+  check_formats(formats);
   const BatchData b = load_batch(dir);
   check_measure(b, "--y", p.y);
   const Levels methods = levels_of(b, "method");

@@ -70,3 +70,6 @@ cases:
     run: [plot, study, -o, figs]
     message: "battswarm plot: study: -o takes the figures of one batch or run folder, and study holds 2 batches; plot each with its own -o"
     absent: [figs, study/a/figures]
+  - name: x_with_an_unknown_format
+    run: [plot, done, --x, method, --y, eta, --format, "svg,jpg"]
+    message: "battswarm plot: unknown figure format 'jpg'; choose from png, svg, pdf"
