@@ -774,7 +774,8 @@ std::string num(double v) {
 
 // the labels as SVG <text> elements (superscripts as <tspan>s), black, in the house font
 std::string svg_text_layer(const std::vector<TextItem>& items) {
-  std::string out = "<g font-family=\"" + std::string(kFont) + "\" fill=\"rgb(0%,0%,0%)\">\n";
+  // xml:space keeps the space after a superscript ("E^L (retreat)")
+  std::string out = "<g font-family=\"" + std::string(kFont) + "\" fill=\"rgb(0%,0%,0%)\" xml:space=\"preserve\">\n";
   for (const auto& t : items) {
     const char* anchor = t.ax < 0.25 ? "start" : (t.ax > 0.75 ? "end" : "middle");
     out += "<text transform=\"translate(" + num(t.x) + "," + num(t.y) + ")" +

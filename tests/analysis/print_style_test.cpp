@@ -160,6 +160,7 @@ TEST(PrintStyle, SvgLabelsAreTextElements) {
   render_chart(c, dir + "/two", {"svg"});
   const std::string svg = read_file(dir + "/two.svg");
   EXPECT_EQ(svg.find("glyph"), std::string::npos);  // no text drawn as glyph outlines
+  EXPECT_NE(svg.find("xml:space=\"preserve\""), std::string::npos);  // the space after a superscript stays
   EXPECT_NE(svg.find("><tspan>swarm size (robots)</tspan></text>"), std::string::npos);
   EXPECT_NE(svg.find("rotate(-90)\" font-size=\"8\" text-anchor=\"middle\"><tspan>η′ (resources / battery)</tspan>"),
             std::string::npos);
