@@ -2,6 +2,7 @@
 // binary: the nest question of issue 17 in miniature (a zip of nest sizes, baseline and Null).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
 
 #include "app_test_util.h"
@@ -39,9 +40,9 @@ class PlotAnyCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir;
-    // respawning stops early, so few resources exist and completion nears 1: its CI must stay <= 1
+    // three resources and no respawn: completion is 1/3, 2/3 or 1, and a t interval would pass 1
     write_file(*dir_ / "base.yaml",
-               "swarm: {size: 4}\nstop: {time_limit_s: 300}\nresources: {respawn_until: 2}\n"
+               "swarm: {size: 4}\nstop: {time_limit_s: 300}\nresources: {on_field: 3, respawn_until: 0}\n"
                "output: {timeseries: false, rounds: false}\n");
     write_file(*dir_ / "nest.yaml",
                "base: base.yaml\nseeds: 3\nsweep:\n  method: [baseline, null]\n"
@@ -73,7 +74,10 @@ TEST_F(PlotAnyCli, CompletionAgainstAZippedKeyByMethod) {
   const auto& h = rows[0];
   EXPECT_EQ(h[0], "method");
   EXPECT_EQ(h[1], "arena.nest_size.x");
+  bool t_would_pass_one = false;
   for (size_t i = 1; i < rows.size(); ++i) {
+    // Student t at n = 3: t(0.975, 2) = 4.302653
+    t_would_pass_one |= std::stod(rows[i][col(h, "mean")]) + 4.302653 * std::stod(rows[i][col(h, "std")]) / std::sqrt(3.0) > 1;
     EXPECT_EQ(rows[i][col(h, "n")], "3");
     EXPECT_EQ(rows[i][col(h, "ci")], "bca_bootstrap");
     const double lo = std::stod(rows[i][col(h, "ci95_low")]), hi = std::stod(rows[i][col(h, "ci95_high")]);
@@ -83,8 +87,25 @@ TEST_F(PlotAnyCli, CompletionAgainstAZippedKeyByMethod) {
     EXPECT_LE(lo, mean);
     EXPECT_GE(hi, mean);
   }
+  EXPECT_TRUE(t_would_pass_one);  // so the batch does test the bound
   // the SVG keeps its labels as text, the axis's zip partner named, and a series per method
   const std::string svg = read_file(at(base + ".svg"));
+  // in the drawing: Null's error bars (its green, 0.6 pt) reach no higher than the tick at 1
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(svg, m, std::regex("translate\\([0-9.]+,([0-9.]+)\\)\" font-size=\"7\" text-anchor=\"end\"><tspan>1(\\.0+)?</tspan>")));
+  const double y_of_one = std::stod(m[1].str()) - 7 * 0.35;  // the label's baseline sits 0.35 em below its tick
+  const std::regex bar("<path style=\"fill:none;stroke-width:0.6;[^\"]*stroke:rgb\\(0%,61.960784%,45.098039%\\);[^\"]*\" d=\"([^\"]*)\"");
+  int bars = 0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), bar); it != std::sregex_iterator(); ++it, ++bars) {
+    std::stringstream d((*it)[1].str());
+    for (std::string tok; d >> tok;) {
+      if (std::isalpha(static_cast<unsigned char>(tok[0]))) continue;
+      double y = 0;
+      d >> y;
+      EXPECT_GE(y, y_of_one - 0.01) << "an error bar end above 1";
+    }
+  }
+  EXPECT_EQ(bars, 1);
   EXPECT_NE(svg.find(">arena.nest_size.x (with arena.nest_size.y)</tspan>"), std::string::npos);
   EXPECT_NE(svg.find(">Null-informed</tspan>"), std::string::npos);
   EXPECT_EQ(count_of(svg, "stroke-miterlimit:7;"), 2);
@@ -110,8 +131,8 @@ TEST_F(PlotAnyCli, FacetsAreSharedAxisPanels) {
   const std::string svg = read_file(at("nest/figures/eta_prime_vs_arena.nest_size.y_facet_method_logx_logy.svg"));
   EXPECT_NE(svg.find(">baseline</tspan>"), std::string::npos);  // the panels' titles
   EXPECT_NE(svg.find(">Null-informed</tspan>"), std::string::npos);
-  EXPECT_NE(svg.find(">1</tspan>"), std::string::npos);  // log10 ticks
-  EXPECT_NE(svg.find(">1.5</tspan>"), std::string::npos);
+  for (const char* tick : {">0.2</tspan>", ">0.5</tspan>", ">1</tspan>"})  // log10 ticks, 1-2-5
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
   EXPECT_NE(svg.find(">0.5</tspan>"), std::string::npos);  // a log2 tick below 1 keeps its decimals
 }
 
