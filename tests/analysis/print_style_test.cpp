@@ -13,6 +13,7 @@
 #include "analysis/plot.h"
 #include "analysis/proportion.h"
 #include "analysis/stats.h"
+#include "sim/state_palette.h"
 #include "tests/analysis/synth.h"
 
 namespace battswarm::analysis {
@@ -257,6 +258,33 @@ TEST(CollectedFigure, OldBatchDrawsRWithANoteNeverOver125) {
   for (size_t r = 0; r < fig.rows(); ++r)
     EXPECT_NEAR(fig.num(r, fig.col("mean")), groups[r].stats.at("resources_collected").mean, 1e-4);
   EXPECT_NE(read_file(dir + "/figures/collected.svg").find("<tspan>resources collected</tspan>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace battswarm::analysis
+
+namespace battswarm::analysis {
+namespace {
+
+// the states figure draws each state in its colour of sim/state_palette.h, the video's and viewer's
+TEST(StatesFigure, UsesTheOnePalette) {
+  const std::string dir = testing::temp_dir("states");
+  testing::write_run(dir, 6, 2);
+  plot_dir(dir, "states", {"svg"});
+  const std::string svg = read_file(dir + "/figures/states.svg");
+  const std::regex re("stroke:rgb\\(([0-9.]+)%,([0-9.]+)%,([0-9.]+)%\\);[^\"]*stroke-miterlimit:7;");
+  int matched = 0, series = 0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it, ++series) {
+    const double r = std::stod((*it)[1].str()) * 2.55, g = std::stod((*it)[2].str()) * 2.55,
+                 b = std::stod((*it)[3].str()) * 2.55;
+    for (const Srgb8& c : kStateColors)
+      if (std::fabs(r - c.r) < 0.5 && std::fabs(g - c.g) < 0.5 && std::fabs(b - c.b) < 0.5) {
+        ++matched;
+        break;
+      }
+  }
+  EXPECT_GT(series, 1);
+  EXPECT_EQ(matched, series);
 }
 
 }  // namespace
