@@ -13,8 +13,10 @@
 #include "analysis/csv.h"
 #include "analysis/data.h"
 #include "analysis/factors.h"
+#include "analysis/proportion.h"
 #include "analysis/sensitivity.h"
 #include "sim/message_text.h"
+#include "sim/state_palette.h"
 
 namespace battswarm::analysis {
 
@@ -24,21 +26,20 @@ namespace oi = okabe_ito;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kMaxThresholdRobots = 16;  // more robots make the thresholds figure unreadable
+constexpr int kMaxThresholdRobots = 4;  // more robots' own steps tangle: their median and quartiles instead
 
-struct Figure {
-  Chart chart;
-  std::vector<Chart> panels;  // when not empty, the figure is these panels (chart unused)
-  int columns = 2;
-  std::vector<std::string> csv_header;
-  std::vector<std::vector<std::string>> csv_rows;
-};
+using Figure = FigureData;
 
-void emit(const Figure& fig, const std::string& dir, const std::string& name,
-          const std::vector<std::string>& formats, PlotResult& res) {
-  const fs::path out = fs::path(dir) / "figures";
+}  // namespace
+
+void emit_figure(const FigureData& given, const std::string& dir, const std::string& out_dir,
+                 const std::string& name, const std::vector<std::string>& formats, PlotResult& res) {
+  const fs::path out = out_dir.empty() ? fs::path(dir) / "figures" : fs::path(out_dir);
   fs::create_directories(out);
   const std::string base = (out / name).string();
+  FigureData fig = given;
+  fig.chart = single_level_layout(fig.chart);
+  for (auto& p : fig.panels) p = single_level_layout(p);
   int series = 0, legend = 0;
   std::string where;
   if (fig.panels.empty()) {
@@ -56,9 +57,13 @@ void emit(const Figure& fig, const std::string& dir, const std::string& name,
     }
     legend = int(labels.size());
   }
-  for (const auto& f : formats) res.written.push_back(base + "." + f);
+  std::vector<std::string> files;
+  for (const auto& f : formats) files.push_back(base + "." + f);
   write_csv(base + ".csv", fig.csv_header, fig.csv_rows);
-  res.written.push_back(base + ".csv");
+  files.push_back(base + ".csv");
+  // listed as each figure is done, so a later failure leaves a folder the next -o still takes
+  if (!out_dir.empty()) record_figures(out_dir, files);
+  res.written.insert(res.written.end(), files.begin(), files.end());
   res.series_drawn += series;
   res.legend_entries += legend;
   res.notes.push_back(name + ": " + std::to_string(series) + " series" +
@@ -66,13 +71,62 @@ void emit(const Figure& fig, const std::string& dir, const std::string& name,
                       where);
 }
 
+std::string figures_dir_refusal(const std::string& out_dir) {
+  const fs::path out(out_dir);
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(out, ec);
+  if (!fs::exists(st)) return "";
+  if (!fs::is_directory(st)) return out_dir + ": exists and is not a folder; give another -o DIR";
+  std::set<std::string> ours;
+  std::string list;
+  if (fs::is_regular_file(fs::symlink_status(out / kFiguresListName, ec))) {
+    list = read_text_bounded((out / kFiguresListName).string(), kMaxProvenanceBytes);
+    std::string line;
+    for (char ch : list)
+      if (ch == '\n') ours.insert(line), line.clear();
+      else line += ch;
+  }
+  // sorted, so the foreign file named is the same on every machine
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(out, ec)) entries.push_back(e.path());
+  if (ec) return out_dir + ": cannot list it (" + ec.message() + ")";
+  std::sort(entries.begin(), entries.end());
+  for (const auto& p : entries) {
+    const std::string n = p.filename().string();
+    if (n == kFiguresListName) continue;
+    if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !ours.count(n))
+      return out_dir + ": holds " + p.string() +
+             ", which no earlier battswarm plot wrote; -o writes into a new or empty folder or one of earlier "
+             "battswarm figures (it never replaces a user's file), so give another -o DIR";
+  }
+  return "";
+}
+
+void record_figures(const std::string& out_dir, const std::vector<std::string>& written) {
+  const fs::path list = fs::path(out_dir) / kFiguresListName;
+  std::set<std::string> names;
+  std::string text;
+  if (fs::exists(list)) text = read_text_bounded(list.string(), kMaxProvenanceBytes);
+  std::string line;
+  for (char ch : text)
+    if (ch == '\n') names.insert(line), line.clear();
+    else line += ch;
+  for (const auto& w : written) names.insert(fs::path(w).filename().string());
+  std::string out;
+  for (const auto& n : names)
+    if (!n.empty()) out += n + "\n";
+  write_text_atomic(list.string(), out);
+}
+
+namespace {
+
 // ---- batch figures ----
 
 struct BatchFigureSpec {
   std::string name;
   std::vector<std::string> methods;  // empty: every method in the data
   std::string measure;
-  double scale = 1;                  // divides the measure (r / 125)
+  double scale = 1;                  // divides the measure
   std::string ylabel;
   bool fidelity_overlay = false;     // one series per fidelity, planar dashed (fig1_fidelity)
 };
@@ -82,14 +136,23 @@ const std::vector<BatchFigureSpec>& batch_specs() {
       {"fig1", {"well", "ill", "null", "baseline"}, "eta_prime", 1, "η′ (resources / battery)", false},
       {"fig2", {"labella", "labella+null", "liu", "liu+null"}, "eta_prime", 1, "η′ (resources / battery)", false},
       {"eta", {}, "eta", 1, "η (resources / s)", false},
-      {"collected", {}, "resources_collected", kTotalResources, "resources collected / 125", false},
+      {"collected", {}, "completion", 1, "completion (r / resources that existed)", false},
       {"fig1_fidelity", {"well", "ill", "null", "baseline"}, "eta_prime", 1, "η′ (resources / battery)", true},
   };
   return specs;
 }
 
-std::optional<Figure> batch_figure(const BatchFigureSpec& spec, const BatchData& batch,
+std::optional<Figure> batch_figure(const BatchFigureSpec& given, const BatchData& batch,
                                    const std::vector<Group>& groups, std::vector<std::string>& notes) {
+  BatchFigureSpec spec = given;
+  if (spec.measure == "completion" && !batch.has_resources_existed) {
+    // an older runs.csv: the resources that existed are unknown, and dividing by a constant would guess
+    notes.push_back(spec.name + ": " + (fs::path(batch.dir) / "runs.csv").string() +
+                    " has no resources_existed column (an older batch), so completion is unknown; drawing r "
+                    "(resources collected) instead");
+    spec.measure = "resources_collected";
+    spec.ylabel = "resources collected";
+  }
   std::set<std::string> present;
   for (const auto& g : groups)
     if (g.n_ok > 0) present.insert(g.key.method);
@@ -129,6 +192,16 @@ std::optional<Figure> batch_figure(const BatchFigureSpec& spec, const BatchData&
       if (g.key.method == m && std::find(keys.begin(), keys.end(), std::make_pair(m, g.key.extra)) == keys.end())
         keys.push_back({m, g.key.extra});
   const int k = int(keys.size());
+  // a zip's keys move together: its first key names the series alone
+  std::vector<bool> named(batch.extra_keys.size(), true);
+  for (const auto& f : batch_factors(batch))
+    for (size_t j = 1; j < f.columns.size(); ++j) named[f.columns[j]] = false;
+  const auto extras_of = [&](const std::vector<std::string>& values, size_t skip) {
+    std::vector<std::string> ks, vs;
+    for (size_t c = 0; c < batch.extra_keys.size(); ++c)
+      if (named[c] && c != skip) ks.push_back(batch.extra_keys[c]), vs.push_back(values[c]);
+    return extras_label(ks, vs);
+  };
   std::map<std::string, int> nth_of_method;
   const auto fid = std::find(batch.extra_keys.begin(), batch.extra_keys.end(), kFidelityKey);
   const size_t fid_col = size_t(fid - batch.extra_keys.begin());
@@ -137,30 +210,34 @@ std::optional<Figure> batch_figure(const BatchFigureSpec& spec, const BatchData&
     Series s;
     s.label = method_label(m);
     s.color = method_color(m);
-    s.dashed = method_dashed(m);
     s.markers = true;
     s.width = 1.1;
+    style_series(s, i);
+    // fig2 pairs each method with its +null by colour, and tells them apart by dash
+    if (spec.name == "fig2") s.line_style = method_dashed(m) ? 1 : 0;
     if (spec.fidelity_overlay) {
       // the fidelity by dash (planar dashed, full solid), other swept keys in brackets
-      std::vector<std::string> keys_left = batch.extra_keys, values_left = extra;
-      keys_left.erase(keys_left.begin() + long(fid_col));
-      values_left.erase(values_left.begin() + long(fid_col));
-      const std::string ex = extras_label(keys_left, values_left);
+      const std::string ex = extras_of(extra, fid_col);
       s.label += ", " + extra[fid_col] + (ex.empty() ? "" : " (" + ex + ")");
-      s.dashed = extra[fid_col] == "planar";
+      s.line_style = extra[fid_col] == "planar" ? 1 : 0;
     } else {
-      const std::string ex = extras_label(batch.extra_keys, extra);
+      const std::string ex = extras_of(extra, batch.extra_keys.size());
       if (!ex.empty()) s.label += " (" + ex + ")";
       // repeated methods (other swept keys) fade so that they stay apart
       s.alpha = std::max(0.35, 1.0 - 0.3 * nth_of_method[m]++);
     }
-    s.x_dodge = k > 1 ? 0.06 * (i - (k - 1) / 2.0) : 0;
+    s.x_dodge = dodge_offset(i, k, 0.06, 0.24);  // 8 series span a quarter octave at most
     for (const auto& g : groups) {
       if (g.key.method != m || g.key.extra != extra) continue;
-      const Stats& st = g.stats.at(spec.measure);
+      Stats st = g.stats.at(spec.measure);
+      if (is_proportion(spec.measure)) {
+        const Interval ci = proportion_ci(g.samples.at(spec.measure).values);  // inside [0, 1]
+        st.ci_low = ci.low;
+        st.ci_high = ci.high;
+      }
       const double sc = spec.scale;
       s.x.push_back(double(g.key.swarm_size));
-      s.y.push_back(g.n_ok ? st.mean / sc : kNaN);
+      s.y.push_back(g.n_ok && st.n ? st.mean / sc : kNaN);
       s.lo.push_back(st.ci_low / sc);
       s.hi.push_back(st.ci_high / sc);
       std::vector<std::string> row = {m};
@@ -207,16 +284,16 @@ std::optional<Figure> sensitivity_figure(const BatchData& batch, const std::vect
     c.xlabel = f.name();
     c.ylabel = "gain over baseline (η′ ratio)";
     c.xcategories = f.levels;
-    c.hlines = {1, 2};  // no gain, and the paper's "two to three times"
+    c.hlines = {1};  // no gain (a line at the paper's 2x would stretch every other batch's axis to 2)
     const int k = int(methods.size());
     for (int i = 0; i < k; ++i) {
       Series s;
       s.label = method_label(methods[size_t(i)]);
       s.color = method_color(methods[size_t(i)]);
-      s.dashed = method_dashed(methods[size_t(i)]);
       s.markers = true;
       s.width = 1.1;
-      s.x_dodge = k > 1 ? 0.5 / k * (i - (k - 1) / 2.0) : 0;
+      style_series(s, i);
+      s.x_dodge = dodge_offset(i, k, 0.12, 0.4);  // within 0.4 of a category's width
       for (size_t level = 0; level < f.levels.size(); ++level) {
         s.x.push_back(double(level));
         s.y.push_back(kNaN);
@@ -343,6 +420,26 @@ Figure energy_figure(const CsvTable& ts) {
   return fig;
 }
 
+// a robot's threshold as a step function: the value at time t is the last y at or before t
+double step_at(const Series& s, double t) {
+  const auto it = std::upper_bound(s.x.begin(), s.x.end(), t);
+  return it == s.x.begin() ? kNaN : s.y[size_t(it - s.x.begin()) - 1];
+}
+
+// the median and quartiles over robots at each time of `grid` (robots not yet started left out)
+void summarise(const std::vector<Series>& robots, const std::vector<double>& grid, Series& median) {
+  for (double t : grid) {
+    std::vector<double> v;
+    for (const auto& r : robots)
+      if (const double y = step_at(r, t); std::isfinite(y)) v.push_back(y);
+    std::sort(v.begin(), v.end());
+    median.x.push_back(t);
+    median.y.push_back(v.empty() ? kNaN : quantile7(v, 0.5));
+    median.lo.push_back(v.empty() ? kNaN : quantile7(v, 0.25));
+    median.hi.push_back(v.empty() ? kNaN : quantile7(v, 0.75));
+  }
+}
+
 // t_end: the run's length (s), to which each robot's last thresholds are held; NaN if unknown
 std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::vector<std::string>& notes) {
   if (rd.rows() == 0) {
@@ -352,20 +449,16 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
   const size_t c_robot = rd.col("robot"), c_round = rd.col("round"), c_leave = rd.col("t_leave_s"),
                c_ret = rd.col("t_return_s"), c_elb = rd.col("EL_before"), c_cb = rd.col("C_before"),
                c_ela = rd.col("EL_after"), c_eua = rd.col("EU_after");
-  // rounds per robot, in round order; the first kMaxThresholdRobots robot ids are shown
+  // rounds per robot, in round order
   std::map<uint64_t, std::vector<size_t>> by_robot;
   for (size_t i = 0; i < rd.rows(); ++i) by_robot[rd.id(i, c_robot)].push_back(i);
-  if (int(by_robot.size()) > kMaxThresholdRobots)
-    notes.push_back("thresholds: showing the first " + std::to_string(kMaxThresholdRobots) + " of " +
-                    std::to_string(by_robot.size()) + " robots");
   Figure fig;
   fig.chart.xlabel = "time (s)";
   fig.chart.ylabel = "threshold (battery)";
-  fig.csv_header = {"robot", "round", "t_return_s", "EL_after", "EU_after"};
   std::vector<Series> lows, ups;
-  int shown = 0;
+  std::vector<uint64_t> ids;
+  std::vector<std::vector<std::string>> robot_rows;
   for (auto& [robot, rows] : by_robot) {
-    if (shown++ >= kMaxThresholdRobots) break;
     std::sort(rows.begin(), rows.end(), [&](size_t a, size_t b) { return rd.id(a, c_round) < rd.id(b, c_round); });
     Series lo, up;
     lo.color = oi::kBlue;
@@ -386,7 +479,7 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
       lo.y.push_back(rd.num(r, c_ela));
       up.x.push_back(rd.num(r, c_ret));
       up.y.push_back(rd.num(r, c_eua));
-      fig.csv_rows.push_back({rd.str(r, c_robot), rd.str(r, c_round), rd.str(r, c_ret), rd.str(r, c_ela), rd.str(r, c_eua)});
+      robot_rows.push_back({rd.str(r, c_robot), rd.str(r, c_round), rd.str(r, c_ret), rd.str(r, c_ela), rd.str(r, c_eua)});
     }
     if (t_end > lo.x.back()) {
       lo.x.push_back(t_end);
@@ -394,21 +487,67 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
       up.x.push_back(t_end);
       up.y.push_back(up.y.back());
     }
+    ids.push_back(robot);
     lows.push_back(std::move(lo));
     ups.push_back(std::move(up));
   }
-  lows.front().label = "E^L (retreat)";
-  ups.front().label = "E^U (charge to)";
-  for (auto& s : lows) fig.chart.series.push_back(std::move(s));
-  for (auto& s : ups) fig.chart.series.push_back(std::move(s));
+  if (int(ids.size()) <= kMaxThresholdRobots) {
+    // a few robots: each one's own steps
+    fig.csv_header = {"robot", "round", "t_return_s", "EL_after", "EU_after"};
+    fig.csv_rows = std::move(robot_rows);
+    lows.front().label = "E^L (retreat)";
+    ups.front().label = "E^U (charge to)";
+    for (auto& s : lows) fig.chart.series.push_back(std::move(s));
+    for (auto& s : ups) fig.chart.series.push_back(std::move(s));
+    return fig;
+  }
+  // many robots: the median over robots with its interquartile band, and three robots drawn thin
+  std::set<double> times;
+  for (const auto& s : lows) times.insert(s.x.begin(), s.x.end());
+  const std::vector<double> grid(times.begin(), times.end());
+  Series med_lo, med_up;
+  med_lo.label = "E^L (retreat), median and quartiles";
+  med_up.label = "E^U (charge to), median and quartiles";
+  med_lo.color = oi::kBlue;
+  med_up.color = oi::kVermillion;
+  med_up.dashed = true;
+  for (Series* m : {&med_lo, &med_up}) {
+    m->step = m->band = true;
+    m->width = 1.2;
+  }
+  summarise(lows, grid, med_lo);
+  summarise(ups, grid, med_up);
+  const size_t picks[] = {0, ids.size() / 2, ids.size() - 1};  // the lowest, a middle and the highest id
+  std::string picked;
+  for (size_t k : picks) picked += (picked.empty() ? "" : ", ") + std::to_string(ids[k]);
+  notes.push_back("thresholds: " + std::to_string(ids.size()) + " robots as the median and quartiles, robots " +
+                  picked + " drawn thin");
+  fig.chart.series.push_back(med_lo);
+  fig.chart.series.push_back(med_up);
+  for (size_t k : picks) {
+    for (Series* s : {&lows[k], &ups[k]}) {
+      s->color = oi::kGrey;
+      s->width = 0.5;
+      s->alpha = 1;
+    }
+    if (k == picks[0]) lows[k].label = "robots " + picked;
+    fig.chart.series.push_back(lows[k]);
+    fig.chart.series.push_back(ups[k]);
+  }
+  fig.csv_header = {"time_s", "EL_median", "EL_q1", "EL_q3", "EU_median", "EU_q1", "EU_q3"};
+  for (size_t i = 0; i < grid.size(); ++i)
+    fig.csv_rows.push_back({fmt_num(grid[i]), fmt_num(med_lo.y[i]), fmt_num(med_lo.lo[i]), fmt_num(med_lo.hi[i]),
+                            fmt_num(med_up.y[i]), fmt_num(med_up.lo[i]), fmt_num(med_up.hi[i])});
   return fig;
 }
 
 std::optional<Figure> states_figure(const CsvTable& ts, std::vector<std::string>& notes) {
-  const std::vector<std::pair<std::string, Rgb>> states = {
-      {"searching", oi::kSkyBlue}, {"collecting", oi::kYellow}, {"retreating", oi::kVermillion},
-      {"charging", oi::kOrange},   {"resting", oi::kGreen},     {"retired", oi::kPurple},
-      {"lost", oi::kBlack}};
+  // the one palette (sim/state_palette.h), as the video's LEDs and the viewer show the states
+  std::vector<std::pair<std::string, Rgb>> states;
+  for (int k = 0; k < kNumStates; ++k) {
+    const Srgb8 c = kStateColors[size_t(k)];
+    states.push_back({state_name(RobotState(k)), Rgb{c.r / 255.0, c.g / 255.0, c.b / 255.0}});
+  }
   Figure fig;
   fig.chart.xlabel = "time (s)";
   fig.chart.ylabel = "robots";
@@ -486,22 +625,27 @@ const std::vector<std::string>& figure_names(DirKind kind) {
   return kind == DirKind::Batch ? batch : run;
 }
 
+void check_formats(const std::vector<std::string>& formats) {
+  if (formats.empty()) throw InputError("no figure format given; choose from " + join_names(figure_formats()));
+  for (const auto& f : formats)
+    if (std::find(figure_formats().begin(), figure_formats().end(), f) == figure_formats().end())
+      throw InputError("unknown figure format '" + f + "'; choose from " + join_names(figure_formats()));
+}
+
 const std::vector<std::string>& figure_formats() {
   static const std::vector<std::string> f = {"png", "svg", "pdf"};
   return f;
 }
 
-PlotResult plot_dir(const std::string& dir, const std::string& figure, const std::vector<std::string>& formats) {
+PlotResult plot_dir(const std::string& dir, const std::string& figure, const std::vector<std::string>& formats,
+                    const std::string& out_dir) {
   const DirKind kind = detect_dir(dir);
   const auto& names = figure_names(kind);
   const char* kind_name = kind == DirKind::Batch ? "a batch folder" : "a run folder";
   if (figure != "all" && std::find(names.begin(), names.end(), figure) == names.end())
     throw InputError("unknown figure '" + figure + "' for " + kind_name + " (" + dir + "); choose from " +
                      join_names(names) + ", all");
-  if (formats.empty()) throw InputError("no figure format given; choose from " + join_names(figure_formats()));
-  for (const auto& f : formats)
-    if (std::find(figure_formats().begin(), figure_formats().end(), f) == figure_formats().end())
-      throw InputError("unknown figure format '" + f + "'; choose from " + join_names(figure_formats()));
+  check_formats(formats);
   auto wanted = [&](const std::string& n) { return figure == "all" || figure == n; };
   PlotResult res;
   if (kind == DirKind::Batch) {
@@ -523,11 +667,11 @@ PlotResult plot_dir(const std::string& dir, const std::string& figure, const std
           continue;
         }
       }
-      if (auto fig = batch_figure(spec, batch, groups, res.notes)) emit(*fig, dir, spec.name, formats, res);
+      if (auto fig = batch_figure(spec, batch, groups, res.notes)) emit_figure(*fig, dir, out_dir, spec.name, formats, res);
     }
     if (wanted("sensitivity")) {
       try {
-        if (auto fig = sensitivity_figure(batch, groups, res.notes)) emit(*fig, dir, "sensitivity", formats, res);
+        if (auto fig = sensitivity_figure(batch, groups, res.notes)) emit_figure(*fig, dir, out_dir, "sensitivity", formats, res);
       } catch (const InputError& e) {
         if (figure == "sensitivity") throw;
         res.notes.push_back(std::string(e.what()) + " (not drawn)");
@@ -551,13 +695,14 @@ PlotResult plot_dir(const std::string& dir, const std::string& figure, const std
       res.notes.push_back(std::string(name) + ": skipped, " + ts_path + " has no rows");
       continue;
     }
-    emit(std::string(name) == "resources" ? resources_figure(*ts) : energy_figure(*ts), dir, name, formats, res);
+    emit_figure(std::string(name) == "resources" ? resources_figure(*ts) : energy_figure(*ts), dir, out_dir, name,
+                formats, res);
   }
   if (rd)
-    if (auto fig = thresholds_figure(*rd, t_end, res.notes)) emit(*fig, dir, "thresholds", formats, res);
+    if (auto fig = thresholds_figure(*rd, t_end, res.notes)) emit_figure(*fig, dir, out_dir, "thresholds", formats, res);
   if (wanted("states") && ts->rows() == 0) res.notes.push_back("states: skipped, " + ts_path + " has no rows");
   else if (wanted("states"))
-    if (auto fig = states_figure(*ts, res.notes)) emit(*fig, dir, "states", formats, res);
+    if (auto fig = states_figure(*ts, res.notes)) emit_figure(*fig, dir, out_dir, "states", formats, res);
   return res;
 }
 
