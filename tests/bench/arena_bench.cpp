@@ -33,6 +33,17 @@ void BM_ForagingPlanar(benchmark::State& state) {
 }
 BENCHMARK(BM_ForagingPlanar)->Arg(16)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMicrosecond);
 
+// Each method on the planar task at 64 robots: the controller's and battery policy's share of a
+// tick, so a change in how methods are dispatched shows against the same physics.
+void BM_MethodPlanar(benchmark::State& state, const char* method) {
+  time_ticks(state, scenario_foraging(method, 64, Fidelity::Planar, 1, 1e9), 250);
+}
+BENCHMARK_CAPTURE(BM_MethodPlanar, baseline, "baseline")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MethodPlanar, null, "null")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MethodPlanar, well, "well")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MethodPlanar, labella, "labella")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MethodPlanar, liu_null, "liu+null")->Unit(benchmark::kMicrosecond);
+
 void BM_ForagingFull(benchmark::State& state) {
   time_ticks(state, scenario_foraging("baseline", int(state.range(0)), Fidelity::Full, 1, 1e9), 50);
 }
