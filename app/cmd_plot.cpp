@@ -97,7 +97,7 @@ int cmd_plot(const Args& args) {
       std::printf("%s\n", kUsage);
       return 0;
     } else if (!a.empty() && a[0] == '-') {
-      return bad("unknown option '" + a + "'");
+      return bad("unknown option '" + a + "'" + option_hint("plot", a));
     } else if (dir.empty()) {
       dir = a;
     } else {

@@ -116,7 +116,8 @@ int cmd_view(const Args& args) {
       }
     } else if (!a.empty() && a[0] == '-') {
       return refuse("unknown option '" + message_text(a) +
-                    "' (expected -o, --stride, --window, --robots, --max-mb, --where; battswarm help view)");
+                    "' (expected -o, --stride, --window, --robots, --max-mb, --where; battswarm help view)" +
+                    option_hint("view", a));
     } else if (run_arg.empty()) {
       run_arg = a;
     } else {

@@ -21,7 +21,9 @@ int cmd_render(const Args& args);  // render RUN_DIR [camera=...] [key=value ...
 int cmd_view(const Args& args);    // view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]
 
 // "; did you mean --resume?" for an option `option` that verb `verb` does not take, from the
-// options its help lists (battswarm help VERB); "" when none is near.
+// options its help lists (battswarm help VERB); "" when none is near, or no help is registered.
 std::string option_hint(const std::string& verb, const std::string& option);
+// The verbs' usage and help text, which main registers (the verb table lives with main()).
+void set_help_text_source(std::string (*help_of)(const std::string& verb));
 
 }  // namespace battswarm

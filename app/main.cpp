@@ -159,27 +159,13 @@ int help(const Verb& v) {
 
 bool is_help(const char* a) { return !std::strcmp(a, "--help") || !std::strcmp(a, "-h"); }
 
-}  // namespace
-
-std::string battswarm::option_hint(const std::string& verb, const std::string& option) {
+// A verb's usage line and help text, for option_hint.
+std::string help_text_of(const std::string& verb) {
   const Verb* v = find_verb(verb);
-  if (!v) return "";
-  // every "-x" or "--name" word of the verb's usage line and help text
-  std::vector<std::string> options;
-  const std::string text = std::string(v->usage) + "\n" + v->help;
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '-' || (i > 0 && !std::strchr(" [(|,\n", text[i - 1]))) continue;
-    size_t j = i + 1 + (i + 1 < text.size() && text[i + 1] == '-');
-    const size_t start = j;
-    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '-')) ++j;
-    if (j > start && std::isalpha(static_cast<unsigned char>(text[start]))) {
-      const std::string o = text.substr(i, j - i);
-      if (std::find(options.begin(), options.end(), o) == options.end()) options.push_back(o);
-    }
-    i = j;
-  }
-  return did_you_mean(option.substr(0, option.find('=')), options);
+  return v ? std::string(v->usage) + "\n" + v->help : "";
 }
+
+}  // namespace
 
 namespace {
 
@@ -275,6 +261,7 @@ int main(int argc, char** argv) {
   // process dying of SIGXFSZ with half a file
   std::signal(SIGXFSZ, SIG_IGN);
   battswarm::set_program_path(argv[0]);
+  battswarm::set_help_text_source(help_text_of);
   filter_stderr();
   // readers waiting on a pipe or FIFO end when a stop signal arrives (sim/input_stop.h)
   battswarm::input_stop_check = battswarm::stop_signal;

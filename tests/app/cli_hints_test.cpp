@@ -36,6 +36,8 @@ TEST(CliHints, EachMisspellingGetsTheNearestName) {
       {{"run", demo, "--qiuet"}, "battswarm run: unknown option '--qiuet' (see battswarm run --help); did you mean --quiet?"},
       {{"batch", "batch.yaml", "--resme"}, "battswarm batch: unknown option '--resme'; did you mean --resume?"},
       {{"merge", "--outt", "x"}, "; did you mean --out?"},
+      {{"plot", ".", "--figre", "fig1"}, "; did you mean --figure?"},
+      {{"view", ".", "--strid", "2"}, "; did you mean --stride?"},
       {{"show", demo, "--kyes"}, "; did you mean --keys?"},
       {{"check", demo, "swarm.sise=3"}, "<override>:1:1: swarm.sise: unknown key (expected one of size,"},
       {{"check", demo, "swarm.sise=3"}, "under swarm); did you mean swarm.size?"},

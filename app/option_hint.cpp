@@ -1,0 +1,36 @@
+// "Did you mean" for a verb's options, from the options its own help text lists.
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+#include "app/commands.h"
+#include "sim/nearest_name.h"
+
+namespace battswarm {
+
+namespace {
+std::string (*g_help_of)(const std::string&) = nullptr;
+}  // namespace
+
+void set_help_text_source(std::string (*help_of)(const std::string& verb)) { g_help_of = help_of; }
+
+std::string option_hint(const std::string& verb, const std::string& option) {
+  if (!g_help_of) return "";
+  const std::string text = g_help_of(verb);
+  // every "-x" or "--name" word of the verb's usage line and help text
+  std::vector<std::string> options;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '-' || (i > 0 && !std::strchr(" [(|,\n", text[i - 1]))) continue;
+    size_t j = i + 1 + (i + 1 < text.size() && text[i + 1] == '-');
+    const size_t start = j;
+    while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '-')) ++j;
+    if (j > start && std::isalpha(static_cast<unsigned char>(text[start]))) {
+      const std::string o = text.substr(i, j - i);
+      if (std::find(options.begin(), options.end(), o) == options.end()) options.push_back(o);
+    }
+    i = j;
+  }
+  return did_you_mean(option.substr(0, option.find('=')), options);
+}
+
+}  // namespace battswarm
