@@ -1,5 +1,5 @@
 # render: world snapshot -> scene description -> OSMesa GL -> pixels -> PNG / MP4.
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(battswarm_render STATIC ${RENDER_SOURCES})
-target_link_libraries(battswarm_render PUBLIC battswarm_sim PkgConfig::OSMESA ${OpenCV_LIBS})
+target_link_libraries(battswarm_render PUBLIC battswarm_sim PkgConfig::OSMESA PkgConfig::CAIRO ${OpenCV_LIBS})
 target_include_directories(battswarm_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/state_palette.h"
+
 namespace battswarm {
 namespace {
 
@@ -190,16 +192,9 @@ Camera follow_camera(const RunConfig& cfg, const Snapshot& snap, double aspect) 
 }  // namespace
 
 Eigen::Vector4f led_color(RobotState state) {
-  switch (state) {
-    case RobotState::Searching: return {0.10f, 0.90f, 0.20f, 1};
-    case RobotState::Collecting: return {1.00f, 0.85f, 0.05f, 1};
-    case RobotState::Retreating: return {1.00f, 0.12f, 0.10f, 1};
-    case RobotState::Charging: return {0.15f, 0.40f, 1.00f, 1};
-    case RobotState::Resting: return {0.10f, 0.90f, 0.95f, 1};
-    case RobotState::Retired: return {0.70f, 0.30f, 0.95f, 1};
-    case RobotState::Lost: return {0.12f, 0.12f, 0.12f, 1};
-  }
-  return {1, 1, 1, 1};
+  // the one palette (sim/state_palette.h); emissive, so the pixel is these sRGB numbers
+  const Srgb8 c = state_color(state);
+  return {float(c.r) / 255.0f, float(c.g) / 255.0f, float(c.b) / 255.0f, 1};
 }
 
 Eigen::Vector3d SbotModel::gripper_point(double resource_size) const {

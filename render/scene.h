@@ -63,10 +63,10 @@ struct Scene {
   bool legend = true;                // draw the LED colour legend (bottom-left)
 };
 
-// LED ring colour legend (also in docs/render.md):
-//   searching  green     collecting  yellow    retreating  red
-//   charging   blue      resting     cyan      retired     violet
-//   lost       LEDs off (near black), and the whole robot drawn dark grey
+// LED ring colour: the state's colour from sim/state_palette.h (Okabe-Ito, as the figures):
+//   searching  sky blue   collecting  yellow    retreating  vermillion
+//   charging   orange     resting     green     retired     reddish purple
+//   lost       black (LEDs off), and the whole robot drawn dark grey
 Eigen::Vector4f led_color(RobotState state);
 
 // The s-bot model's proportions, in multiples of robot.radius (r) and robot.height (h).

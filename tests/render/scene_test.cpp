@@ -6,6 +6,7 @@
 
 #include "render/demo_scene.h"
 #include "render/scene.h"
+#include "sim/state_palette.h"
 
 namespace battswarm {
 namespace {
@@ -72,11 +73,13 @@ TEST(Scene, LedColourFollowsState) {
     EXPECT_TRUE(led.color.isApprox(led_color(RobotState(i)))) << state_name(RobotState(i));
     EXPECT_EQ(led.emissive, RobotState(i) != RobotState::Lost) << state_name(RobotState(i));
   }
-  // every state has its own colour
-  for (int a = 0; a < kNumStates; ++a)
-    for (int b = a + 1; b < kNumStates; ++b)
-      EXPECT_GT((led_color(RobotState(a)) - led_color(RobotState(b))).norm(), 0.3f)
-          << state_name(RobotState(a)) << " vs " << state_name(RobotState(b));
+  // the one palette: the LED is the state's colour from sim/state_palette.h (its
+  // distinctness, also for colour-blind viewers, is palette_test.cpp's)
+  for (int i = 0; i < kNumStates; ++i) {
+    const Srgb8 c = state_color(RobotState(i));
+    EXPECT_TRUE(led_color(RobotState(i)).isApprox(Eigen::Vector4f(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1)))
+        << state_name(RobotState(i));
+  }
 }
 
 TEST(Scene, LostRobotLooksDead) {
