@@ -1,16 +1,29 @@
-// battswarm render RUN_DIR [key=value ...]: re-renders a recorded run from RUN_DIR/config.yaml
-// and RUN_DIR/trajectory.bin, without simulating. Bare render keys are shorthand: camera=top
-// means render.camera=top. The video and stills replace an earlier render's only when all of
-// them are whole (LiveRenderer stages them); a stop signal ends it with nothing replaced.
+// battswarm render RUN_DIR [RUN_DIR ...] [-o FILE] [--force] [key=value ...]: re-renders 1-4
+// recorded runs (config.yaml + trajectory.bin) without simulating, side by side on one
+// simulated clock, with a chart strip under them. Bare render keys are shorthand (camera=top
+// means render.camera=top); from=, to=, speed=, crf=, strip=, trail_s= control the render
+// itself. The video never replaces an existing file unless --force is given; every file is
+// staged (LiveRenderer) and moved into place only when whole; a stop signal leaves nothing.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/commands.h"
 #include "app/stop_signals.h"
+#include "render/chart_strip.h"
+#include "render/compose.h"
 #include "render/live_renderer.h"
 #include "sim/config_yaml.h"
 #include "sim/trajectory.h"
@@ -50,108 +63,331 @@ void poll_stop() {
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: battswarm render RUN_DIR [camera=top|overview|follow] [key=value ...]\n");
+  std::fprintf(stderr,
+               "usage: battswarm render RUN_DIR [RUN_DIR ...(up to 4)] [-o FILE.mp4] [--force]\n"
+               "         [from=S] [to=S] [speed=X] [crf=N] [strip=true|false] [trail_s=S]\n"
+               "         [camera=top|overview|follow] [key=value ...]\n");
   return 2;
 }
+
+// The render's own keys (not the run's config).
+struct RenderControl {
+  std::optional<double> from, to, speed;  // s, s, simulated s per video s
+  int crf = -1;
+  std::optional<bool> strip;
+  std::optional<double> trail_s;
+};
+
+// Parses one of the render's own keys; false when `arg` is not one. Throws RenderRefused.
+bool parse_control(const std::string& arg, RenderControl& c) {
+  const size_t eq = arg.find('=');
+  const std::string key = arg.substr(0, eq), val = arg.substr(eq + 1);
+  const auto number = [&](double lo, double hi, const char* expected) {
+    char* end = nullptr;
+    const double v = std::strtod(val.c_str(), &end);
+    if (val.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi)
+      throw RenderRefused(key + ": not " + expected + " (got '" + val + "')");
+    return v;
+  };
+  if (key == "from") c.from = number(0, 1e12, "a time in seconds >= 0");
+  else if (key == "to") c.to = number(0, 1e12, "a time in seconds >= 0");
+  else if (key == "speed") {
+    c.speed = number(1e-6, 1e9, "a speed factor > 0 (simulated seconds per video second)");
+    if (*c.speed <= 0) throw RenderRefused("speed: not a speed factor > 0 (got '" + val + "')");
+  } else if (key == "crf") {
+    const double v = number(0, 51, "a constant rate factor 0-51");
+    if (v != std::floor(v)) throw RenderRefused("crf: not a whole number 0-51 (got '" + val + "')");
+    c.crf = int(v);
+  } else if (key == "trail_s") c.trail_s = number(0, 1e6, "a trail length in seconds >= 0");
+  else if (key == "strip") {
+    if (val != "true" && val != "false") throw RenderRefused("strip: not true or false (got '" + val + "')");
+    c.strip = val == "true";
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// summary.csv's stop_reason, "" when unknown.
+std::string stop_reason(const fs::path& run_dir) {
+  std::ifstream in(run_dir / "summary.csv");
+  std::string head, row;
+  if (!std::getline(in, head) || !std::getline(in, row)) return "";
+  size_t col = 0, start = 0;
+  for (size_t pos = 0;; ++col) {
+    const size_t comma = head.find(',', pos);
+    if (head.substr(pos, comma - pos) == "stop_reason") break;
+    if (comma == std::string::npos) return "";
+    pos = comma + 1;
+  }
+  for (size_t i = 0; i < col; ++i) {
+    start = row.find(',', start);
+    if (start == std::string::npos) return "";
+    ++start;
+  }
+  return row.substr(start, row.find(',', start) - start);
+}
+
+// A terminal progress line (frames, fps, ETA), rewritten in place; nothing when stderr is not
+// a terminal, so logs stay quiet.
+class FrameProgress {
+ public:
+  explicit FrameProgress(int total) : total_(total), tty_(::isatty(2) == 1), start_(std::chrono::steady_clock::now()) {}
+  ~FrameProgress() {
+    if (shown_) std::fputc('\n', stderr);
+  }
+  void update(int done) {
+    if (!tty_) return;
+    const double now = seconds();
+    if (done < total_ && now - last_ < 0.25) return;
+    last_ = now;
+    const double fps = now > 0 ? done / now : 0;
+    char eta[32] = "";
+    if (fps > 0 && done < total_) std::snprintf(eta, sizeof eta, ", ETA %.0f s", (total_ - done) / fps);
+    std::fprintf(stderr, "\rrender: %d/%d frames, %.1f fps%s\033[K", done, total_, fps, eta);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+
+ private:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  int total_;
+  bool tty_, shown_ = false;
+  std::chrono::steady_clock::time_point start_;
+  double last_ = -1e9;
+};
+
+// One run being replayed: its reader and the latest sample at or before the clock.
+struct Replay {
+  fs::path dir;
+  RunConfig cfg;
+  std::unique_ptr<TrajectoryReader> reader;
+  Snapshot cur, next;
+  bool have_cur = false, have_next = false;
+  double end_s = 0;
+  // moves to the latest sample at or before t (the first one when t is before it)
+  void advance(double t) {
+    if (!have_cur) {
+      have_cur = reader->next(cur);
+      have_next = have_cur && reader->next(next);
+    }
+    while (have_next && next.time_s <= t + 1e-9) {
+      std::swap(cur, next);
+      have_next = reader->next(next);
+    }
+  }
+};
 
 }  // namespace
 
 int cmd_render(const Args& args) {
   if (args.empty() || args[0] == "-h" || args[0] == "--help") return usage();
-  const fs::path run_dir = args[0];
+  std::vector<fs::path> run_dirs;
   std::vector<std::string> overrides;
-  bool video_given = false;
-  for (size_t i = 1; i < args.size(); ++i) {
-    if (args[i].find('=') == std::string::npos) {
-      std::fprintf(stderr, "battswarm render: unexpected argument '%s' (expected key=value)\n", args[i].c_str());
-      return usage();
-    }
-    overrides.push_back(expand_shorthand(args[i]));
-    video_given = video_given || overrides.back().rfind("render.video=", 0) == 0;
-  }
-  // a video unless render.video=false is given; added last, so that errors number the user's
-  // overrides as given (<override>:1 is the first after RUN_DIR)
-  if (!video_given) overrides.push_back("render.video=true");
-  const fs::path config_file = run_dir / "config.yaml";
-  const fs::path traj_file = run_dir / "trajectory.bin";
-  if (!fs::exists(config_file)) {
-    std::fprintf(stderr, "battswarm render: %s: no such file (is %s a run folder?)\n",
-                 config_file.c_str(), run_dir.c_str());
-    return 2;
-  }
-  if (!fs::exists(traj_file)) {
-    std::fprintf(stderr, "battswarm render: %s: no such file (record it with output.trajectory=true)\n",
-                 traj_file.c_str());
-    return 2;
-  }
-  RunConfig cfg;
+  fs::path out_file;
+  bool force = false, video_given = false;
+  RenderControl ctl;
   try {
-    cfg = load_run_config(config_file.string(), overrides);
-    parse_camera(cfg.render.camera);
-  } catch (const std::exception& e) {
+    for (size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      if (a == "-o") {
+        if (i + 1 >= args.size()) throw RenderRefused("-o: expected a video file name (FILE.mp4)");
+        out_file = args[++i];
+        if (out_file.extension() != ".mp4") throw RenderRefused("-o " + out_file.string() + ": expected a file name ending in .mp4");
+      } else if (a == "--force") {
+        force = true;
+      } else if (!a.empty() && a[0] == '-') {
+        std::fprintf(stderr, "battswarm render: unknown option '%s'\n", a.c_str());
+        return usage();
+      } else if (a.find('=') == std::string::npos) {
+        run_dirs.push_back(a);
+      } else if (!parse_control(a, ctl)) {
+        overrides.push_back(expand_shorthand(a));
+        video_given = video_given || overrides.back().rfind("render.video=", 0) == 0;
+      }
+    }
+    if (run_dirs.empty()) throw RenderRefused("no run folder given");
+    if (run_dirs.size() > 4) throw RenderRefused("at most 4 runs side by side (got " + std::to_string(run_dirs.size()) + ")");
+    if (run_dirs.size() > 1 && out_file.empty()) throw RenderRefused("a comparison of " + std::to_string(run_dirs.size()) + " runs needs -o FILE.mp4");
+    if (ctl.from && ctl.to && *ctl.to <= *ctl.from)
+      throw RenderRefused("to: not after from= (got from=" + format_double(*ctl.from) + ", to=" + format_double(*ctl.to) + ")");
+  } catch (const RenderRefused& e) {
     std::fprintf(stderr, "battswarm render: %s\n", e.what());
     return 2;
   }
+  // a video unless render.video=false is given; added last, so that errors number the user's
+  // overrides as given (<override>:1 is the first)
+  if (!video_given) overrides.push_back("render.video=true");
+
+  std::vector<Replay> runs(run_dirs.size());
+  for (size_t i = 0; i < run_dirs.size(); ++i) {
+    Replay& r = runs[i];
+    r.dir = run_dirs[i];
+    const fs::path config_file = r.dir / "config.yaml", traj_file = r.dir / "trajectory.bin";
+    if (!fs::exists(config_file)) {
+      std::fprintf(stderr, "battswarm render: %s: no such file (is %s a run folder?)\n", config_file.c_str(), r.dir.c_str());
+      return 2;
+    }
+    if (!fs::exists(traj_file)) {
+      std::fprintf(stderr, "battswarm render: %s: no such file (record it with output.trajectory=true)\n", traj_file.c_str());
+      return 2;
+    }
+    try {
+      r.cfg = load_run_config(config_file.string(), overrides);
+      parse_camera(r.cfg.render.camera);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "battswarm render: %s\n", e.what());
+      return 2;
+    }
+  }
+  RunConfig cfg = runs[0].cfg;  // the video's settings: the first run's, with the overrides
+  const bool stills_given = std::any_of(overrides.begin(), overrides.end(),
+                                        [](const std::string& o) { return o.rfind("render.frames_at_s=", 0) == 0; });
+  // a comparison's stills are of the whole frame, beside the video, and only when asked for
+  if (runs.size() > 1 && !stills_given) cfg.render.frames_at_s.clear();
   if (!cfg.render.video && cfg.render.frames_at_s.empty()) {
     std::fprintf(stderr, "battswarm render: nothing to render (render.video=false and no render.frames_at_s)\n");
     return 2;
   }
+  const fs::path out_dir = render_output_dir(cfg, runs[0].dir);
+  VideoOutput vout;
+  vout.replace = force;
+  vout.crf = ctl.crf;
+  // beside the run's own video under a name of its own, unless -o says where
+  vout.file = !out_file.empty() ? out_file : out_dir / ("render_" + cfg.render.camera + ".mp4");
+  if (runs.size() > 1) {
+    vout.stills_dir = vout.file.parent_path().empty() ? fs::path(".") : vout.file.parent_path();
+    vout.stills_prefix = vout.file.stem().string() + "_";
+  }
+  const std::string left_as_is = cfg.render.video ? vout.file.string() : out_dir.string();
 
-  // the new files are staged under temporary names and replace the earlier render only once
-  // all of them are whole: a bad trajectory, a full disk or a signal leaves the earlier one
-  const fs::path out_dir = render_output_dir(cfg, run_dir);
   install_stop_handlers();
   int samples = 0;
   try {
-    // the header, the end record and their agreement with the config are checked before any
+    // the headers, end records and their agreement with the configs are checked before any
     // file is created; a file cut short fails here
-    TrajectoryReader reader(traj_file, cfg);
-    const double last = reader.end().last_time_s;
+    double last = 0;
+    for (Replay& r : runs) {
+      r.reader = std::make_unique<TrajectoryReader>(r.dir / "trajectory.bin", r.cfg);
+      r.end_s = r.reader->end().last_time_s;
+      last = std::max(last, r.end_s);
+      if (cfg.render.stride_s < r.reader->header().stride_s - 1e-9 && !ctl.speed)
+        std::fprintf(stderr,
+                     "battswarm render: render.stride_s=%g is finer than the trajectory's %g s: frames repeat "
+                     "recorded samples\n",
+                     cfg.render.stride_s, r.reader->header().stride_s);
+    }
     for (size_t i = 0; i < cfg.render.frames_at_s.size(); ++i)
       if (cfg.render.frames_at_s[i] > last + 1e-9)
         throw RenderRefused("render.frames_at_s[" + std::to_string(i) + "]: a still after the end of the recording (got " +
-                              format_double(cfg.render.frames_at_s[i]) + " s, expected <= " + format_double(last) +
-                              " s, the last sample of " + traj_file.string() + ")");
-    if (cfg.render.stride_s < reader.header().stride_s - 1e-9)
-      std::fprintf(stderr,
-                   "battswarm render: render.stride_s=%g is finer than the trajectory's %g s: one "
-                   "frame per recorded sample\n",
-                   cfg.render.stride_s, reader.header().stride_s);
+                            format_double(cfg.render.frames_at_s[i]) + " s, expected <= " + format_double(last) +
+                            " s, the last sample of " + (runs[0].dir / "trajectory.bin").string() + ")");
+    const double t0 = ctl.from.value_or(0.0);
+    if (t0 > last + 1e-9)
+      throw RenderRefused("from: after the end of the recording (got " + format_double(t0) + " s, expected <= " +
+                          format_double(last) + " s)");
+    const double t1 = std::min(ctl.to.value_or(last), last);
+    // one frame per step of simulated time: speed / fps when a speed is given
+    const double step = ctl.speed ? *ctl.speed / cfg.render.fps : cfg.render.stride_s;
+    std::vector<double> times;
+    for (int64_t k = 0;; ++k) {
+      const double t = t0 + double(k) * step;
+      if (t > t1 + 1e-9) break;
+      times.push_back(t);
+    }
+    if (times.empty() || times.back() < t1 - 1e-9) times.push_back(t1);  // the window's end is shown
     poll_stop();
-    LiveRenderer live(cfg, run_dir);
-    Snapshot snap;
-    while (reader.next(snap)) {
+
+    // the chart strip's curves, read before the first frame
+    const bool strip = ctl.strip.value_or(cfg.render.video);
+    std::vector<PanelSpec> panels;
+    std::vector<RunSeries> series;
+    for (size_t i = 0; i < runs.size(); ++i) {
+      PanelSpec p;
+      p.cfg = runs[i].cfg;
+      p.cfg.render.width = cfg.render.width;
+      p.cfg.render.height = cfg.render.height;
+      p.label = panel_label(p.cfg);
+      p.ended_note = stop_reason(runs[i].dir);
+      p.color = panel_color(int(i));
+      panels.push_back(p);
+      if (strip) {
+        RunSeries s = read_run_series(runs[i].dir, runs[i].cfg, runs[i].cfg.render.follow_robot, t0, t1);
+        s.label = p.label;
+        s.color = p.color;
+        s.dash = int(i);
+        series.push_back(std::move(s));
+      }
       poll_stop();
-      ++samples;
-      if (live.due(snap.time_s)) live.add(snap);
+    }
+    ComposeOptions opt;
+    opt.width = cfg.render.width;
+    opt.height = cfg.render.height;
+    opt.msaa = cfg.render.msaa;
+    opt.trail_s = ctl.trail_s.value_or(5.0);
+    opt.highlight = strip;  // the strip plots the followed robot's battery
+    std::unique_ptr<ChartStrip> chart;
+    if (strip) {
+      const Layout lay = make_layout(int(panels.size()), opt.width, opt.height, true, true);
+      chart = std::make_unique<ChartStrip>(std::move(series), t0, t1, lay.strip.width, lay.strip.height);
+    }
+    Compositor comp(panels, opt, std::move(chart));
+    if (const std::string w = comp.size_warning(); !w.empty()) std::fprintf(stderr, "battswarm render: %s\n", w.c_str());
+
+    LiveRenderer live(cfg, runs[0].dir, vout);
+    FrameProgress progress(int(times.size()));
+    std::vector<const Snapshot*> snaps(runs.size());
+    std::vector<bool> ended(runs.size());
+    int frame = 0;
+    for (double t : times) {
+      poll_stop();
+      for (size_t i = 0; i < runs.size(); ++i) {
+        runs[i].advance(t);
+        snaps[i] = &runs[i].cur;
+        ended[i] = t > runs[i].end_s + 1e-9;
+      }
+      if (cfg.render.video || live.due(t)) live.add_frame(comp.draw(t, snaps, ended), t, cfg.render.video);
+      progress.update(++frame);
+    }
+    for (Replay& r : runs) {
+      // every record is checked to the end, as before: a damaged tail fails the render
+      while (r.have_next) {
+        poll_stop();
+        std::swap(r.cur, r.next);
+        r.have_next = r.reader->next(r.next);
+      }
+      samples += int(r.reader->end().samples);
     }
     live.finish();
     if (cfg.render.video) live.verify_video();
     poll_stop();
     live.commit();
     if (cfg.render.video)
-      std::printf("%s: %d frames from %d samples (%s, %dx%d, %g fps)\n", live.video_path().c_str(),
-                  live.frames_written(), samples, cfg.render.camera.c_str(), cfg.render.width,
-                  cfg.render.height, cfg.render.fps);
+      std::printf("%s: %d frames from %d samples of %zu run%s (%s, %dx%d, %g fps, t %s-%s s)\n", live.video_path().c_str(),
+                  live.frames_written(), samples, runs.size(), runs.size() == 1 ? "" : "s", cfg.render.camera.c_str(),
+                  cfg.render.width, cfg.render.height, cfg.render.fps, format_double(t0).c_str(), format_double(t1).c_str());
     if (live.stills_written() > 0)
-      std::printf("%s: %d stills\n", live.out_dir().c_str(), live.stills_written());
+      std::printf("%s: %d stills\n", live.stills_dir().c_str(), live.stills_written());
   } catch (const RenderInterrupted& e) {
-    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
+    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), left_as_is.c_str());
     return stopped_exit_code(e.signal);
   } catch (const TrajectoryError& e) {
-    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
+    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), left_as_is.c_str());
     return 2;
   } catch (const RenderRefused& e) {
-    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
+    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), left_as_is.c_str());
+    return 2;
+  } catch (const OutputExists& e) {
+    std::fprintf(stderr, "battswarm render: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     // a write cut by the signal fails as such: the signal is what happened
     if (const int sig = stop_signal()) {
       std::fprintf(stderr, "battswarm render: interrupted by %s; nothing rendered (%s left as it was)\n",
-                   signal_name(sig), out_dir.c_str());
+                   signal_name(sig), left_as_is.c_str());
       return stopped_exit_code(sig);
     }
-    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), out_dir.c_str());
+    std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), left_as_is.c_str());
     return 1;
   }
   return 0;

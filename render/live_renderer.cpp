@@ -84,11 +84,11 @@ std::string foreign_in_render_dir(const std::filesystem::path& dir) {
 
 // Removes what a render killed outright (SIGKILL, a crash) left in dir: staged files, named
 // <stem>.tmp-PID.<ext>, of a process that no longer exists here. A live one's are kept.
-void remove_orphans(const std::filesystem::path& dir) {
+void remove_orphans(const std::filesystem::path& dir, const std::string& video_stem) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    const bool ours = name.rfind("video.tmp-", 0) == 0 || name.rfind("frame_", 0) == 0 || name.rfind(".write-check.tmp-", 0) == 0;
+    const bool ours = name.rfind("video.tmp-", 0) == 0 || name.rfind(video_stem + ".tmp-", 0) == 0 || name.rfind("frame_", 0) == 0 || name.rfind(".write-check.tmp-", 0) == 0;
     const size_t at = name.rfind(".tmp-");
     if (!ours || at == std::string::npos) continue;
     const size_t digits = name.find_first_not_of("0123456789", at + 5);
@@ -106,10 +106,14 @@ std::filesystem::path LiveRenderer::staged(const std::filesystem::path& file) co
   return file.parent_path() / (file.stem().string() + temp_tag_ + file.extension().string());
 }
 
-LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir)
+LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir, VideoOutput out)
     : cfg_(cfg),
       out_dir_(render_output_dir(cfg, run_dir)),
       temp_tag_(".tmp-" + std::to_string(::getpid())),
+      video_file_(out.file.empty() ? out_dir_ / "video.mp4" : out.file),
+      replace_(out.replace),
+      stills_dir_(out.stills_dir.empty() ? out_dir_ : out.stills_dir),
+      stills_prefix_(out.stills_prefix),
       stills_at_(still_times(cfg)) {
   parse_camera(cfg.render.camera);  // throws on an unknown camera before any work is done
   // OpenCV's own warnings (a codec it falls back from, a file it cannot open) come as extra
@@ -121,8 +125,17 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
     if (const std::string foreign = foreign_in_render_dir(out_dir_); !foreign.empty())
       throw std::runtime_error(out_dir_.string() + ": render.dir holds " + foreign +
                                ", which a render does not write; give render.dir a new folder or one of videos and stills only");
-  remove_orphans(out_dir_);
+  remove_orphans(out_dir_, "video");
+  if (!std::filesystem::equivalent(stills_dir_, out_dir_, same_ec)) check_writable(stills_dir_, temp_tag_);
   if (cfg.render.video) {
+    const std::filesystem::path vdir = video_file_.parent_path().empty() ? "." : video_file_.parent_path();
+    if (!std::filesystem::equivalent(vdir, out_dir_, same_ec)) {
+      check_writable(vdir, temp_tag_);
+      remove_orphans(vdir, video_file_.stem().string());
+    }
+    std::error_code ec;
+    if (!replace_ && std::filesystem::exists(std::filesystem::symlink_status(video_file_, ec)))
+      throw OutputExists(video_file_.string() + ": exists; a render does not replace a video (give -o another file, or --force)");
     const cv::Size size(cfg.render.width, cfg.render.height);
     const std::filesystem::path file = staged(video_path());
     for (const char* cc : {"avc1", "mp4v"}) {
@@ -140,7 +153,7 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
       std::filesystem::remove(file, ec);  // what the failed attempt may have left
     }
     if (!video_.isOpened())
-      throw std::runtime_error(video_path().string() + ": cannot open a video writer (neither H.264 avc1 nor mp4v, " +
+      throw std::runtime_error(video_file_.string() + ": cannot open a video writer (neither H.264 avc1 nor mp4v, " +
                                std::to_string(cfg.render.width) + "x" + std::to_string(cfg.render.height) + ")");
     if (fourcc_ != cv::VideoWriter::fourcc('a', 'v', 'c', '1'))
       std::fprintf(stderr, "render: %s: H.264 (avc1) unavailable, writing MPEG-4 (mp4v) instead\n", video_path().c_str());
@@ -196,9 +209,21 @@ void LiveRenderer::add(const Snapshot& snap) {
   const double t = snap.time_s;
   const bool vid = video_due(t), still = still_due(t);
   if (!vid && !still) return;
-  if (!gl_) gl_ = std::make_unique<GlRenderer>(cfg_.render.width, cfg_.render.height, cfg_.render.msaa);
-  build_scene(cfg_, snap, cfg_.render.width, cfg_.render.height, scene_);
-  const cv::Mat& frame = gl_->render(scene_);
+  if (!compositor_) {
+    PanelSpec p;
+    p.cfg = cfg_;
+    p.label = panel_label(cfg_);
+    ComposeOptions o;
+    o.width = cfg_.render.width;
+    o.height = cfg_.render.height;
+    o.msaa = cfg_.render.msaa;
+    compositor_ = std::make_unique<Compositor>(std::vector<PanelSpec>{p}, o);
+  }
+  add_frame(compositor_->draw(t, {&snap}, {false}), t, vid);
+}
+
+void LiveRenderer::add_frame(const cv::Mat& frame, double t, bool video_frame) {
+  const bool vid = video_frame && cfg_.render.video;
   if (vid) {
     std::unique_lock<std::mutex> lock(mutex_);
     cond_.wait(lock, [&] { return queued_ < kSlots; });
@@ -211,7 +236,7 @@ void LiveRenderer::add(const Snapshot& snap) {
     next_k_ = std::max(next_k_ + 1, int64_t(std::floor(t / cfg_.render.stride_s + 1e-9)) + 1);
   }
   while (still_due(t)) {
-    const std::filesystem::path png = out_dir_ / still_name(stills_at_[next_still_]);
+    const std::filesystem::path png = stills_dir_ / (stills_prefix_ + still_name(stills_at_[next_still_]));
     staged_.push_back(png);  // before writing: a partial file goes too
     write_png(staged(png), png, frame);
     ++stills_;
@@ -235,9 +260,12 @@ void LiveRenderer::finish() {
 void LiveRenderer::verify_video() const {
   const std::filesystem::path file = staged(video_path());
   int frames = -1;
+  // the container's frame count and one decoded frame, not a decode of the whole video
   with_quiet_stderr([&] {
     cv::VideoCapture check(file.string(), cv::CAP_FFMPEG);
+    cv::Mat first;
     if (check.isOpened()) frames = int(check.get(cv::CAP_PROP_FRAME_COUNT));
+    if (frames > 0 && !(check.read(first) && first.cols == cfg_.render.width && first.rows == cfg_.render.height)) frames = -1;
   });
   if (frames != frames_)
     throw std::runtime_error(video_path().string() + ": the video is incomplete (" + std::to_string(frames_) +
@@ -254,7 +282,17 @@ void LiveRenderer::commit() {
   while (!staged_.empty()) {
     const std::filesystem::path f = staged_.back();
     std::error_code ec;
-    std::filesystem::rename(staged(f), f, ec);
+    if (!replace_ && f == video_file_) {
+      // no replacing, even of a file that appeared while rendering: link fails if it exists
+      if (::link(staged(f).c_str(), f.c_str()) != 0) {
+        if (errno == EEXIST) throw OutputExists(f.string() + ": appeared while rendering; not replaced (give -o another file, or --force)");
+        std::filesystem::rename(staged(f), f, ec);  // a file system without hard links
+      } else {
+        ::unlink(staged(f).c_str());
+      }
+    } else {
+      std::filesystem::rename(staged(f), f, ec);
+    }
     if (ec) throw std::runtime_error(f.string() + ": cannot move " + staged(f).filename().string() + " into place: " + ec.message());
     staged_.pop_back();
   }

@@ -17,6 +17,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include "render/compose.h"
 #include "render/gl_osmesa.h"
 #include "render/outputs.h"
 #include "render/scene.h"
@@ -24,6 +25,20 @@
 #include "sim/snapshot.h"
 
 namespace battswarm {
+
+// Where the video goes and whether it may replace a file already there.
+struct VideoOutput {
+  std::filesystem::path file;  // "" = render.dir (or the run folder) / video.mp4
+  bool replace = true;         // false: refuse (OutputExists) when the file exists, also at commit()
+  int crf = -1;                // H.264 constant rate factor (0-51, lower = better); -1 = the encoder's default
+  std::filesystem::path stills_dir;  // "" = render.dir (or the run folder)
+  std::string stills_prefix;         // put before each still's name, e.g. "cmp_"
+};
+
+// The video the render would write exists and may not be replaced (bad input: exit 2).
+struct OutputExists : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 class LiveRenderer {
  public:
@@ -33,7 +48,7 @@ class LiveRenderer {
   // Every file is written under a temporary name (video.tmp-PID.mp4, frame_....tmp-PID.png)
   // until commit(); the destructor removes the temporaries commit() did not move, and the
   // constructor those of a render killed outright (a PID that no longer runs on this host).
-  LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir);
+  LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir, VideoOutput out = {});
   ~LiveRenderer();
   LiveRenderer(const LiveRenderer&) = delete;
   LiveRenderer& operator=(const LiveRenderer&) = delete;
@@ -41,8 +56,13 @@ class LiveRenderer {
   // A video frame or a still is wanted at this simulated time: the first time at or after
   // k * stride_s (video), or at or after the next still time.
   bool due(double time_s) const;
-  // Renders the snapshot once and writes whatever is due (a video frame, stills).
+  // Renders the snapshot once (one panel, its numbers in a band above the arena) and writes
+  // whatever is due (a video frame, stills).
   void add(const Snapshot& snap);
+  // Writes a frame drawn elsewhere (a comparison, a chart strip: render/compose.h) at simulated
+  // time_s: a video frame when `video_frame` (the caller keeps the clock), and the stills due.
+  // The frame is render.width x render.height, BGR.
+  void add_frame(const cv::Mat& frame, double time_s, bool video_frame = true);
   // Waits for the encoder, closes the video. Called by the destructor too. Throws if encoding
   // failed.
   void finish();
@@ -57,7 +77,8 @@ class LiveRenderer {
   std::vector<double> stills_missed() const;
 
   const std::filesystem::path& out_dir() const { return out_dir_; }
-  std::filesystem::path video_path() const { return out_dir_ / "video.mp4"; }
+  const std::filesystem::path& stills_dir() const { return stills_dir_; }
+  const std::filesystem::path& video_path() const { return video_file_; }
   int frames_written() const { return frames_; }
   int stills_written() const { return stills_; }
   int fourcc() const { return fourcc_; }  // the codec the video was opened with
@@ -73,8 +94,11 @@ class LiveRenderer {
   std::filesystem::path out_dir_;
   std::string temp_tag_;
   std::vector<std::filesystem::path> staged_;  // final names of the files still under temporary ones
-  std::unique_ptr<GlRenderer> gl_;  // created at the first frame (a run may never need one)
-  Scene scene_;
+  std::filesystem::path video_file_;
+  bool replace_ = true;
+  std::filesystem::path stills_dir_;
+  std::string stills_prefix_;
+  std::unique_ptr<Compositor> compositor_;  // created at the first add() (a run may never need one)
   cv::VideoWriter video_;
   int fourcc_ = 0;
   // H.264 encoding runs on its own thread, overlapping the next frame's rendering; frames pass
