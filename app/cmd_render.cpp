@@ -259,7 +259,7 @@ int cmd_render(const Args& args) {
     vout.stills_dir = vout.file.parent_path().empty() ? fs::path(".") : vout.file.parent_path();
     vout.stills_prefix = vout.file.stem().string() + "_";
   }
-  const std::string left_as_is = cfg.render.video ? vout.file.string() : out_dir.string();
+  const std::string left_as_is = out_file.empty() ? out_dir.string() : out_file.string();
 
   install_stop_handlers();
   int samples = 0;
@@ -332,7 +332,6 @@ int cmd_render(const Args& args) {
       chart = std::make_unique<ChartStrip>(std::move(series), t0, t1, lay.strip.width, lay.strip.height);
     }
     Compositor comp(panels, opt, std::move(chart));
-    if (const std::string w = comp.size_warning(); !w.empty()) std::fprintf(stderr, "battswarm render: %s\n", w.c_str());
 
     LiveRenderer live(cfg, runs[0].dir, vout);
     FrameProgress progress(int(times.size()));
@@ -362,12 +361,18 @@ int cmd_render(const Args& args) {
     if (cfg.render.video) live.verify_video();
     poll_stop();
     live.commit();
-    if (cfg.render.video)
-      std::printf("%s: %d frames from %d samples of %zu run%s (%s, %dx%d, %g fps, t %s-%s s)\n", live.video_path().c_str(),
-                  live.frames_written(), samples, runs.size(), runs.size() == 1 ? "" : "s", cfg.render.camera.c_str(),
-                  cfg.render.width, cfg.render.height, cfg.render.fps, format_double(t0).c_str(), format_double(t1).c_str());
+    if (cfg.render.video) {
+      std::string runs_text, window;
+      if (runs.size() > 1) runs_text = " of " + std::to_string(runs.size()) + " runs";
+      if (ctl.from || ctl.to) window = ", t " + format_double(t0) + "-" + format_double(t1) + " s";
+      std::printf("%s: %d frames from %d samples%s (%s, %dx%d, %g fps%s)\n", live.video_path().c_str(), live.frames_written(),
+                  samples, runs_text.c_str(), cfg.render.camera.c_str(), cfg.render.width, cfg.render.height,
+                  cfg.render.fps, window.c_str());
+    }
     if (live.stills_written() > 0)
       std::printf("%s: %d stills\n", live.stills_dir().c_str(), live.stills_written());
+    // after the render, so that a failure stays one line
+    if (const std::string w = comp.size_warning(); cfg.render.video && !w.empty()) std::fprintf(stderr, "battswarm render: warning: %s\n", w.c_str());
   } catch (const RenderInterrupted& e) {
     std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), left_as_is.c_str());
     return stopped_exit_code(e.signal);

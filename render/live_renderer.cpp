@@ -76,6 +76,7 @@ std::string foreign_in_render_dir(const std::filesystem::path& dir) {
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string n = e.path().filename().string();
     const bool render_file = n == "video.mp4" || n.rfind("video.tmp-", 0) == 0 || n.rfind(".write-check.tmp-", 0) == 0 ||
+                             (n.rfind("render_", 0) == 0 && n.size() > 11 && n.compare(n.size() - 4, 4, ".mp4") == 0) ||
                              (n.rfind("frame_", 0) == 0 && n.size() > 10 && n.compare(n.size() - 4, 4, ".png") == 0);
     if (!render_file || !e.is_regular_file(ec) || e.is_symlink(ec)) return e.path().string();
   }
@@ -88,7 +89,7 @@ void remove_orphans(const std::filesystem::path& dir, const std::string& video_s
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    const bool ours = name.rfind("video.tmp-", 0) == 0 || name.rfind(video_stem + ".tmp-", 0) == 0 || name.rfind("frame_", 0) == 0 || name.rfind(".write-check.tmp-", 0) == 0;
+    const bool ours = name.rfind("video.tmp-", 0) == 0 || name.rfind(video_stem + ".tmp-", 0) == 0 || name.rfind("render_", 0) == 0 || name.rfind("frame_", 0) == 0 || name.rfind(".write-check.tmp-", 0) == 0;
     const size_t at = name.rfind(".tmp-");
     if (!ours || at == std::string::npos) continue;
     const size_t digits = name.find_first_not_of("0123456789", at + 5);
@@ -125,7 +126,7 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
     if (const std::string foreign = foreign_in_render_dir(out_dir_); !foreign.empty())
       throw std::runtime_error(out_dir_.string() + ": render.dir holds " + foreign +
                                ", which a render does not write; give render.dir a new folder or one of videos and stills only");
-  remove_orphans(out_dir_, "video");
+  remove_orphans(out_dir_, video_file_.stem().string());
   if (!std::filesystem::equivalent(stills_dir_, out_dir_, same_ec)) check_writable(stills_dir_, temp_tag_);
   if (cfg.render.video) {
     const std::filesystem::path vdir = video_file_.parent_path().empty() ? "." : video_file_.parent_path();

@@ -417,11 +417,17 @@ TEST_F(Faults, ABadTrajectoryFailsARenderAndLeavesTheEarlierOneAsItWas) {
     EXPECT_TRUE(tree_files(dir / "tr2", {}) == before) << "the earlier video and still must stay as they were";
     EXPECT_EQ(temp_files(dir / "tr2"), std::vector<std::string>{});
   }
-  // a good trajectory replaces them: the whole video, both stills, no temporaries left
+  // a good trajectory renders beside the run's video (never replacing it) and replaces the
+  // stills: the whole video, both stills, no temporaries left
   const Result ok = run_battswarm({"render", "tr", "width=320", "height=240", "frames_at_s=[5,10]"}, dir.path());
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
-  EXPECT_EQ(ok.output, "tr/video.mp4: 41 frames from 41 samples (overview, 320x240, 30 fps)\ntr: 2 stills\n");
-  cv::VideoCapture v((dir / "tr/video.mp4").string(), cv::CAP_FFMPEG);
+  // (at 320x240 the robots are too small to read: said once, after the render)
+  EXPECT_EQ(ok.output,
+            "battswarm render: warning: robots are 1.8 px across in a 320x150 panel (overview camera), below 6 px their "
+            "states are hard to see: give a larger width/height, camera=top or fewer panels\n"
+            "tr/render_overview.mp4: 41 frames from 41 samples (overview, 320x240, 30 fps)\ntr: 2 stills\n");
+  EXPECT_EQ(video_frames(dir / "tr/video.mp4"), 41);
+  cv::VideoCapture v((dir / "tr/render_overview.mp4").string(), cv::CAP_FFMPEG);
   EXPECT_EQ(int(v.get(cv::CAP_PROP_FRAME_COUNT)), 41);
   EXPECT_EQ(int(v.get(cv::CAP_PROP_FRAME_WIDTH)), 320);
   EXPECT_EQ(cv::imread((dir / "tr/frame_000005.00.png").string()).cols, 320);
@@ -439,7 +445,7 @@ TEST_F(Faults, ARenderCutShortByAFullDiskFailsAndLeavesTheEarlierOneAsItWas) {
   // 41 frames at 640x480 need far more than the 8 kB left; without stills the video is what
   // fails (read back: OpenCV reports no write error), with the still at 5 s the PNG does first
   const std::pair<std::string, std::string> cases[] = {
-      {"frames_at_s=[]", "battswarm render: disk/tr/video.mp4: the video is incomplete (41 frames written, "},
+      {"frames_at_s=[]", "battswarm render: disk/tr/render_overview.mp4: the video is incomplete (41 frames written, "},
       {"frames_at_s=[5]", "battswarm render: disk/tr/frame_000005.00.png: cannot write PNG (disk full?)"}};
   for (const auto& [stills, says] : cases) {
     SCOPED_TRACE(stills);

@@ -57,7 +57,7 @@ TEST_F(RenderFaults, SignalsStopARenderAtOnceAndKeepTheEarlierRender) {
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
     SCOPED_TRACE(sig);
     const fs::path log = dir / ("render" + std::to_string(sig) + ".log");
-    Spawned render({"render", "tr", "width=320", "height=240", "frames_at_s=[1,1000]"}, dir.path(), log);
+    Spawned render({"render", "tr", "width=320", "height=240", "frames_at_s=[1,1000]", "--force"}, dir.path(), log);
     // both kinds of temporary are there: the staged video and the still at 1 s
     ASSERT_TRUE([&] {
       while (temp_files(dir / "tr").size() < 2) {
@@ -77,7 +77,7 @@ TEST_F(RenderFaults, SignalsStopARenderAtOnceAndKeepTheEarlierRender) {
     EXPECT_EQ(temp_files(dir.path()), std::vector<std::string>{});
     EXPECT_TRUE(tree_files(dir / "tr", {}) == before) << "the earlier video and still must stay as they were";
   }
-  EXPECT_EQ(video_frames(dir / "tr/video.mp4"), 21);
+  EXPECT_EQ(video_frames(dir / "tr/render_overview.mp4"), 21);
 }
 
 // SIGKILL leaves no chance to clean up: the next render into the folder removes what the dead
@@ -100,7 +100,7 @@ TEST_F(RenderFaults, TheNextRenderRemovesWhatAKilledOneLeft) {
   const Result next = run_battswarm({"render", "tr", "width=64", "height=64", "stride_s=100"}, dir.path());
   ASSERT_EQ(next.exit_code, 0) << next.output;
   EXPECT_EQ(temp_files(dir / "tr"), std::vector<std::string>{(dir / "tr" / live).string()});
-  EXPECT_EQ(video_frames(dir / "tr/video.mp4"), 21);
+  EXPECT_EQ(video_frames(dir / "tr/render_overview.mp4"), 21);
 }
 
 TEST_F(RenderFaults, AFailedRunNeverReplacesTheVideoInItsRenderDir) {

@@ -109,7 +109,7 @@ TEST(RunCommand, LiveVideoThenReRenderFromTheTrajectory) {
   const Result rr = run_battswarm({"render", out.string(), "camera=top", "render.dir=top",
                                    "render.width=160", "render.height=120"});
   ASSERT_EQ(rr.exit_code, 0) << rr.output;
-  cv::VideoCapture again((out / "top" / "video.mp4").string());
+  cv::VideoCapture again((out / "top" / "render_top.mp4").string());
   ASSERT_TRUE(again.isOpened());
   EXPECT_EQ(int(again.get(cv::CAP_PROP_FRAME_COUNT)), 21);
   EXPECT_EQ(int(again.get(cv::CAP_PROP_FRAME_HEIGHT)), 120);
