@@ -232,8 +232,12 @@ int cmd_render(const Args& args) {
       std::fprintf(stderr, "battswarm render: %s: no such file (record it with output.trajectory=true)\n", traj_file.c_str());
       return 2;
     }
+    // the stills are of the whole frame, on the first run's clock: the other runs' configs
+    // need not reach them
+    std::vector<std::string> own = overrides;
+    if (i > 0) own.erase(std::remove_if(own.begin(), own.end(), [](const std::string& o) { return o.rfind("render.frames_at_s=", 0) == 0; }), own.end());
     try {
-      r.cfg = load_run_config(config_file.string(), overrides);
+      r.cfg = load_run_config(config_file.string(), own);
       parse_camera(r.cfg.render.camera);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "battswarm render: %s\n", e.what());

@@ -356,8 +356,9 @@ void ChartStrip::draw(double time_s, cv::Mat& out) {
     }
   };
   for (const RunSeries& r : runs_) {
-    curve(m.plot[0], r.t, r.r, r, 2.0 * k, r.dash);
-    curve(m.plot[2], r.energy_t, r.energy, r, 2.0 * k, r.dash);
+    const double lw = std::max(1.6, 2.0 * k);  // px, a run's curve
+    curve(m.plot[0], r.t, r.r, r, lw, r.dash);
+    curve(m.plot[2], r.energy_t, r.energy, r, lw, r.dash);
     // battery (thick), E^U (thin dashed), E^L (thin), clipped to the plot
     cairo_save(cr);
     cairo_rectangle(cr, m.plot[3].x, m.plot[3].y, m.plot[3].w, m.plot[3].h);
@@ -370,7 +371,7 @@ void ChartStrip::draw(double time_s, cv::Mat& out) {
     }
     curve(m.plot[3], el_ts, el_vs, r, 0.9 * k, -1, true);
     curve(m.plot[3], r.t, r.eu, r, 0.9 * k, 1 + 4 * 1);  // style 1: dashed (never the marker)
-    curve(m.plot[3], r.t, r.battery, r, 2.0 * k, r.dash);
+    curve(m.plot[3], r.t, r.battery, r, lw, r.dash);
     cairo_restore(cr);
   }
   // robots per state: one row per run, stacked areas, searching at the bottom
@@ -403,7 +404,7 @@ void ChartStrip::draw(double time_s, cv::Mat& out) {
   for (const Impl::Box& b : m.plot) {
     const double x = m.px(b, std::clamp(time_s, m.t0, m.t1));
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_line_width(cr, 1.2 * k);
+    cairo_set_line_width(cr, std::max(2.0, 1.4 * k));  // survives H.264 at small sizes
     cairo_move_to(cr, x, b.y - 2 * k);
     cairo_line_to(cr, x, b.y + b.h);
     cairo_stroke(cr);
