@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "app/batch_select.h"
 #include "app/commands.h"
 #include "app/stop_signals.h"
 #include "render/chart_strip.h"
@@ -65,6 +66,7 @@ void poll_stop() {
 int usage() {
   std::fprintf(stderr,
                "usage: battswarm render RUN_DIR [RUN_DIR ...(up to 4)] [-o FILE.mp4] [--force]\n"
+               "       battswarm render BATCH_DIR --where KEY=VALUE,... [--by KEY] -o FILE.mp4 [--force]\n"
                "         [from=S] [to=S] [speed=X] [crf=N] [strip=true|false] [trail_s=S]\n"
                "         [camera=top|overview|follow] [key=value ...]\n");
   return 2;
@@ -185,7 +187,9 @@ int cmd_render(const Args& args) {
   std::vector<fs::path> run_dirs;
   std::vector<std::string> overrides;
   fs::path out_file;
-  bool force = false, video_given = false;
+  bool force = false, video_given = false, where_given = false, by_given = false;
+  std::string where, by;
+  std::vector<std::string> labels;  // a batch's panels: "KEY=value" first
   RenderControl ctl;
   try {
     for (size_t i = 0; i < args.size(); ++i) {
@@ -196,6 +200,10 @@ int cmd_render(const Args& args) {
         if (out_file.extension() != ".mp4") throw RenderRefused("-o " + out_file.string() + ": expected a file name ending in .mp4");
       } else if (a == "--force") {
         force = true;
+      } else if (a == "--where" || a == "--by") {
+        if (i + 1 >= args.size()) throw RenderRefused(a + ": expected " + (a == "--by" ? "a swept key" : "KEY=VALUE,..."));
+        (a == "--by" ? by : where) = args[++i];
+        (a == "--by" ? by_given : where_given) = true;
       } else if (!a.empty() && a[0] == '-') {
         std::fprintf(stderr, "battswarm render: unknown option '%s'\n", a.c_str());
         return usage();
@@ -207,6 +215,45 @@ int cmd_render(const Args& args) {
       }
     }
     if (run_dirs.empty()) throw RenderRefused("no run folder given");
+    if (where_given || by_given) {
+      // a batch folder: its finished runs matching --where, one panel per value of --by
+      if (run_dirs.size() != 1) throw RenderRefused("--where and --by take one batch folder (got " + std::to_string(run_dirs.size()) + " folders)");
+      const fs::path batch = run_dirs[0];
+      std::vector<SelectedRun> sel;
+      try {
+        sel = select_runs(batch, where, "render");
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+      } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+      }
+      if (sel.empty()) throw RenderRefused(batch.string() + ": no finished run matches --where " + where);
+      if (by_given && !sel.empty() && !sel[0].values.count(by)) {
+        std::vector<std::string> keys;
+        for (const auto& [k, v] : sel[0].values) keys.push_back(k);
+        const std::string near = nearest_name(by, keys);
+        std::string list;
+        for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
+        throw RenderRefused("--by " + by + ": not a key of the batch (expected one of " + list + ")" +
+                            (near.empty() ? "" : "; did you mean " + near + "?"));
+      }
+      run_dirs.clear();
+      std::vector<std::string> seen;
+      for (const SelectedRun& r : sel) {
+        const std::string v = by_given ? r.values.at(by) : r.run_id;
+        if (std::find(seen.begin(), seen.end(), v) != seen.end())
+          throw RenderRefused("--where " + where + ": several runs have " + by + "=" + v + " (" + r.run_id +
+                              ", ...): add terms to --where so that each value of --by is one run");
+        seen.push_back(v);
+        run_dirs.push_back(r.dir);
+        labels.push_back(by_given ? by + "=" + v : r.run_id);
+      }
+      if (run_dirs.size() > 4)
+        throw RenderRefused("--where " + where + ": " + std::to_string(run_dirs.size()) +
+                            " runs match, at most 4 go side by side: add terms to --where");
+    }
     if (run_dirs.size() > 4) throw RenderRefused("at most 4 runs side by side (got " + std::to_string(run_dirs.size()) + ")");
     if (run_dirs.size() > 1 && out_file.empty()) throw RenderRefused("a comparison of " + std::to_string(run_dirs.size()) + " runs needs -o FILE.mp4");
     if (ctl.from && ctl.to && *ctl.to <= *ctl.from)
@@ -311,7 +358,7 @@ int cmd_render(const Args& args) {
       p.cfg = runs[i].cfg;
       p.cfg.render.width = cfg.render.width;
       p.cfg.render.height = cfg.render.height;
-      p.label = panel_label(p.cfg);
+      p.label = i < labels.size() && by_given ? labels[i] + ": " + panel_label(p.cfg) : panel_label(p.cfg);
       p.ended_note = stop_reason(runs[i].dir);
       p.color = panel_color(int(i));
       panels.push_back(p);
