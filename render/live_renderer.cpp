@@ -17,6 +17,8 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "render/av_encoder.h"
+
 namespace battswarm {
 
 namespace {
@@ -139,7 +141,20 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
       throw OutputExists(video_file_.string() + ": exists; a render does not replace a video (give -o another file, or --force)");
     const cv::Size size(cfg.render.width, cfg.render.height);
     const std::filesystem::path file = staged(video_path());
+    // libx264 through FFmpeg's libraries (CRF and preset reach x264); OpenCV's writer only
+    // where that cannot open
+    try {
+      AvEncoderOptions o;
+      if (out.crf >= 0) o.crf = out.crf;
+      av_ = std::make_unique<AvEncoder>(file, video_file_, cfg.render.width, cfg.render.height, cfg.render.fps, o);
+      fourcc_ = cv::VideoWriter::fourcc('a', 'v', 'c', '1');
+    } catch (const std::runtime_error&) {
+      av_.reset();
+      std::error_code rm;
+      std::filesystem::remove(file, rm);
+    }
     for (const char* cc : {"avc1", "mp4v"}) {
+      if (av_) break;
       fourcc_ = cv::VideoWriter::fourcc(cc[0], cc[1], cc[2], cc[3]);
       bool opened = false;
       with_quiet_stderr([&] {
@@ -153,7 +168,7 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
       std::error_code ec;
       std::filesystem::remove(file, ec);  // what the failed attempt may have left
     }
-    if (!video_.isOpened())
+    if (!av_ && !video_.isOpened())
       throw std::runtime_error(video_file_.string() + ": cannot open a video writer (neither H.264 avc1 nor mp4v, " +
                                std::to_string(cfg.render.width) + "x" + std::to_string(cfg.render.height) + ")");
     if (fourcc_ != cv::VideoWriter::fourcc('a', 'v', 'c', '1'))
@@ -172,7 +187,8 @@ void LiveRenderer::encode_loop() {
     cv::Mat& frame = slots_[head_];
     lock.unlock();
     try {
-      video_.write(frame);
+      if (av_) av_->write(frame);
+      else video_.write(frame);
     } catch (...) {
       lock.lock();
       encode_error_ = std::current_exception();
@@ -253,6 +269,15 @@ void LiveRenderer::finish() {
     }
     cond_.notify_all();
     encoder_.join();
+  }
+  if (av_) {
+    // the index is written here; a failure (a full disk) is the encoder's error
+    try {
+      av_->close();
+    } catch (...) {
+      if (!encode_error_) encode_error_ = std::current_exception();
+    }
+    av_.reset();
   }
   if (video_.isOpened()) video_.release();
   if (encode_error_) std::rethrow_exception(std::exchange(encode_error_, nullptr));

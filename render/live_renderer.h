@@ -17,6 +17,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include "render/av_encoder.h"
 #include "render/compose.h"
 #include "render/gl_osmesa.h"
 #include "render/outputs.h"
@@ -99,6 +100,7 @@ class LiveRenderer {
   std::filesystem::path stills_dir_;
   std::string stills_prefix_;
   std::unique_ptr<Compositor> compositor_;  // created at the first add() (a run may never need one)
+  std::unique_ptr<AvEncoder> av_;  // H.264 through libavcodec; video_ only where it cannot open
   cv::VideoWriter video_;
   int fourcc_ = 0;
   // H.264 encoding runs on its own thread, overlapping the next frame's rendering; frames pass

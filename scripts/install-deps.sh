@@ -8,7 +8,7 @@
 set -euo pipefail
 PACKAGES=(build-essential cmake pkg-config git
           libode-dev libosmesa6-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
-          libbenchmark-dev libgtest-dev libcairo2-dev ffmpeg fonts-dejavu-core)
+          libbenchmark-dev libgtest-dev libcairo2-dev ffmpeg fonts-dejavu-core libavcodec-dev libavformat-dev libswscale-dev)
 for group in "$@"; do
   case "$group" in
     slurm) PACKAGES+=(slurm-wlm munge) ;;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install packages, build, then run the default experiment into out/main:
 #   the quick batch (every method, two swarm sizes, three seeds) -> figures + report,
+#   a comparison video of baseline against Null from it (out/main/compare),
 #   and the demo run (16 s-bots, Null-informed) -> video, still frame and run figures.
 # `scripts/main.sh paper` runs the paper's Fig. 1 and Fig. 2 batches instead of the quick one,
 # `scripts/main.sh paper-full` the same on the full 3D s-bot fidelity and the fidelity comparison.
@@ -49,6 +50,17 @@ case "${1:-quick}" in
     echo "usage: scripts/main.sh [quick|paper|paper-full]" >&2
     exit 2 ;;
 esac
+if [ "${1:-quick}" = quick ]; then
+  # baseline against Null (16 robots, seed 0) side by side with the chart strip: the batch records
+  # no trajectories, so both runs go again from their resolved config.yaml (the same run, bit for
+  # bit) with one, then are replayed on one clock
+  for m in baseline null; do
+    $BIN run "$OUT/quick/runs/method=$m,swarm.size=16,seed=0/config.yaml" -o "$OUT/compare/$m" --force --quiet \
+      output.trajectory=true render.video=false
+  done
+  $BIN render "$OUT/compare/baseline" "$OUT/compare/null" -o "$OUT/compare/baseline_vs_null.mp4" --force \
+    camera=top width=1920 height=1080 speed=60 frames_at_s=[1500]
+fi
 $BIN run configs/demo.yaml -o "$OUT/demo" --force   # replaces the demo of an earlier main.sh
 $BIN plot "$OUT/demo"
 echo "main: figures, report and video in $OUT"

@@ -443,9 +443,9 @@ TEST_F(Faults, ARenderCutShortByAFullDiskFailsAndLeavesTheEarlierOneAsItWas) {
   const auto before = tree_files(dir / "disk/tr", {});
   fill_until(dir / "disk", 8 * 1024);
   // 41 frames at 640x480 need far more than the 8 kB left; without stills the video is what
-  // fails (read back: OpenCV reports no write error), with the still at 5 s the PNG does first
+  // fails (the encoder's write), with the still at 5 s the PNG does first
   const std::pair<std::string, std::string> cases[] = {
-      {"frames_at_s=[]", "battswarm render: disk/tr/render_overview.mp4: the video is incomplete (41 frames written, "},
+      {"frames_at_s=[]", "battswarm render: disk/tr/render_overview.mp4: cannot write the video"},
       {"frames_at_s=[5]", "battswarm render: disk/tr/frame_000005.00.png: cannot write PNG (disk full?)"}};
   for (const auto& [stills, says] : cases) {
     SCOPED_TRACE(stills);

@@ -3,6 +3,7 @@
 // replacing a video without --force.
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,9 @@
 #include <opencv2/videoio.hpp>
 
 #include "app_test_util.h"
+#include "render/chart_strip.h"
 #include "render/compose.h"
+#include "sim/config_yaml.h"
 
 namespace battswarm::testing {
 namespace {
@@ -219,6 +222,52 @@ TEST_F(RenderCompare, NeverReplacesAVideoUnlessForced) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(container_frames(dir / "mine.mp4"), 9);  // 0, 5, ..., 40 s
   EXPECT_EQ(temp_files(dir.path()), std::vector<std::string>{});
+}
+
+TEST_F(RenderCompare, CrfReachesX264) {
+  // the same frames at two qualities: a lower CRF keeps more detail in more bytes
+  for (const char* crf : {"18", "40"}) {
+    const Result r = run_battswarm({"render", "a", "b", "-o", std::string("q") + crf + ".mp4", std::string("crf=") + crf,
+                                    "width=640", "height=360", "camera=top"},
+                                   dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const auto size18 = fs::file_size(dir / "q18.mp4"), size40 = fs::file_size(dir / "q40.mp4");
+  EXPECT_GT(size18, 2 * size40) << size18 << " vs " << size40;
+  cv::VideoCapture v((dir / "q18.mp4").string(), cv::CAP_FFMPEG);
+  EXPECT_EQ(int(v.get(cv::CAP_PROP_FOURCC)), cv::VideoWriter::fourcc('a', 'v', 'c', '1'));  // H.264 in MP4
+  EXPECT_EQ(container_frames(dir / "q40.mp4"), 41);
+}
+
+TEST_F(RenderCompare, ABatchByItsSweptValues) {
+  write_file(dir / "b.yaml", "base: base.yaml\nrun: {stop: {time_limit_s: 10}}\nsweep: {method: [baseline, \"null\"], swarm.size: [4, 6]}\nseeds: 1\n");
+  ASSERT_EQ(run_battswarm({"batch", "b.yaml", "-o", "bt"}, dir.path()).exit_code, 0);
+  const Result r = run_battswarm({"render", "bt", "--where", "swarm.size=6", "--by", "method", "-o", "by.mp4", "width=320",
+                                  "height=180", "camera=top"},
+                                 dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("by.mp4: 11 frames from 22 samples of 2 runs"), std::string::npos) << r.output;
+  EXPECT_EQ(decode_all(dir / "by.mp4").size(), 11u);
+}
+
+// the strip's "resources that existed" at the last sample is summary.csv's resources_existed
+TEST_F(RenderCompare, ResourcesThatExistedAgreeWithTheSummary) {
+  // long enough to collect some, and for resources to be put in again
+  ASSERT_EQ(run_battswarm({"run", "base.yaml", "-o", "c", "--quiet", "stop.time_limit_s=400"}, dir.path()).exit_code, 0);
+  const std::string summary = read_file(dir / "c/summary.csv");
+  const size_t nl = summary.find('\n');
+  std::vector<std::string> head, row;
+  std::stringstream h(summary.substr(0, nl)), v(summary.substr(nl + 1));
+  for (std::string f; std::getline(h, f, ',');) head.push_back(f);
+  for (std::string f; std::getline(v, f, ',');) row.push_back(f);
+  const auto col = std::find(head.begin(), head.end(), "resources_existed");
+  ASSERT_NE(col, head.end()) << summary;
+  const RunSeries s = read_run_series(dir / "c", load_run_config((dir / "c/config.yaml").string()), 0, 0, 1e9);
+  ASSERT_FALSE(s.t.empty());
+  const int collected = std::stoi(row[size_t(std::find(head.begin(), head.end(), "resources_collected") - head.begin())]);
+  const int existed = std::stoi(row[size_t(col - head.begin())]);
+  ASSERT_GT(collected, 0) << summary;
+  EXPECT_NEAR(s.r.back(), existed > 0 ? double(collected) / existed : 0.0, 1e-12);
 }
 
 }  // namespace

@@ -160,7 +160,7 @@ TEST_F(RenderFaults, ARunOnAFullDiskKeepsTheEarlierVideoInItsRenderDir) {
                                     dir.path());
   EXPECT_EQ(full.exit_code, 1) << full.output;
   EXPECT_EQ(lines(full.output), 1) << full.output;
-  EXPECT_NE(full.output.find("/disk/vids/video.mp4: the video is incomplete (601 frames written, "), std::string::npos)
+  EXPECT_NE(full.output.find("/disk/vids/video.mp4: cannot write the video"), std::string::npos)
       << full.output;
   EXPECT_TRUE(tree_files(dir / "disk/vids", {}) == first);
   EXPECT_EQ(temp_files(dir / "disk"), std::vector<std::string>{});

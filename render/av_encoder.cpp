@@ -1,0 +1,148 @@
+// BGR frames -> swscale (yuv420p) -> libx264 -> MP4 muxer.
+#include "render/av_encoder.h"
+
+#include <cmath>
+#include <stdexcept>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/error.h>
+#include <libavutil/log.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+namespace battswarm {
+namespace {
+
+std::string av_text(int err) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
+  av_strerror(err, buf, sizeof buf);
+  return buf;
+}
+
+}  // namespace
+
+struct AvEncoder::Impl {
+  std::string name;
+  int w = 0, h = 0;
+  AVFormatContext* fmt = nullptr;
+  AVCodecContext* enc = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* pkt = nullptr;
+  SwsContext* sws = nullptr;
+  int64_t pts = 0;
+  bool header = false, closed = false;
+
+  [[noreturn]] void fail(const std::string& what, int err) const {
+    throw std::runtime_error(name + ": " + what + (err < 0 ? " (" + av_text(err) + ")" : ""));
+  }
+  // sends one frame (nullptr flushes) and writes every packet the encoder gives back
+  void encode(AVFrame* f) {
+    int err = avcodec_send_frame(enc, f);
+    if (err < 0) fail("cannot encode a frame", err);
+    for (;;) {
+      err = avcodec_receive_packet(enc, pkt);
+      if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) return;
+      if (err < 0) fail("cannot encode a frame", err);
+      av_packet_rescale_ts(pkt, enc->time_base, stream->time_base);
+      pkt->stream_index = stream->index;
+      err = av_interleaved_write_frame(fmt, pkt);
+      av_packet_unref(pkt);
+      if (err < 0) fail("cannot write the video (disk full?)", err);
+    }
+  }
+  ~Impl() {
+    if (sws) sws_freeContext(sws);
+    av_frame_free(&frame);
+    av_packet_free(&pkt);
+    avcodec_free_context(&enc);
+    if (fmt) {
+      if (fmt->pb) avio_closep(&fmt->pb);
+      avformat_free_context(fmt);
+    }
+  }
+};
+
+AvEncoder::AvEncoder(const std::filesystem::path& file, const std::filesystem::path& named, int width, int height,
+                     double fps, const AvEncoderOptions& opt)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.name = named.string();
+  const std::string path = file.string();
+  m.w = width;
+  m.h = height;
+  av_log_set_level(AV_LOG_QUIET);  // each failure is one line of ours
+  const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
+  if (!codec) m.fail("libx264 is not available in this FFmpeg", 0);
+  int err = avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", path.c_str());
+  if (err < 0 || !m.fmt) m.fail("cannot set up an MP4 file", err);
+  m.stream = avformat_new_stream(m.fmt, nullptr);
+  m.enc = avcodec_alloc_context3(codec);
+  m.frame = av_frame_alloc();
+  m.pkt = av_packet_alloc();
+  if (!m.stream || !m.enc || !m.frame || !m.pkt) m.fail("out of memory", 0);
+  // a whole-number rate as such (30/1), else in milliframes
+  const AVRational rate = std::abs(fps - std::round(fps)) < 1e-9 ? AVRational{int(std::lround(fps)), 1}
+                                                                  : AVRational{int(std::lround(fps * 1000)), 1000};
+  m.enc->width = width;
+  m.enc->height = height;
+  m.enc->pix_fmt = AV_PIX_FMT_YUV420P;
+  m.enc->time_base = av_inv_q(rate);
+  m.enc->framerate = rate;
+  m.enc->gop_size = std::max(1, int(std::lround(fps * 2)));  // a key frame every 2 s: seeking in a talk
+  if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  av_opt_set(m.enc->priv_data, "preset", opt.preset.c_str(), 0);
+  av_opt_set_double(m.enc->priv_data, "crf", opt.crf, 0);
+  err = avcodec_open2(m.enc, codec, nullptr);
+  if (err < 0) m.fail("cannot open the H.264 encoder (libx264)", err);
+  err = avcodec_parameters_from_context(m.stream->codecpar, m.enc);
+  if (err < 0) m.fail("cannot set up the video stream", err);
+  m.stream->time_base = m.enc->time_base;
+  m.stream->avg_frame_rate = rate;
+  err = avio_open(&m.fmt->pb, path.c_str(), AVIO_FLAG_WRITE);
+  if (err < 0) m.fail("cannot write the video", err);
+  err = avformat_write_header(m.fmt, nullptr);
+  if (err < 0) m.fail("cannot write the video", err);
+  m.header = true;
+  m.frame->format = AV_PIX_FMT_YUV420P;
+  m.frame->width = width;
+  m.frame->height = height;
+  err = av_frame_get_buffer(m.frame, 0);
+  if (err < 0) m.fail("out of memory", err);
+  m.sws = sws_getContext(width, height, AV_PIX_FMT_BGR24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
+                         nullptr, nullptr);
+  if (!m.sws) m.fail("cannot set up the colour conversion", 0);
+}
+
+AvEncoder::~AvEncoder() = default;
+
+void AvEncoder::write(const cv::Mat& bgr) {
+  Impl& m = *impl_;
+  if (bgr.cols != m.w || bgr.rows != m.h || bgr.type() != CV_8UC3)
+    m.fail("a frame of another size (" + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) + ")", 0);
+  int err = av_frame_make_writable(m.frame);
+  if (err < 0) m.fail("out of memory", err);
+  const uint8_t* src[1] = {bgr.data};
+  const int stride[1] = {int(bgr.step[0])};
+  sws_scale(m.sws, src, stride, 0, m.h, m.frame->data, m.frame->linesize);
+  m.frame->pts = m.pts++;
+  m.encode(m.frame);
+}
+
+void AvEncoder::close() {
+  Impl& m = *impl_;
+  if (m.closed) return;
+  m.closed = true;
+  m.encode(nullptr);
+  const int err = av_write_trailer(m.fmt);
+  if (err < 0) m.fail("cannot write the video's index (disk full?)", err);
+  if (m.fmt->pb) {
+    const int e = m.fmt->pb->error;
+    if (avio_closep(&m.fmt->pb) < 0 || e < 0) m.fail("cannot write the video (disk full?)", e);
+  }
+}
+
+}  // namespace battswarm
