@@ -129,7 +129,7 @@ Bounds arena_bounds(const RunConfig& cfg) {
 
 Camera top_camera(const RunConfig& cfg, double aspect) {
   const Bounds b = arena_bounds(cfg);
-  const double margin = 0.04 * std::max(b.x1 - b.x0, b.y1 - b.y0);
+  const double margin = 0.02 * std::max(b.x1 - b.x0, b.y1 - b.y0);
   double w = b.x1 - b.x0 + 2 * margin, h = b.y1 - b.y0 + 2 * margin;
   if (w / h > aspect) h = w / aspect; else w = h * aspect;
   const Vector3d c(0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1), 0);
@@ -173,7 +173,23 @@ Camera overview_camera(const RunConfig& cfg, double aspect) {
     const double mid = 0.5 * (lo + hi);
     (fits(mid) ? hi : lo) = mid;
   }
-  return make(hi);
+  // then centre the arena's projected box and zoom it to fill 96% of the frame's limiting axis
+  // (seen from a corner the far side is smaller, and the box sat low and left of the middle)
+  Camera cam = make(hi);
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const Vector3d& p : corners) {
+    const Eigen::Vector4d q = cam.projection * cam.view * p.homogeneous();
+    x0 = std::min(x0, q.x() / q.w());
+    x1 = std::max(x1, q.x() / q.w());
+    y0 = std::min(y0, q.y() / q.w());
+    y1 = std::max(y1, q.y() / q.w());
+  }
+  const double zoom = 0.96 / std::max(0.5 * (x1 - x0), 0.5 * (y1 - y0));
+  // x_ndc' = zoom * (x_ndc - cx): on clip rows, row0' = zoom * (row0 - cx * row3)
+  const Eigen::Matrix4d P = cam.projection;
+  cam.projection.row(0) = zoom * (P.row(0) - 0.5 * (x0 + x1) * P.row(3));
+  cam.projection.row(1) = zoom * (P.row(1) - 0.5 * (y0 + y1) * P.row(3));
+  return cam;
 }
 
 Camera follow_camera(const RunConfig& cfg, const Snapshot& snap, double aspect) {

@@ -54,9 +54,11 @@ if [ "${1:-quick}" = quick ]; then
   # baseline against Null (16 robots, seed 0) side by side with the chart strip: the batch records
   # no trajectories, so both runs go again from their resolved config.yaml (the same run, bit for
   # bit) with one, then are replayed on one clock
+  mkdir -p "$OUT/compare"
   for m in baseline null; do
-    $BIN run "$OUT/quick/runs/method=$m,swarm.size=16,seed=0/config.yaml" -o "$OUT/compare/$m" --force --quiet \
-      output.trajectory=true render.video=false
+    # copied first: `run` reads an argument with '=' in it (the run folder's name) as an override
+    cp "$OUT/quick/runs/method=$m,swarm.size=16,seed=0/config.yaml" "$OUT/compare/$m.yaml"
+    $BIN run "$OUT/compare/$m.yaml" -o "$OUT/compare/$m" --force --quiet output.trajectory=true render.video=false
   done
   $BIN render "$OUT/compare/baseline" "$OUT/compare/null" -o "$OUT/compare/baseline_vs_null.mp4" --force \
     camera=top width=1920 height=1080 speed=60 frames_at_s=[1500]
