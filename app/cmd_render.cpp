@@ -377,6 +377,9 @@ int cmd_render(const Args& args) {
     opt.msaa = cfg.render.msaa;
     opt.trail_s = ctl.trail_s.value_or(5.0);
     opt.highlight = strip;  // the strip plots the followed robot's battery
+    double finest = 1e300;
+    for (const Replay& r : runs) finest = std::min(finest, r.reader->header().stride_s);
+    opt.reuse_views = step < finest - 1e-9;  // frames repeat samples: draw each sample once
     std::unique_ptr<ChartStrip> chart;
     if (strip) {
       const Layout lay = make_layout(int(panels.size()), opt.width, opt.height, true, true);

@@ -67,6 +67,8 @@ Compositor::Compositor(std::vector<PanelSpec> panels, const ComposeOptions& opt,
   layout_ = make_layout(int(panels_.size()), opt.width, opt.height, strip_ != nullptr, opt.legend);
   trails_.resize(panels_.size());
   frozen_.resize(panels_.size());
+  kept_.resize(panels_.size());
+  kept_time_.assign(panels_.size(), -1e300);
   const cv::Rect& v = layout_.view[0];
   for (PanelSpec& p : panels_) {
     robot_px_.push_back(robot_pixels(p.cfg, v.width, v.height));
@@ -102,6 +104,10 @@ void Compositor::draw_view(size_t i, double time_s, const Snapshot& snap, bool e
   cv::Mat roi = frame_(v);
   if (ended && !frozen_[i].empty()) {
     frozen_[i].copyTo(roi);
+    return;
+  }
+  if (opt_.reuse_views && !ended && snap.time_s == kept_time_[i]) {
+    kept_[i].copyTo(roi);  // the same sample: the same picture (trails included)
     return;
   }
   if (!gl_) gl_ = std::make_unique<GlRenderer>(v.width, v.height, opt_.msaa);
@@ -160,6 +166,10 @@ void Compositor::draw_view(size_t i, double time_s, const Snapshot& snap, bool e
     const cv::Point at(c.x + rad + 2, c.y - rad);
     cv::putText(roi, id, at, kFont, fs, {0, 0, 0}, th + 2, cv::LINE_AA);
     cv::putText(roi, id, at, kFont, fs, {255, 255, 255}, th, cv::LINE_AA);
+  }
+  if (opt_.reuse_views && !ended) {
+    roi.copyTo(kept_[i]);
+    kept_time_[i] = snap.time_s;
   }
   if (ended) {
     // frozen: the last frame, dimmed, marked; kept so it is drawn once

@@ -33,6 +33,8 @@ struct ComposeOptions {
   double trail_s = 0;     // s of path drawn behind each robot; 0 = none
   bool highlight = false;  // ring and id on each panel's followed robot
   bool legend = true;      // the state legend band, when there is no chart strip
+  bool reuse_views = false;  // keep each panel's view and reuse it while its sample is the same
+                             // (frames finer than the recording repeat samples)
 };
 
 // Pixel rectangles of a frame's parts.
@@ -87,6 +89,8 @@ class Compositor {
   Scene scene_;
   std::vector<Trail> trails_;
   std::vector<cv::Mat> frozen_;  // a panel's last view, kept once its run has ended
+  std::vector<cv::Mat> kept_;    // reuse_views: the view of the sample at kept_time_
+  std::vector<double> kept_time_;
   std::vector<double> robot_px_;
   cv::Mat frame_, strip_img_;
 };
