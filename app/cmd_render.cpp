@@ -135,8 +135,11 @@ std::string stop_reason(const fs::path& run_dir) {
 class FrameProgress {
  public:
   explicit FrameProgress(int total) : total_(total), tty_(::isatty(2) == 1), start_(std::chrono::steady_clock::now()) {}
-  ~FrameProgress() {
+  ~FrameProgress() { finish(); }
+  // Ends the live line, so what follows starts on a line of its own.
+  void finish() {
     if (shown_) std::fputc('\n', stderr);
+    shown_ = false;
   }
   void update(int done) {
     if (!tty_) return;
@@ -402,6 +405,7 @@ int cmd_render(const Args& args) {
       if (cfg.render.video || live.due(t)) live.add_frame(comp.draw(t, snaps, ended), t, cfg.render.video);
       progress.update(++frame);
     }
+    progress.finish();
     for (Replay& r : runs) {
       // every record is checked to the end, as before: a damaged tail fails the render
       while (r.have_next) {

@@ -3,6 +3,7 @@
 // replacing a video without --force.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -222,6 +223,20 @@ TEST_F(RenderCompare, NeverReplacesAVideoUnlessForced) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(container_frames(dir / "mine.mp4"), 9);  // 0, 5, ..., 40 s
   EXPECT_EQ(temp_files(dir.path()), std::vector<std::string>{});
+}
+
+TEST_F(RenderCompare, ProgressOnATerminalOnly) {
+  // a pseudo-terminal through script(1): the live line with frames, fps and ETA, ended before
+  // the result line; without a terminal (every other test here) there is none
+  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "script(1) is not installed";
+  const std::string cmd = "cd '" + dir.path().string() + "' && script -qfec \"" + std::string(BATTSWARM_BINARY) +
+                          " render a -o tty.mp4 width=320 height=180\" /dev/null > tty.log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(dir / "tty.log");
+  const std::string out = read_file(dir / "tty.log");
+  EXPECT_NE(out.find("\rrender: 41/41 frames, "), std::string::npos) << out;
+  EXPECT_NE(out.find(" fps"), std::string::npos) << out;
+  EXPECT_NE(out.find("\ntty.mp4: 41 frames from 41 samples"), std::string::npos) << "the result on a line of its own: " << out;
+  EXPECT_EQ(container_frames(dir / "tty.mp4"), 41);
 }
 
 TEST_F(RenderCompare, CrfReachesX264) {
