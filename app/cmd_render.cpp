@@ -162,7 +162,7 @@ class FrameProgress {
   double last_ = -1e9;
 };
 
-// One run being replayed: its reader and the latest sample at or before the clock.
+// One run being replayed: its reader and the sample shown at the clock.
 struct Replay {
   fs::path dir;
   RunConfig cfg;
@@ -170,13 +170,14 @@ struct Replay {
   Snapshot cur, next;
   bool have_cur = false, have_next = false;
   double end_s = 0;
-  // moves to the latest sample at or before t (the first one when t is before it)
+  // moves to the first sample at or after t (the last one after the end): a trajectory's
+  // samples are the first ticks at or after each stride, so a frame on that stride shows its own
   void advance(double t) {
     if (!have_cur) {
       have_cur = reader->next(cur);
       have_next = have_cur && reader->next(next);
     }
-    while (have_next && next.time_s <= t + 1e-9) {
+    while (have_next && cur.time_s < t - 1e-9) {
       std::swap(cur, next);
       have_next = reader->next(next);
     }

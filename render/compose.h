@@ -65,7 +65,7 @@ class Compositor {
   Compositor(const Compositor&) = delete;
   Compositor& operator=(const Compositor&) = delete;
 
-  // Draws the frame at time_s: snaps[i] is panel i's sample shown (its latest at or before
+  // Draws the frame at time_s: snaps[i] is panel i's sample shown (its first at or after
   // time_s); ended[i] whether its run ended before time_s. The Mat is reused by the next call.
   const cv::Mat& draw(double time_s, const std::vector<const Snapshot*>& snaps, const std::vector<bool>& ended);
 
