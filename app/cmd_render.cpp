@@ -431,7 +431,8 @@ int cmd_render(const Args& args) {
     if (live.stills_written() > 0)
       std::printf("%s: %d stills\n", live.stills_dir().c_str(), live.stills_written());
     // after the render, so that a failure stays one line
-    if (const std::string w = comp.size_warning(); cfg.render.video && !w.empty()) std::fprintf(stderr, "battswarm render: warning: %s\n", w.c_str());
+    // (not for thumbnails under 320x180, small by choice, where no robot could be read)
+    if (const std::string w = comp.size_warning(); cfg.render.video && cfg.render.width >= 320 && cfg.render.height >= 180 && !w.empty()) std::fprintf(stderr, "battswarm render: warning: %s\n", w.c_str());
   } catch (const RenderInterrupted& e) {
     std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), left_as_is.c_str());
     return stopped_exit_code(e.signal);

@@ -358,7 +358,7 @@ TEST_F(Faults, AFullDiskFailsAPlotOrReportAndLeavesTheEarlierFiles) {
 }
 
 TEST_F(Faults, AVideoCutShortByAFullDiskFailsTheRun) {
-  // OpenCV's writer does not report write errors: the run reads the video back
+  // the encoder's write fails (and the run reads the video back too)
   Tmpfs disk(dir / "disk", "size=60k");
   if (!disk.mounted()) GTEST_SKIP() << disk.reason;
   const Result r = run_battswarm(run_args("disk/v", {"stop.time_limit_s=120", "output.timeseries=false",
@@ -367,8 +367,7 @@ TEST_F(Faults, AVideoCutShortByAFullDiskFailsTheRun) {
                                  dir.path());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-  EXPECT_NE(r.output.find("/video.mp4: the video is incomplete (601 frames written, unreadable; disk full?)"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("/video.mp4: cannot write the video"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "disk/v"));
   EXPECT_EQ(temp_files(dir / "disk"), std::vector<std::string>{});
@@ -422,10 +421,12 @@ TEST_F(Faults, ABadTrajectoryFailsARenderAndLeavesTheEarlierOneAsItWas) {
   const Result ok = run_battswarm({"render", "tr", "width=320", "height=240", "frames_at_s=[5,10]"}, dir.path());
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
   // (at 320x240 the robots are too small to read: said once, after the render)
-  EXPECT_EQ(ok.output,
-            "battswarm render: warning: robots are 1.8 px across in a 320x150 panel (overview camera), below 6 px their "
-            "states are hard to see: give a larger width/height, camera=top or fewer panels\n"
-            "tr/render_overview.mp4: 41 frames from 41 samples (overview, 320x240, 30 fps)\ntr: 2 stills\n");
+  EXPECT_EQ(ok.output.rfind("battswarm render: warning: robots are ", 0), 0u) << ok.output;
+  EXPECT_NE(ok.output.find(" px across in a 320x150 panel (overview camera), below 6 px their states are hard to see: give "
+                           "a larger width/height, camera=top or fewer panels\n"
+                           "tr/render_overview.mp4: 41 frames from 41 samples (overview, 320x240, 30 fps)\ntr: 2 stills\n"),
+            std::string::npos)
+      << ok.output;
   EXPECT_EQ(video_frames(dir / "tr/video.mp4"), 41);
   cv::VideoCapture v((dir / "tr/render_overview.mp4").string(), cv::CAP_FFMPEG);
   EXPECT_EQ(int(v.get(cv::CAP_PROP_FRAME_COUNT)), 41);

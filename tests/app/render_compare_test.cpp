@@ -225,6 +225,33 @@ TEST_F(RenderCompare, NeverReplacesAVideoUnlessForced) {
   EXPECT_EQ(temp_files(dir.path()), std::vector<std::string>{});
 }
 
+TEST_F(RenderCompare, EachFrameShowsItsOwnSampleWhenTheTickDoesNotDivideTheStride) {
+  // ticks of 0.2 s, a stride of 0.5 s: samples at 0, 0.6, 1.0, 1.6, 2.0, ... (the first tick at
+  // or after each stride); the frame at 0.5 s must show 0.6, not repeat 0 and skip 0.6
+  ASSERT_EQ(run_battswarm({"run", "base.yaml", "-o", "h", "--quiet", "render.stride_s=0.5", "stop.time_limit_s=6"}, dir.path())
+                .exit_code,
+            0);
+  const Result r = run_battswarm({"render", "h", "-o", "h.mp4", "camera=top", "width=640", "height=360", "strip=false",
+                                  "trail_s=0"},
+                                 dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<cv::Mat> f = decode_all(dir / "h.mp4");
+  ASSERT_EQ(f.size(), 13u);  // 0, 0.5, ..., 6 s
+  const Layout L = make_layout(1, 640, 360, false, true);
+  // what two frames of one sample differ by after H.264: frames at 0.25 and 0.5 s both show 0.6
+  ASSERT_EQ(run_battswarm({"render", "h", "-o", "same.mp4", "camera=top", "width=640", "height=360", "strip=false",
+                           "trail_s=0", "stride_s=0.25", "to=1"},
+                          dir.path())
+                .exit_code,
+            0);
+  const std::vector<cv::Mat> g = decode_all(dir / "same.mp4");
+  ASSERT_EQ(g.size(), 5u);
+  const double same = mean_abs_diff(g[1](L.view[0]), g[2](L.view[0]));
+  for (size_t k = 0; k + 1 < f.size(); ++k)
+    EXPECT_GT(mean_abs_diff(f[k](L.view[0]), f[k + 1](L.view[0])), 3 * same + 0.005)
+        << "frames " << k << " and " << k + 1 << " show one sample (" << same << " between two frames of one sample)";
+}
+
 TEST_F(RenderCompare, ProgressOnATerminalOnly) {
   // a pseudo-terminal through script(1): the live line with frames, fps and ETA, ended before
   // the result line; without a terminal (every other test here) there is none
