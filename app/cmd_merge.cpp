@@ -7,15 +7,21 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 
+#include <fcntl.h>
+#include <linux/fs.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include "app/batch_files.h"
 #include "app/commands.h"
 #include "app/folder_lock.h"
 #include "app/provenance.h"
+#include "app/slurm_query.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
 
@@ -92,8 +98,25 @@ std::string run_difference(const fs::path& a, const fs::path& b) {
   return "";
 }
 
+// A copy-on-write clone of `from` as the new file `to`; false (and nothing left) where the
+// filesystem cannot clone.
+bool reflink(const fs::path& from, const fs::path& to) {
+  const int in = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) return false;
+  const int out = ::open(to.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  const bool ok = out >= 0 && ::ioctl(out, FICLONE, in) == 0;
+  if (out >= 0) ::close(out);
+  ::close(in);
+  if (!ok && out >= 0) ::unlink(to.c_str());
+  return ok;
+}
+
 // Copies a run folder's regular files under a temporary name, then renames it: OUT never holds
-// half a run, and a copy cut short (a full disk) is removed.
+// half a run, and a copy cut short (a full disk) is removed. Each file is a reflink where the
+// filesystem has them (btrfs, XFS, and NFS 4.2 / Lustre servers through copy_file_range): the
+// blocks are shared copy-on-write, so the merge costs no data copy, yet OUT's file stays its own.
+// Not hard links: a shard file edited in place would change the merged result with it, which
+// merge's own checks of what OUT holds would then miss.
 void copy_run(const fs::path& from, const fs::path& to) {
   const fs::path tmp = to.string() + ".tmp-merge";  // one name: OUT is locked, and a killed merge's is found again
   std::error_code ec;
@@ -105,7 +128,7 @@ void copy_run(const fs::path& from, const fs::path& to) {
     fs::create_directories(tmp);
     for (const auto& [rel, file] : files) {
       fs::create_directories((tmp / rel).parent_path());
-      fs::copy_file(file, tmp / rel);
+      if (!reflink(file, tmp / rel)) fs::copy_file(file, tmp / rel);  // ext4, tmpfs: a plain copy
     }
     fs::rename(tmp, to);
   } catch (...) {
@@ -165,8 +188,35 @@ std::pair<fs::path, int> find_slurm_script(const fs::path& out, const std::vecto
   return {{}, 0};
 }
 
+// The array task logs beside a script (its --output, slurm-JOB_TASK.out): task -> the newest job's.
+std::map<int, std::pair<long long, fs::path>> task_logs(const fs::path& dir) {
+  std::map<int, std::pair<long long, fs::path>> logs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    long long job = 0;
+    int task = 0, used = 0;
+    if (std::sscanf(n.c_str(), "slurm-%lld_%d.out%n", &job, &task, &used) == 2 && size_t(used) == n.size())
+      if (!logs.count(task) || logs[task].first < job) logs[task] = {job, e.path()};
+  }
+  return logs;
+}
+
+// Whether a task log ends with slurmstepd's "CANCELLED AT ... DUE TO TIME LIMIT" (its last 64 KiB).
+bool stopped_at_time_limit(const fs::path& log) {
+  std::ifstream in(log, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size <= 0) return false;
+  in.seekg(std::max<std::streamoff>(0, size - 65536));
+  std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return tail.find("DUE TO TIME LIMIT") != std::string::npos;
+}
+
 // Lists the shards whose runs are not all done, each with its resubmit command; without a
-// `battswarm slurm` script, the runs themselves.
+// `battswarm slurm` script, the runs themselves. Where squeue answers, a task still in the queue
+// is named as such and given no resubmit command (a second copy would fight it for its shard); a
+// task its log says hit the time limit gets one with twice the limit.
 void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, const Manifest& manifest,
                        const RunsTable& table) {
   if (table.failed_rows.empty() && table.missing_rows.empty()) return;
@@ -188,15 +238,42 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
   for (int r : table.failed_rows) ++failed[r % shards];
   for (int r : table.missing_rows) ++missing[r % shards];
   int resubmits = 0;
+  const std::map<int, std::pair<long long, fs::path>> logs = task_logs(script.parent_path());
+  // the array jobs these shards ran in, newest first: every task of a submission shares its job id
+  // (a pending task has no log yet), and a resubmitted task has its own
+  std::set<long long, std::greater<>> jobs;
+  for (const auto& [task, log] : logs) jobs.insert(log.first);
+  std::map<long long, std::optional<std::map<int, std::string>>> queue;  // job -> its tasks in the queue
+  for (long long job : jobs)
+    if (queue.size() < 16) queue[job] = slurm_queued_tasks(std::to_string(job));
+  std::string script_text;
+  read_text_if_exists(script, script_text);
   for (int k = 0; k < shards; ++k) {
     if (failed[k] + missing[k] == 0) continue;
     const fs::path folder = script.parent_path() / ("shard-" + std::to_string(k));
     bool given = false;
     for (const fs::path& d : dirs) given = given || same_folder(d, folder);
     std::error_code ec;
+    const auto log = logs.find(k);
+    bool queued = false;
+    for (const auto& [job, q] : queue)
+      if (!queued && q && q->count(k)) {
+        std::fprintf(stderr, "shard %d: still in the queue: task %lld_%d is %s; merge again when it has ended\n", k, job,
+                     k, q->at(k).c_str());
+        queued = true;
+      }
+    if (queued) continue;
+    bool timed_out = false;
     // `battswarm slurm` writes each shard folder at submission; its task's batch starts jobs.log
     if (!fs::exists(folder, ec)) {
       std::fprintf(stderr, "shard %d: missing: %s does not exist; %d runs\n", k, folder.c_str(), total[k]);
+    } else if (folder_kind(folder) == FolderKind::Empty) {
+      std::fprintf(stderr, "shard %d: not started: %s is empty (its task never ran, or failed before it began); %d runs\n",
+                   k, folder.c_str(), total[k]);
+    } else if (log != logs.end() && stopped_at_time_limit(log->second.second)) {
+      timed_out = true;
+      std::fprintf(stderr, "shard %d: stopped at its time limit (%s): %d failed, %d not finished of %d runs in %s\n", k,
+                   log->second.second.c_str(), failed[k], missing[k], total[k], folder.c_str());
     } else if (!fs::exists(folder / "jobs.log", ec)) {
       std::fprintf(stderr, "shard %d: not started: %s has no jobs.log (its task never ran, or refused to start); %d runs\n",
                    k, folder.c_str(), total[k]);
@@ -208,7 +285,12 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
                    missing[k], total[k], folder.c_str());
     }
     try {
-      std::fprintf(stderr, "  resubmit: %s\n", slurm_resubmit_command(script, std::to_string(k)).text().c_str());
+      const std::optional<long long> limit = slurm_time_minutes(slurm_script_time(script_text));
+      if (timed_out && limit)  // the shard resumes: its finished runs are kept, so twice the limit is ample
+        std::fprintf(stderr, "  resubmit: %s\n",
+                     slurm_resubmit_command(script, std::to_string(k), slurm_time_text(2 * *limit)).text().c_str());
+      else
+        std::fprintf(stderr, "  resubmit: %s\n", slurm_resubmit_command(script, std::to_string(k)).text().c_str());
     } catch (const ScriptRefused& e) {
       std::fprintf(stderr, "  resubmit: task %d of %s (no shell line: %s)\n", k, script.c_str(), e.what());
     }
@@ -316,6 +398,23 @@ int cmd_merge(const Args& args) {
     out = parent;
   }
   try {
+    // A shard folder of a `battswarm slurm` layout that is absent or empty was never started by its
+    // task: it is left out here and listed below with its resubmit command, not refused. With no
+    // shard left, the slurm folder's own snapshot stands in, so runs.csv lists every run as missing.
+    if (const auto [script, shards] = find_slurm_script(out, dirs); shards > 0) {
+      std::vector<fs::path> present;
+      for (const fs::path& d : dirs) {
+        const fs::path full = fs::absolute(d).lexically_normal();
+        const std::string name = full.filename().string();
+        int k = -1, used = 0;
+        const bool shard_name = std::sscanf(name.c_str(), "shard-%d%n", &k, &used) == 1 && size_t(used) == name.size() &&
+                                k >= 0 && k < shards && full.parent_path() == script.parent_path();
+        const FolderKind kind = folder_kind(d);
+        if (!(shard_name && (kind == FolderKind::Absent || kind == FolderKind::Empty))) present.push_back(d);
+      }
+      if (present.empty() && folder_kind(out) == FolderKind::Batch) present.push_back(out);
+      if (!present.empty()) dirs = present;
+    }
     // every folder must be a batch folder of the same build, batch and resolved configs
     for (const fs::path& d : dirs) check_input(d);
     std::vector<std::string> versions, batches, manifests, digests;

@@ -1,6 +1,11 @@
 // battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]: writes DIR/slurm.sbatch, a
 // job array whose task K runs shard K/N of the batch into DIR/shard-K (docs/cluster.md).
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
+
+#include <spawn.h>
+#include <sys/wait.h>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -10,6 +15,7 @@
 #include "app/batch_spec.h"
 #include "app/commands.h"
 #include "app/folder_lock.h"
+#include "app/slurm_query.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
 
@@ -20,12 +26,6 @@ namespace fs = std::filesystem;
 
 // An error message as one line: paths from the command line may hold line breaks.
 std::string one_line(const std::string& message) { return message_text(message, size_t(1) << 20); }
-
-bool positive_int(const std::string& s, int& out) {
-  if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-  out = std::stoi(s);
-  return out >= 1;
-}
 
 // Bad input found while writing: a one-line error and exit code 2.
 struct SlurmRefused : std::runtime_error {
@@ -125,42 +125,117 @@ void check_layout(const fs::path& out, const Snapshot& snap, const BatchSpec& sp
   }
 }
 
-constexpr char kUsage[] = "usage: battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]\n";
+// The number in environment variable `name`, or 0 when it is unset or not a plain count.
+int env_count(const char* name) {
+  const char* v = std::getenv(name);
+  if (!v || !*v || std::strlen(v) > 6 || std::strspn(v, "0123456789") != std::strlen(v)) return 0;
+  return std::atoi(v);
+}
+
+// `slurm --inside-allocation`: the shards run now, one `srun` step each, spread over the current
+// allocation (what SIERRA does with GNU parallel, for clusters that prefer one big job to an
+// array): as many shards as the allocation has tasks (SLURM_NTASKS), each step on one node with
+// its CPUs, then the merge into the output folder. Steps write exactly the shard folders an array
+// would, from the same snapshot, so a failed step is resumed by running the same command again.
+int run_inside_allocation(const BatchSpec& spec, const std::string& batch_path, const std::string& batch_text,
+                          fs::path out, const SlurmOptions& opts) {
+  if (!std::getenv("SLURM_JOB_ID")) {
+    std::fprintf(stderr, "battswarm slurm: --inside-allocation: not inside a Slurm allocation (no SLURM_JOB_ID; run it "
+                 "under salloc or in an sbatch script)\n");
+    return 2;
+  }
+  const int steps = std::max(1, env_count("SLURM_NTASKS"));
+  const int shards = static_cast<int>(std::min<size_t>(spec.runs.size(), static_cast<size_t>(steps)));
+  const int cpus = opts.cpus.value_or(std::max(1, env_count("SLURM_CPUS_PER_TASK")));
+  if (out.empty()) out = fs::path("out") / fs::path(batch_path).stem();
+  out = fs::absolute(out).lexically_normal();
+  const std::string binary = fs::read_symlink("/proc/self/exe").string();
+  const std::string batch_file = fs::absolute(batch_path).lexically_normal().string();
+  try {
+    const Snapshot snap{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)};
+    check_layout(out, snap, spec, steps);
+    prepare_batch_folder(out, "the output folder of `battswarm slurm`", true);
+    FolderLock lock(out, "slurm");
+    check_layout(out, snap, spec, steps);
+    write_snapshot(out, snap, spec, nullptr, true);
+    for (int k = 0; k < shards; ++k) {
+      prepare_batch_folder(shard_dir(out, k), "a shard folder", true);
+      FolderLock shard_lock(shard_dir(out, k), "slurm");
+      const Shard shard{k, steps};
+      write_snapshot(shard_dir(out, k), snap, spec, &shard, true);
+    }
+  } catch (const SlurmRefused& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    return 1;
+  }
+  std::fprintf(stderr, "slurm %s: %zu runs in %d srun steps of %d CPUs in job %s -> %s\n", spec.name.c_str(),
+               spec.runs.size(), shards, cpus, std::getenv("SLURM_JOB_ID"), out.c_str());
+  std::vector<pid_t> pids;
+  for (int k = 0; k < shards; ++k) {
+    const std::string c = std::to_string(cpus);
+    std::vector<std::string> argv = {"srun", "--exclusive", "--nodes=1", "--ntasks=1", "--cpus-per-task=" + c,
+                                     "--job-name=" + spec.name + "-" + std::to_string(k), binary, "batch", batch_file,
+                                     "-o", shard_dir(out, k).string(), "--shard",
+                                     std::to_string(k) + "/" + std::to_string(steps), "-j", c};
+    std::vector<char*> cargv;
+    for (std::string& s : argv) cargv.push_back(s.data());
+    cargv.push_back(nullptr);
+    pid_t pid = 0;
+    if (const int err = ::posix_spawnp(&pid, "srun", nullptr, nullptr, cargv.data(), environ); err != 0) {
+      std::fprintf(stderr, "battswarm slurm: cannot start srun: %s\n", std::strerror(err));
+      for (pid_t p : pids) ::waitpid(p, nullptr, 0);
+      return 1;
+    }
+    pids.push_back(pid);
+  }
+  int failed_steps = 0;
+  for (pid_t p : pids) {
+    int status = 0;
+    ::waitpid(p, &status, 0);
+    failed_steps += !(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  if (failed_steps > 0)
+    std::fprintf(stderr, "slurm %s: %d of %d steps failed; merging what finished (run the same command again to "
+                 "resume the rest)\n", spec.name.c_str(), failed_steps, shards);
+  Args merge = {"-o", out.string()};
+  for (int k = 0; k < shards; ++k) merge.push_back(shard_dir(out, k).string());
+  return cmd_merge(merge);
+}
+
+constexpr char kUsage[] =
+    "usage: battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T] [cluster options] (battswarm slurm --help)\n";
 
 }  // namespace
 
 int cmd_slurm(const Args& args) {
-  std::string batch_path, time_limit;
+  std::string batch_path;
   fs::path out;
-  int array = 0, cpus = 4;
+  std::vector<size_t> flag_at;  // where each cluster flag starts: applied over the batch's slurm: section
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
+    try {
+      SlurmOptions probe;
+      const size_t at = i;
+      if (read_slurm_flag(args, i, probe)) {
+        flag_at.push_back(at);
+        continue;
+      }
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+      return 2;
+    }
     const bool has_value = i + 1 < args.size() && !args[i + 1].empty();  // "" would mean the default
-    // -j as in `battswarm batch`; --cpus is its older name
-    if ((a == "--array" || a == "--cpus" || a == "-j" || a == "--jobs") && has_value) {
-      int& target = a == "--array" ? array : cpus;
-      if (!positive_int(args[++i], target)) {
-        std::fprintf(stderr, "battswarm slurm: %s: expected an integer >= 1 (got \"%s\")\n", a.c_str(),
-                     one_line(args[i]).c_str());
-        return 2;
-      }
-      if (&target == &cpus && cpus > 1024) {  // batch's -j limit: the task runs `batch -j C`
-        std::fprintf(stderr, "battswarm slurm: %s: expected a number of workers from 1 to 1024 (got %d)\n", a.c_str(), cpus);
-        return 2;
-      }
-    } else if ((a == "-o" || a == "--out") && has_value) {
+    if ((a == "-o" || a == "--out") && has_value) {
       out = args[++i];
-    } else if (a == "--time" && has_value) {
-      time_limit = args[++i];
-      if (!valid_slurm_time(time_limit)) {
-        std::fprintf(stderr,
-                     "battswarm slurm: --time: expected a Slurm time limit, e.g. 90, 2:00:00 or 1-12:00:00 "
-                     "(got \"%s\")\n",
-                     one_line(time_limit).c_str());
-        return 2;
-      }
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s'\n", one_line(a).c_str());
+      std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s' (see battswarm slurm --help)\n",
+                   one_line(a).c_str());
       return 2;
     } else if (batch_path.empty()) {
       batch_path = a;
@@ -169,7 +244,7 @@ int cmd_slurm(const Args& args) {
       return 2;
     }
   }
-  if (batch_path.empty() || array == 0) {
+  if (batch_path.empty()) {
     std::fprintf(stderr, "%s", kUsage);
     return 2;
   }
@@ -196,11 +271,43 @@ int cmd_slurm(const Args& args) {
     std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 1;
   }
+  SlurmOptions opts = spec.slurm;
+  for (size_t at : flag_at) read_slurm_flag(args, at, opts);  // checked above: cannot throw
+  if (opts.inside_allocation) return run_inside_allocation(spec, batch_path, batch_text, out, opts);
+  if (!opts.array) {
+    std::fprintf(stderr, "battswarm slurm: expected --array N (or slurm.array in %s)\n%s", one_line(batch_path).c_str(),
+                 kUsage);
+    return 2;
+  }
+  const int array = *opts.array;
+  const int runs = static_cast<int>(spec.runs.size());
+  const int per_shard = (runs + array - 1) / array;
+  // the cluster's own limits, where its commands answer: a script it would reject or never start
+  // is refused here, not discovered in the queue
+  if (const std::optional<int> max_array = slurm_max_array_size(); max_array && array > *max_array) {
+    std::fprintf(stderr, "battswarm slurm: --array %d: above this cluster's MaxArraySize %d (sbatch would reject the "
+                 "script; use --array %d or less, each task then runs more runs)\n", array, *max_array, *max_array);
+    return 2;
+  }
+  const std::optional<int> node_cpus = slurm_max_node_cpus();
+  int cpus = opts.cpus.value_or(std::max(1, std::min({4, per_shard, node_cpus.value_or(4)})));
+  if (node_cpus && cpus > *node_cpus) {
+    std::fprintf(stderr, "battswarm slurm: -j %d: no node of this cluster has more than %d CPUs (the tasks would pend "
+                 "for ever with Reason=PartitionConfig; use -j %d or less)\n", cpus, *node_cpus, *node_cpus);
+    return 2;
+  }
+  if (array > runs)
+    std::fprintf(stderr, "battswarm slurm: warning: --array %d is above the batch's %d runs: tasks %d-%d have no run and "
+                 "end at once\n", array, runs, runs, array - 1);
+  if (opts.cpus && cpus > per_shard)
+    std::fprintf(stderr, "battswarm slurm: warning: -j %d is above the %d runs of a shard: %d of each task's CPUs stay "
+                 "idle\n", cpus, per_shard, cpus - per_shard);
+  const std::string time_limit = opts.time;
   if (out.empty()) out = fs::path("out") / fs::path(batch_path).stem();
   SlurmScript s;
-  std::string script_text;
+  std::string script_text, merge_text;
   std::vector<ShellWord> merge_words;
-  ShellLine submit, resubmit;
+  ShellLine submit, resubmit, submit_both;
   try {
     // the whole script and every printed line first: a string that cannot go into them is
     // refused before anything is written
@@ -212,18 +319,31 @@ int cmd_slurm(const Args& args) {
     s.runs = spec.runs.size();
     s.tasks = array;
     s.cpus = cpus;
+    s.options = opts;
     const double worst = worst_case_task_seconds(spec, array, cpus);
     char note[160];
     std::snprintf(note, sizeof note, "%s; worst case %.0f s per task at -j %d", time_limit.empty() ? "estimated" : "--time",
                   worst, cpus);
-    s.time_limit = time_limit.empty() ? slurm_time_limit(worst) : time_limit;
+    // the grace signal comes this long before the limit: an estimated limit adds it on top, so
+    // the work still gets its whole estimate; a given limit keeps at least half for the work
+    const double grace = opts.signal_grace_s;
+    s.time_limit = time_limit.empty() ? slurm_time_limit(worst + grace / 2.0) : time_limit;
+    if (const std::optional<long long> minutes = slurm_time_minutes(s.time_limit);
+        minutes && opts.signal_grace_s > 0 && 2.0 * opts.signal_grace_s > *minutes * 60.0) {
+      s.options.signal_grace_s = static_cast<int>(*minutes * 30);
+      std::fprintf(stderr, "battswarm slurm: note: the grace signal comes %d s before the limit (not %d s: half of %s)\n",
+                   s.options.signal_grace_s, opts.signal_grace_s, s.time_limit.c_str());
+    }
     s.time_note = s.time_limit + " (" + note + ")";
     script_text = slurm_script_text(s);
+    if (opts.merge_job) merge_text = slurm_merge_script_text(s);
     const fs::path script = s.out_dir / "slurm.sbatch";
     submit = slurm_submit_command(script);
+    submit_both = slurm_submit_with_merge_command(script, s.out_dir / "merge.sbatch");
     resubmit = slurm_resubmit_command(script, "K");
     const std::string out_what = "the output folder (-o)";
-    merge_words = {shell_word("battswarm", "the program"), shell_word("merge", "the verb"), shell_word("-o", "-o"),
+    // the binary by its path: `battswarm` is seldom on PATH (a build folder)
+    merge_words = {shell_word(s.binary.string(), "the battswarm binary"), shell_word("merge", "the verb"), shell_word("-o", "-o"),
                    shell_word(s.out_dir.string(), out_what)};
     for (int i = 0; i < shards_with_runs(spec, array); ++i) merge_words.push_back(shell_word(shard_dir(s.out_dir, i).string(), out_what));
   } catch (const ScriptRefused& e) {
@@ -251,9 +371,15 @@ int cmd_slurm(const Args& args) {
       write_snapshot(dir, snap, spec, &shard, true);
     }
     write_text_atomic(script, script_text);
+    if (opts.merge_job) write_text_atomic(s.out_dir / "merge.sbatch", merge_text);
     std::printf("wrote %s (%zu runs, %d array tasks, -j %d, time limit %s)\n", script.c_str(), spec.runs.size(), array,
                 cpus, s.time_note.c_str());
-    std::printf("submit:   %s\n", submit.text().c_str());
+    if (opts.merge_job) {
+      std::printf("wrote %s (merge, plot and report, after the array)\n", (s.out_dir / "merge.sbatch").c_str());
+      std::printf("submit:   %s\n", submit_both.text().c_str());
+    } else {
+      std::printf("submit:   %s\n", submit.text().c_str());
+    }
     std::printf("resubmit: %s   # task K alone, after it failed or timed out\n", resubmit.text().c_str());
     std::printf("then:     %s\n", ShellLine::command(merge_words).text().c_str());
   } catch (const SlurmRefused& e) {

@@ -71,9 +71,25 @@ const Verb kVerbs[] = {
      "  --array N         array tasks (shards)\n"
      "  -o, --out DIR     the folder (default: out/<name of BATCH.yaml without .yaml>); its path\n"
      "                    goes into #SBATCH lines: letters, digits and _ . / + , : = - only\n"
-     "  -j, --cpus C      CPUs per task (--cpus-per-task), workers per shard (default 4)\n"
-     "  --time T          the tasks' time limit (default: estimated from the batch's run cost)\n"
-     "Prints the sbatch command, and the one that resubmits a failed task K (docs/cluster.md)."},
+     "  -j, --cpus C      CPUs per task (--cpus-per-task), workers per shard (default: 4, or fewer\n"
+     "                    when a shard has fewer runs or the cluster's largest node fewer CPUs)\n"
+     "  --time T          the tasks' time limit (default: estimated from the batch's run cost at -j C)\n"
+     "Cluster options (also a batch file's slurm: section; flags win), written into the script so that\n"
+     "every resubmit keeps them:\n"
+     "  --partition P  --account A  --qos Q  --mem M  --constraint C  --gres G\n"
+     "  --mail-user U  --mail-type T\n"
+     "  --sbatch \"--opt=value\"   an extra #SBATCH directive (repeatable)\n"
+     "  --setup \"LINE\"           a shell line run before battswarm, e.g. \"module load ode\" (repeatable)\n"
+     "  --max-running N   at most N tasks at once (--array=0-K%N)\n"
+     "  --requeue         let Slurm requeue a task (its shard resumes; logs are appended)\n"
+     "  --signal-grace S  SIGTERM each task S s before its limit, so it stops cleanly (default 120; 0: off)\n"
+     "  --no-merge-job    do not write merge.sbatch (merge, plot and report after the array)\n"
+     "  --inside-allocation  run now, inside salloc or an sbatch job: one srun step per task of the\n"
+     "                    allocation (SLURM_NTASKS), each a shard, then the merge into DIR\n"
+     "Prints the submit line (the array, then merge.sbatch with --dependency=afterany), and the one\n"
+     "that resubmits a failed task K (docs/cluster.md).\n"
+     "Exit: 0 written, 1 environment (a busy or unwritable folder, a full disk), 2 bad input or a\n"
+     "request the cluster cannot take (an array above MaxArraySize, -j above every node's CPUs)."},
     {"plot", battswarm::cmd_plot, "plot DIR [--figure NAME|all] [--format png,svg,pdf]   figures",
      "Figures of a batch folder (fig1 fig2 eta collected; sensitivity when the batch sweeps one key\n"
      "besides method and size; fig1_fidelity when it sweeps swarm.fidelity) or a run folder\n"
@@ -93,6 +109,18 @@ const Verb kVerbs[] = {
      "Exit: 0 done, 1 an output failure (a full disk, an unwritable render folder), 2 bad input (a\n"
      "trajectory cut short or damaged, or not the config's), 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP\n"
      "(nothing replaced, no temporary file left)."},
+    {"view", battswarm::cmd_view, "view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST]   browser replay",
+     "Writes one self-contained HTML page (default RUN_DIR/view.html) that replays a recorded run\n"
+     "(its trajectory.bin, timeseries.csv, rounds.csv) in a browser, offline: 3D arena, timeline,\n"
+     "chart, robot inspection (docs/view.md).\n"
+     "  BATCH_DIR --where KEY=VALUE,...   the one finished run of a batch with these manifest values\n"
+     "  -o, --out FILE    the page\n"
+     "  --stride S        seconds between the page's samples (default: every recorded sample)\n"
+     "  --window A:B      only the samples from A to B seconds\n"
+     "  --robots LIST     only these robots, e.g. 0-15,40\n"
+     "  --max-mb N        the page's size limit (default 20): over it, a coarser stride, said on stderr\n"
+     "Exit: 0 done, 1 an output failure or a build without three.js, 2 bad input (a trajectory cut\n"
+     "short or damaged, a bad CSV, a bad option)."},
 };
 
 void usage(FILE* out) {

@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <utility>
 
 #include "app/batch_files.h"
 #include "battswarm_libs.h"
+#include "battswarm_three.h"
 #include "battswarm_version.h"
 
 namespace battswarm {
@@ -60,6 +62,19 @@ std::string provenance_json(const Provenance& p) {
   j += "\n  },\n";
   j += "  \"compiler\": \"" BATTSWARM_COMPILER "\",\n";
   j += "  \"host\": \"" + json_escape(host_name()) + "\",\n";
+  // inside a Slurm job: which job and array task made it (a requeued task counts its restarts)
+  if (const char* job = std::getenv("SLURM_JOB_ID"); job && *job) {
+    j += "  \"slurm\": {";
+    bool first_id = true;
+    for (const auto& [key, var] : {std::pair{"job_id", "SLURM_JOB_ID"}, {"array_job_id", "SLURM_ARRAY_JOB_ID"},
+                                   {"array_task_id", "SLURM_ARRAY_TASK_ID"}, {"restart_count", "SLURM_RESTART_COUNT"},
+                                   {"cluster", "SLURM_CLUSTER_NAME"}, {"node", "SLURMD_NODENAME"}})
+      if (const char* v = std::getenv(var); v && *v) {
+        j += std::string(first_id ? "" : ",") + "\n    \"" + key + "\": \"" + json_escape(v) + "\"";
+        first_id = false;
+      }
+    j += "\n  },\n";
+  }
   j += "  \"command\": [";
   for (size_t i = 0; i < p.command.size(); ++i)
     j += (i ? ", \"" : "\"") + json_escape(p.command[i]) + "\"";
@@ -107,6 +122,8 @@ std::string version_text() {
   t += std::string("git commit ") + BATTSWARM_GIT_COMMIT + (BATTSWARM_GIT_DIRTY ? " (with uncommitted changes)" : "") + "\n";
   t += "compiler " BATTSWARM_COMPILER "\n";
   for (const auto& [name, version] : kLibraries) t += std::string(name) + " " + version + "\n";
+  // not in kLibraries: the viewer's page changes no run output, so batches need not match on it
+  t += std::string("three.js ") + (*BATTSWARM_THREE_VERSION ? BATTSWARM_THREE_VERSION " (battswarm view)" : "none (built without npm: battswarm view unavailable)") + "\n";
   return t;
 }
 
