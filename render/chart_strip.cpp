@@ -336,7 +336,7 @@ void ChartStrip::draw(double time_s, cv::Mat& out) {
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   // a curve up to time_s (and its run's end), at most about one point per pixel
   const auto curve = [&](const Impl::Box& b, const std::vector<double>& ts, const std::vector<double>& vs,
-                         const RunSeries& r, double width, int style, bool hold = false) {
+                         const RunSeries& r, double width, int style, bool head, bool hold = false) {
     const size_t n = upto(ts, time_s);
     if (n == 0) return;
     const size_t every = std::max<size_t>(1, size_t(double(ts.size()) / std::max(1.0, b.w)));
@@ -350,15 +350,15 @@ void ChartStrip::draw(double time_s, cv::Mat& out) {
     dash(cr, style, width);
     cairo_stroke(cr);
     dash(cr, 0, 1);
-    if (style == r.dash) {
+    if (head) {
       marker(cr, r.dash, m.px(b, ts[n - 1]), m.py(b, vs[n - 1]), 3.2 * k);
       cairo_fill(cr);
     }
   };
   for (const RunSeries& r : runs_) {
     const double lw = std::max(1.6, 2.0 * k);  // px, a run's curve
-    curve(m.plot[0], r.t, r.r, r, lw, r.dash);
-    curve(m.plot[2], r.energy_t, r.energy, r, lw, r.dash);
+    curve(m.plot[0], r.t, r.r, r, lw, r.dash, true);
+    curve(m.plot[2], r.energy_t, r.energy, r, lw, r.dash, true);
     // battery (thick), E^U (thin dashed), E^L (thin), clipped to the plot
     cairo_save(cr);
     cairo_rectangle(cr, m.plot[3].x, m.plot[3].y, m.plot[3].w, m.plot[3].h);
@@ -369,9 +369,9 @@ void ChartStrip::draw(double time_s, cv::Mat& out) {
       el_ts.push_back(r.el_t[i]);
       el_vs.push_back(r.el[i]);
     }
-    curve(m.plot[3], el_ts, el_vs, r, 0.9 * k, -1, true);
-    curve(m.plot[3], r.t, r.eu, r, 0.9 * k, 1 + 4 * 1);  // style 1: dashed (never the marker)
-    curve(m.plot[3], r.t, r.battery, r, lw, r.dash);
+    curve(m.plot[3], el_ts, el_vs, r, 0.9 * k, 0, false, true);  // E^L: thin solid
+    curve(m.plot[3], r.t, r.eu, r, 0.9 * k, 1, false);           // E^U: thin dashed
+    curve(m.plot[3], r.t, r.battery, r, lw, r.dash, true);
     cairo_restore(cr);
   }
   // robots per state: one row per run, stacked areas, searching at the bottom

@@ -98,7 +98,7 @@ std::string Compositor::size_warning() const {
   return out;
 }
 
-void Compositor::draw_view(size_t i, double time_s, const Snapshot& snap, bool ended) {
+void Compositor::draw_view(size_t i, const Snapshot& snap, bool ended) {
   const PanelSpec& p = panels_[i];
   const cv::Rect& v = layout_.view[i];
   cv::Mat roi = frame_(v);
@@ -186,7 +186,6 @@ void Compositor::draw_view(size_t i, double time_s, const Snapshot& snap, bool e
     cv::putText(roi, buf, at, kFont, fs, {255, 255, 255}, th, cv::LINE_AA);
     roi.copyTo(frozen_[i]);
   }
-  (void)time_s;
 }
 
 const cv::Mat& Compositor::draw(double time_s, const std::vector<const Snapshot*>& snaps, const std::vector<bool>& ended) {
@@ -196,7 +195,7 @@ const cv::Mat& Compositor::draw(double time_s, const std::vector<const Snapshot*
     const PanelSpec& p = panels_[i];
     const Snapshot& s = *snaps[i];
     if (many) cv::rectangle(frame_, layout_.panel[i], bgr(p.color), std::max(2, int(std::lround(0.004 * opt_.height))));
-    draw_view(i, time_s, s, ended[i]);
+    draw_view(i, s, ended[i]);
     // header: the label and the clock on line 1, the numbers on line 2, shrunk to fit
     const cv::Rect& h = layout_.header[i];
     const int pad = int(h.height * 0.22);

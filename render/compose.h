@@ -79,7 +79,7 @@ class Compositor {
     std::deque<std::pair<double, std::vector<Eigen::Vector2f>>> samples;  // (time, robot xy)
     std::deque<std::vector<RobotState>> states;
   };
-  void draw_view(size_t i, double time_s, const Snapshot& snap, bool ended);
+  void draw_view(size_t i, const Snapshot& snap, bool ended);
 
   std::vector<PanelSpec> panels_;
   ComposeOptions opt_;
