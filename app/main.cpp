@@ -101,9 +101,12 @@ const Verb kVerbs[] = {
      "the measured numbers (docs/analysis.md), with a fidelity comparison when the batch sweeps\n"
      "swarm.fidelity. Several batch folders, or a folder of batch folders, make one study report\n"
      "(study.md in their parent folder, or FILE with -o)."},
-    {"render", battswarm::cmd_render, "render RUN_DIR [camera=...] [key=value ...]   re-render a run",
-     "Renders a recorded run (its trajectory.bin) again, without simulating: video and stills.\n"
-     "The new files replace an earlier render only once all of them are whole.\n"
+    {"render", battswarm::cmd_render, "render RUN_DIR... | BATCH_DIR --where K=V,... --by KEY [-o FILE.mp4] [--force] [key=value ...]   re-render 1-4 runs side by side",
+     "Renders recorded runs (their trajectory.bin) again, without simulating: 1-4 panels on one\n"
+     "clock with a chart strip under them (docs/render.md). Writes RUN_DIR/render_<camera>.mp4, or\n"
+     "-o FILE.mp4; never replaces a video unless --force; files move into place only when whole.\n"
+     "  from=S to=S speed=X           time window; simulated seconds per video second\n"
+     "  crf=N strip=BOOL trail_s=S    H.264 quality (0-51); the chart strip; trail length\n"
      "  camera=top|overview|follow   the camera\n"
      "  key=value                    render.* overrides (render.dir, render.width, ...)\n"
      "Exit: 0 done, 1 an output failure (a full disk, an unwritable render folder), 2 bad input (a\n"
