@@ -358,7 +358,7 @@ TEST_F(Faults, AFullDiskFailsAPlotOrReportAndLeavesTheEarlierFiles) {
 }
 
 TEST_F(Faults, AVideoCutShortByAFullDiskFailsTheRun) {
-  // OpenCV's writer does not report write errors: the run reads the video back
+  // the encoder's write fails (and the run reads the video back too)
   Tmpfs disk(dir / "disk", "size=60k");
   if (!disk.mounted()) GTEST_SKIP() << disk.reason;
   const Result r = run_battswarm(run_args("disk/v", {"stop.time_limit_s=120", "output.timeseries=false",
@@ -367,8 +367,7 @@ TEST_F(Faults, AVideoCutShortByAFullDiskFailsTheRun) {
                                  dir.path());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-  EXPECT_NE(r.output.find("/video.mp4: the video is incomplete (601 frames written, unreadable; disk full?)"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("/video.mp4: cannot write the video"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "disk/v"));
   EXPECT_EQ(temp_files(dir / "disk"), std::vector<std::string>{});
@@ -417,11 +416,19 @@ TEST_F(Faults, ABadTrajectoryFailsARenderAndLeavesTheEarlierOneAsItWas) {
     EXPECT_TRUE(tree_files(dir / "tr2", {}) == before) << "the earlier video and still must stay as they were";
     EXPECT_EQ(temp_files(dir / "tr2"), std::vector<std::string>{});
   }
-  // a good trajectory replaces them: the whole video, both stills, no temporaries left
+  // a good trajectory renders beside the run's video (never replacing it) and replaces the
+  // stills: the whole video, both stills, no temporaries left
   const Result ok = run_battswarm({"render", "tr", "width=320", "height=240", "frames_at_s=[5,10]"}, dir.path());
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
-  EXPECT_EQ(ok.output, "tr/video.mp4: 41 frames from 41 samples (overview, 320x240, 30 fps)\ntr: 2 stills\n");
-  cv::VideoCapture v((dir / "tr/video.mp4").string(), cv::CAP_FFMPEG);
+  // (at 320x240 the robots are too small to read: said once, after the render)
+  EXPECT_EQ(ok.output.rfind("battswarm render: warning: robots are ", 0), 0u) << ok.output;
+  EXPECT_NE(ok.output.find(" px across in a 320x150 panel (overview camera), below 6 px their states are hard to see: give "
+                           "a larger width/height, camera=top or fewer panels\n"
+                           "tr/render_overview.mp4: 41 frames from 41 samples (overview, 320x240, 30 fps)\ntr: 2 stills\n"),
+            std::string::npos)
+      << ok.output;
+  EXPECT_EQ(video_frames(dir / "tr/video.mp4"), 41);
+  cv::VideoCapture v((dir / "tr/render_overview.mp4").string(), cv::CAP_FFMPEG);
   EXPECT_EQ(int(v.get(cv::CAP_PROP_FRAME_COUNT)), 41);
   EXPECT_EQ(int(v.get(cv::CAP_PROP_FRAME_WIDTH)), 320);
   EXPECT_EQ(cv::imread((dir / "tr/frame_000005.00.png").string()).cols, 320);
@@ -437,9 +444,9 @@ TEST_F(Faults, ARenderCutShortByAFullDiskFailsAndLeavesTheEarlierOneAsItWas) {
   const auto before = tree_files(dir / "disk/tr", {});
   fill_until(dir / "disk", 8 * 1024);
   // 41 frames at 640x480 need far more than the 8 kB left; without stills the video is what
-  // fails (read back: OpenCV reports no write error), with the still at 5 s the PNG does first
+  // fails (the encoder's write), with the still at 5 s the PNG does first
   const std::pair<std::string, std::string> cases[] = {
-      {"frames_at_s=[]", "battswarm render: disk/tr/video.mp4: the video is incomplete (41 frames written, "},
+      {"frames_at_s=[]", "battswarm render: disk/tr/render_overview.mp4: cannot write the video"},
       {"frames_at_s=[5]", "battswarm render: disk/tr/frame_000005.00.png: cannot write PNG (disk full?)"}};
   for (const auto& [stills, says] : cases) {
     SCOPED_TRACE(stills);
