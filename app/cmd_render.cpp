@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "app/batch_select.h"
+#include "sim/nearest_name.h"
 #include "app/commands.h"
 #include "app/stop_signals.h"
 #include "render/chart_strip.h"
@@ -34,15 +35,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+const std::vector<std::string> kRenderKeys = {"video", "camera", "follow_robot", "width", "height", "fps",
+                                              "stride_s", "frames_at_s", "battery_bars", "msaa", "dir"};
+// render's own keys (parse_control), for the did-you-mean list
+const std::vector<std::string> kControlKeys = {"from", "to", "speed", "crf", "trail_s", "strip"};
+
 // "camera=top" -> "render.camera=top" for every key of the render section.
 std::string expand_shorthand(const std::string& arg) {
-  static const char* const kRenderKeys[] = {"video", "camera", "follow_robot", "width", "height",
-                                            "fps", "stride_s", "frames_at_s", "battery_bars",
-                                            "msaa", "dir"};
   const size_t eq = arg.find('=');
   if (eq == std::string::npos) return arg;
   const std::string key = arg.substr(0, eq);
-  for (const char* k : kRenderKeys)
+  for (const std::string& k : kRenderKeys)
     if (key == k) return "render." + arg;
   return arg;
 }
@@ -209,11 +212,23 @@ int cmd_render(const Args& args) {
         (a == "--by" ? by : where) = args[++i];
         (a == "--by" ? by_given : where_given) = true;
       } else if (!a.empty() && a[0] == '-') {
-        std::fprintf(stderr, "battswarm render: unknown option '%s'\n", a.c_str());
+        std::fprintf(stderr, "battswarm render: unknown option '%s'%s\n", a.c_str(), option_hint("render", a).c_str());
         return usage();
       } else if (a.find('=') == std::string::npos) {
         run_dirs.push_back(a);
       } else if (!parse_control(a, ctl)) {
+        // the trajectory was recorded under the run's own config: only how it is drawn may change
+        if (const std::string o = expand_shorthand(a); o.rfind("render.", 0) != 0) {
+          std::vector<std::string> near = kControlKeys;
+          for (const std::string& k : kRenderKeys) near.push_back(k);
+          throw RenderRefused(message_text(a.substr(0, a.find('=')), 200) +
+                              ": only render keys may change at render time (the run was recorded with its own " +
+                              "config; expected render.KEY or one of " + [&] {
+                                std::string s;
+                                for (const std::string& k : near) s += (s.empty() ? "" : ", ") + k;
+                                return s;
+                              }() + ")" + did_you_mean(a.substr(0, a.find('=')), near));
+        }
         overrides.push_back(expand_shorthand(a));
         video_given = video_given || overrides.back().rfind("render.video=", 0) == 0;
       }

@@ -58,6 +58,26 @@ TEST(CliHints, EachMisspellingGetsTheNearestName) {
   EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << far.output;
 }
 
+TEST(CliHints, RenderTakesOnlyRenderKeys) {
+  TempDir dir;
+  ASSERT_EQ(run_battswarm({"run", std::string(BATTSWARM_SOURCE_DIR) + "/configs/paper.yaml", "-o", "run", "--quiet",
+                           "swarm.size=2", "stop.time_limit_s=5", "output.trajectory=true"},
+                          dir.path())
+                .exit_code,
+            0);
+  // a key of the run's config would draw a world the robots never saw: refused, nothing written
+  const Result arena = run_battswarm({"render", "run", "arena.size_x=20", "arena.nest_center.x=15"}, dir.path());
+  EXPECT_EQ(arena.exit_code, 2) << arena.output;
+  EXPECT_NE(arena.output.find("battswarm render: arena.size_x: only render keys may change at render time"),
+            std::string::npos)
+      << arena.output;
+  const Result typo = run_battswarm({"render", "run", "widht=640"}, dir.path());
+  EXPECT_EQ(typo.exit_code, 2) << typo.output;
+  EXPECT_NE(typo.output.find("; did you mean width?"), std::string::npos) << typo.output;
+  EXPECT_EQ(std::count(typo.output.begin(), typo.output.end(), '\n'), 1) << typo.output;
+  EXPECT_FALSE(fs::exists(dir / "run" / "render_overview.mp4"));
+}
+
 TEST(CliHints, AFileGivenToTheWrongVerbNamesTheRightOne) {
   TempDir dir;
   const std::string quick = std::string(BATTSWARM_SOURCE_DIR) + "/configs/quick.yaml";

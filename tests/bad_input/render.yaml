@@ -45,18 +45,24 @@ cases:
     unchanged: []
     run: [render, r, width=64, height=64]
     message: "r/trajectory.bin: header at byte 8: format version 1, written by an older battswarm without an end record"
+  # only render keys may change at render time: a key of the run's config would draw a world the
+  # recording does not hold (the reader's own checks of a config against its trajectory are in
+  # tests/render/trajectory_test.cpp and tests/app/render_faults_test.cpp)
   - name: render_swarm_size_not_the_runs
     run: [render, r, swarm.size=8, width=64, height=64]
-    message: "battswarm render: r/trajectory.bin: header at byte 12: swarm size 4 does not match the config (got swarm.size 8, expected 4, the size of the recorded run)"
+    message: "battswarm render: swarm.size: only render keys may change at render time (the run was recorded with its own config; expected render.KEY or one of from, to,"
   - name: render_method_not_the_runs
     run: [render, r, method=null, width=64, height=64]
-    message: "header at byte 26: method \"baseline\" does not match the config (got method null, expected baseline"
+    message: "battswarm render: method: only render keys may change at render time"
   - name: render_tick_length_not_the_runs
     run: [render, r, physics.control_hz=10, width=64, height=64]
-    message: "r/trajectory.bin: record 1 at byte 515: time does not match the tick (got 0.6000000000000001 s at tick 3, expected 0.30000000000000004 s at the config's 10 Hz)"
-  - name: render_still_after_the_recording  # the config allows it, the recording ends at 10 s
-    run: [render, r, stop.time_limit_s=100, "frames_at_s=[5, 50]", width=64, height=64]
-    message: "battswarm render: render.frames_at_s[1]: a still after the end of the recording (got 50 s, expected <= 10 s, the last sample of r/trajectory.bin); nothing rendered (r left as it was)"
+    message: "battswarm render: physics.control_hz: only render keys may change at render time"
+  - name: render_arena_not_the_runs
+    run: [render, r, arena.size_x=20, arena.nest_center.x=15, width=64, height=64]
+    message: "battswarm render: arena.size_x: only render keys may change at render time"
+  - name: render_key_misspelt
+    run: [render, r, widht=64]
+    message: "; did you mean width?"
   - name: render_unwritable_folder
     dirs: [r/ro]
     mode: {r/ro: "555"}
