@@ -39,7 +39,10 @@ if(BATTSWARM_SANITIZE)
                          -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(battswarm_flags INTERFACE -fsanitize=address,undefined)
 endif()
-target_include_directories(battswarm_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(battswarm_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
+                           ${PROJECT_BINARY_DIR}/generated)
+# the plugin interface, for plugins built out of tree (docs/extending.md)
+install(FILES include/battswarm/plugin.h DESTINATION include/battswarm)
 
 # Library versions for provenance, read once at configure time.
 set(BATTSWARM_LIB_VERSIONS "")

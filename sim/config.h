@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace battswarm {
@@ -168,10 +169,36 @@ struct RenderConfig {
   std::string dir = "";               // folder for frames/video; "" = the run's output folder
 };
 
+// A method from a plugin (docs/extending.md): `method: {plugin: PATH, name: NAME, params: {..}}`.
+struct MethodPlugin {
+  std::string path;    // absolute path of the shared library
+  std::string sha256;  // of the library's bytes as loaded; part of the resolved config
+  std::vector<std::pair<std::string, double>> params;  // every declared parameter, in its order
+  bool operator==(const MethodPlugin&) const = default;
+};
+
+// The method's name (what summary.csv, runs.csv and the analysis group by), and for a plugin
+// method where it comes from. A string, so the many readers of the name stay as they are;
+// assigning a name makes it a built-in again.
+struct MethodName : std::string {
+  MethodName() = default;
+  MethodName(const char* s) : std::string(s) {}
+  MethodName(const std::string& s) : std::string(s) {}
+  MethodName& operator=(const std::string& s) {
+    std::string::operator=(s);
+    plugin = {};
+    return *this;
+  }
+  MethodName& operator=(const char* s) { return *this = std::string(s); }
+  bool is_plugin() const { return !plugin.path.empty(); }
+  MethodPlugin plugin;  // path empty: a built-in method
+};
+
 struct RunConfig {
   uint64_t seed = 0;
-  // baseline | well | ill | null | labella | liu | labella+null | liu+null | random_walk
-  std::string method = "baseline";
+  // baseline | well | ill | null | labella | liu | labella+null | liu+null | random_walk, or a
+  // plugin's method as a mapping {plugin, name, params}
+  MethodName method = "baseline";
   ArenaConfig arena;
   ResourcesConfig resources;
   SwarmConfig swarm;

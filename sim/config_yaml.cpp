@@ -7,6 +7,7 @@
 #include <yaml-cpp/parser.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -25,9 +26,12 @@
 #include <unistd.h>
 
 #include "sim/placement.h"
+#include "sim/plugin.h"
 
 namespace battswarm {
 namespace {
+
+const std::string kParamsPrefix = "method.params.";
 
 std::string join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
@@ -96,6 +100,31 @@ std::string value_text(const std::string& v) { return yaml_quote(v); }
 std::string value_text(const Vec2& v) {
   return "{x: " + format_double(v.x) + ", y: " + format_double(v.y) + "}";
 }
+std::string param_text(const bsw_param& p, double v) {
+  if (p.type == BSW_BOOL) return v != 0 ? "true" : "false";
+  if (p.type == BSW_INTEGER) return std::to_string(static_cast<long long>(v));
+  return format_double(v);
+}
+// A plugin's parameter declarations, found again from its loaded table (the config keeps values).
+const bsw_param* declared_param(const MethodName& m, const std::string& name) {
+  const PluginMethod pm = find_plugin_method(load_plugin(m.plugin.path), m);
+  for (int i = 0; i < pm.param_count; ++i)
+    if (name == pm.params[i].name) return &pm.params[i];
+  return nullptr;
+}
+std::string params_text(const MethodName& m) {
+  std::string out;
+  for (const auto& [name, value] : m.plugin.params) {
+    const bsw_param* p = declared_param(m, name);
+    out += (out.empty() ? "" : ", ") + name + ": " + (p ? param_text(*p, value) : format_double(value));
+  }
+  return "{" + out + "}";
+}
+std::string value_text(const MethodName& v) {
+  if (!v.is_plugin()) return yaml_quote(v);
+  return "{plugin: " + yaml_quote(v.plugin.path) + ", sha256: " + v.plugin.sha256 + ", name: " + yaml_quote(v) +
+         ", params: " + params_text(v) + "}";
+}
 std::string value_text(const std::vector<double>& v) {
   std::string out = "[";
   for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format_double(v[i]);
@@ -108,6 +137,7 @@ template <class T> std::string type_text() {
   if constexpr (std::is_same_v<T, double>) return "number";
   if constexpr (std::is_same_v<T, bool>) return "bool";
   if constexpr (std::is_same_v<T, std::string>) return "string";
+  if constexpr (std::is_same_v<T, MethodName>) return "name or plugin mapping";
   if constexpr (std::is_same_v<T, Vec2>) return "x/y mapping";
   if constexpr (std::is_same_v<T, std::vector<double>>) return "list of numbers";
   return "?";
@@ -242,6 +272,98 @@ struct Reader {
       i += len;
     }
     mark(n, path);
+  }
+  // A built-in's name, or a plugin's method: {plugin: PATH, name: NAME, params: {..}, sha256: HEX}.
+  // PATH is relative to the file that names it; every declared parameter is checked here and
+  // the ones left out take their defaults.
+  void read(const YAML::Node& n, const std::string& path, MethodName& v, const Range& r) {
+    if (!n.IsMap()) {
+      std::string name;
+      read(n, path, name, r);
+      v = name;
+      return;
+    }
+    std::map<std::string, YamlEntry> e;
+    for (const YamlEntry& x : mapping_entries(doc, n, path)) {
+      static const std::vector<std::string> keys = {"plugin", "name", "params", "sha256"};
+      if (std::find(keys.begin(), keys.end(), x.key) == keys.end())
+        config_fail(doc.pos(x.key_node), join(path, x.key), "unknown key (expected one of " + join_list(keys) + ")");
+      e[x.key] = x;
+    }
+    for (const char* required : {"plugin", "name"})
+      if (!e.count(required))
+        config_fail(where(n), join(path, required), "missing (expected method: {plugin: lib.so, name: NAME, params: {...}})");
+    std::string lib, name;
+    read(e["plugin"].value, join(path, "plugin"), lib, r);
+    read(e["name"].value, join(path, "name"), name, r);
+    namespace fs = std::filesystem;
+    // a file's own folder anchors a relative path; an override's is the working folder
+    fs::path file = lib;
+    const bool from_file = doc.source().empty() || doc.source()[0] != '<';
+    if (file.is_relative() && from_file) file = fs::path(doc.source()).parent_path() / file;
+    std::error_code ec;
+    const fs::path abs = fs::absolute(file, ec).lexically_normal();
+    const SourcePos lib_pos = doc.pos(e["plugin"].value);
+    const LoadedPlugin* loaded = nullptr;
+    try {
+      loaded = &load_plugin(abs.string());
+    } catch (const PluginError& err) {
+      config_fail(lib_pos, join(path, "plugin"), std::string(err.what()) + " (got " + message_text(abs.string()) + ")");
+    }
+    if (e.count("sha256")) {
+      std::string want;
+      read(e["sha256"].value, join(path, "sha256"), want, r);
+      if (want != loaded->sha256)
+        config_fail(doc.pos(e["sha256"].value), join(path, "sha256"),
+                    "the plugin binary changed since this config was resolved (got " + loaded->sha256 + " for " +
+                        message_text(abs.string()) + ", expected " + message_text(want) + ")");
+    }
+    const PluginMethod pm = find_plugin_method(*loaded, name);
+    if (!pm.plugin)
+      config_fail(doc.pos(e["name"].value), join(path, "name"),
+                  "no such method in the plugin (got \"" + message_text(name) + "\", expected one of " +
+                      join_list(plugin_method_names(*loaded)) + ")");
+    if (std::find(method_names().begin(), method_names().end(), name) != method_names().end())
+      config_fail(doc.pos(e["name"].value), join(path, "name"),
+                  "a built-in method's name (got \"" + message_text(name) + "\", expected a name of its own)");
+    MethodName out = name;
+    out.plugin.path = abs.string();
+    out.plugin.sha256 = loaded->sha256;
+    for (int i = 0; i < pm.param_count; ++i) out.plugin.params.push_back({pm.params[i].name, pm.params[i].deflt});
+    v = out;
+    mark(n, path);
+    if (e.count("params")) {
+      const YAML::Node& pn = e["params"].value;
+      const std::string ppath = join(path, "params");
+      if (!pn.IsMap()) bad(pn, ppath, "a mapping of the plugin's parameters");
+      for (const YamlEntry& x : mapping_entries(doc, pn, ppath)) read_param(x.value, v, x.key, doc.pos(x.key_node));
+    }
+  }
+  // One declared parameter of a plugin method, by its declared type and range.
+  void read_param(const YAML::Node& n, MethodName& m, const std::string& key, const SourcePos& key_pos) {
+    const std::string path = "method.params." + key;
+    const bsw_param* p = declared_param(m, key);
+    if (!p) {
+      std::vector<std::string> names;
+      for (const auto& kv : m.plugin.params) names.push_back(kv.first);
+      config_fail(key_pos, path, names.empty() ? "unknown key (the method declares no parameters)"
+                                               : "unknown key (expected one of " + join_list(names) + ")");
+    }
+    double value = 0;
+    if (p->type == BSW_BOOL) {
+      bool b = false;
+      read(n, path, b, kAny);
+      value = b ? 1 : 0;
+    } else if (p->type == BSW_INTEGER) {
+      int i = 0;
+      read(n, path, i, Range{p->min, p->max});
+      value = i;
+    } else {
+      value = number(n, path, Range{p->min, p->max});
+      mark(n, path);
+    }
+    for (auto& kv : m.plugin.params)
+      if (kv.first == key) kv.second = value;
   }
   void read(const YAML::Node& n, const std::string& path, Vec2& v, const Range&) {
     if (!n.IsMap()) bad(n, path, "a mapping {x: .., y: ..}");
@@ -804,7 +926,33 @@ bool is_config_key(const std::string& path) {
   return false;
 }
 
+bool is_method_param_key(const RunConfig& config, const std::string& path) {
+  return config.method.is_plugin() && path.rfind(kParamsPrefix, 0) == 0 && path.size() > kParamsPrefix.size();
+}
+
+std::vector<ConfigKey> method_param_keys(const RunConfig& config) {
+  std::vector<ConfigKey> out;
+  if (!config.method.is_plugin()) return out;
+  const PluginMethod pm = find_plugin_method(load_plugin(config.method.plugin.path), config.method);
+  for (int i = 0; i < pm.param_count; ++i) {
+    const bsw_param& p = pm.params[i];
+    const char* type = p.type == BSW_BOOL ? "bool" : p.type == BSW_INTEGER ? "integer" : "number";
+    const std::string range = p.type == BSW_BOOL ? "" : range_text(Range{p.min, p.max});
+    out.push_back({kParamsPrefix + p.name, type, param_text(p, p.deflt), range, false});
+  }
+  return out;
+}
+
 std::string dump_value(const RunConfig& config, const std::string& key_path) {
+  if (is_method_param_key(config, key_path)) {
+    const std::string name = key_path.substr(kParamsPrefix.size());
+    for (const auto& [k, v] : config.method.plugin.params)
+      if (k == name) {
+        const bsw_param* p = declared_param(config.method, k);
+        return p ? param_text(*p, v) : format_double(v);
+      }
+    throw std::logic_error("dump_value: no key " + key_path);
+  }
   RunConfig c = config;
   ValueTextAction a;
   if (!visit_path(c, key_path, a)) throw std::logic_error("dump_value: no key " + key_path);
@@ -846,6 +994,12 @@ void ConfigBuilder::apply_mapping(const YamlDoc& doc, const YAML::Node& mapping,
 
 void ConfigBuilder::set(const std::string& key_path, const YamlDoc& doc, const YAML::Node& value,
                         const SourcePos& key_pos) {
+  if (is_method_param_key(config, key_path)) {  // method.params.NAME of a plugin method
+    Reader rd{*this, doc};
+    rd.key_mark = std::nullopt;
+    rd.read_param(value, config.method, key_path.substr(kParamsPrefix.size()), key_pos);
+    return;
+  }
   if (!is_config_key(key_path)) {
     // name the keys one level up, so a typo shows its neighbours: the longest known prefix,
     // looked for only among prefixes as short as a key (a path of 10^5 dots stays linear)
@@ -934,7 +1088,7 @@ void ConfigBuilder::validate() const {
   RangeVisitor rv{*this, ""};
   visit_fields(rv, copy);
 
-  check_name(*this, "method", c.method, method_names());
+  if (!c.method.is_plugin()) check_name(*this, "method", c.method, method_names());
   check_name(*this, "resources.distribution", c.resources.distribution,
              {"single_source", "uniform", "clusters", "powerlaw"});
   check_name(*this, "swarm.placement", c.swarm.placement, {"nest", "scatter"});

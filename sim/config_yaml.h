@@ -118,6 +118,10 @@ struct ConfigKey {
   bool is_section = false;
 };
 const std::vector<ConfigKey>& config_keys();
+// A plugin method's declared parameters as keys (method.params.NAME), for `show --keys CONFIG`.
+std::vector<ConfigKey> method_param_keys(const RunConfig& config);
+// Whether path is method.params.NAME and the config's method is a plugin (NAME is checked on set).
+bool is_method_param_key(const RunConfig& config, const std::string& path);
 bool is_config_key(const std::string& path);  // a leaf or a section path
 
 // A config assembled in layers (a file, inline mappings, single values), remembering where

@@ -1,37 +1,22 @@
-// The forager: one finite state machine for every method (ARGoS footbot_foraging style: enum
-// state + switch). Searching -> Collecting -> Retreating -> Charging, then a new round, Resting
-// (Labella) or Retired (endgames); Lost at an empty battery outside the nest.
+// The forager: one finite state machine for every battery policy (ARGoS footbot_foraging style:
+// enum state + switch). Searching -> Collecting -> Retreating -> Charging, then a new round,
+// Resting (a policy's rest rule, Labella) or Retired (endgames); Lost at an empty battery outside
+// the nest. What differs between methods is the policy's decision (sim/methods/*.cpp), taken at
+// the start and at the end of every round.
 #include "sim/controller.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/adaptive_battery.h"
 #include "sim/labella_liu.h"
+#include "sim/method.h"
 #include "sim/motion.h"
+#include "sim/plugin.h"
 
 namespace battswarm {
 
 namespace {
-
-struct MethodEntry {
-  Method method;
-  const char* name;
-};
-constexpr MethodEntry kMethods[] = {
-    {Method::Baseline, "baseline"},     {Method::Well, "well"},
-    {Method::Ill, "ill"},               {Method::Null, "null"},
-    {Method::Labella, "labella"},       {Method::Liu, "liu"},
-    {Method::LabellaNull, "labella+null"}, {Method::LiuNull, "liu+null"},
-    {Method::RandomWalk, "random_walk"},
-};
-
-Endgame endgame_of(Method m) {
-  if (m == Method::Well) return Endgame::Well;
-  if (m == Method::Ill) return Endgame::Ill;
-  return Endgame::Null;  // null, labella+null, liu+null
-}
 
 int64_t to_ticks(double seconds, double dt) { return std::llround(seconds / dt); }
 
@@ -43,6 +28,61 @@ void set_wheels(Action& a, const Wheels& w) {
 bool out_on_a_round(RobotState s) {
   return s == RobotState::Searching || s == RobotState::Collecting ||
          s == RobotState::Retreating;
+}
+
+// "reaches" comparisons tolerate rounding in sums such as 0.7 + 0.3 (as adaptive_battery.cpp)
+constexpr double kReach = 1e-12;
+
+// The policy's call, with the decision pre-filled from the robot's current values; round is
+// null for the start. A failure, a throw or a value out of bounds is the method's fault.
+bsw_decision decide(const ControllerParams& p, ControllerState& s, int64_t tick, Rng& rng,
+                    const bsw_round* round) {
+  const bsw_policy& pol = *p.method->policy;
+  bsw_decision d{s.EL, s.C, s.eee ? 1 : 0, 0, double(s.nest_delay) * p.dt, s.Ts_s, s.rest ? 1 : 0, s.P};
+  char error[256] = "";
+  const bsw_context ctx{s.robot, p.config.swarm.size, tick, p.dt, p.config.energy.nest_delay_s,
+                        p.method_params.data(), p.method->plugin ? nullptr : &p.config, error, sizeof error};
+  bsw_rng abi = abi_rng(rng);
+  int rc = 0;
+  {
+    const PluginCall call(p, s.robot, tick, round ? "round_end" : "start");
+    try {
+      rc = round ? pol.round_end(&ctx, s.method_state, round, &abi, &d) : pol.start(&ctx, s.method_state, &abi, &d);
+    } catch (const std::exception& e) {
+      method_fault(p, s.robot, tick, std::string(round ? "round_end" : "start") + " threw an exception: " + e.what());
+    } catch (...) {
+      method_fault(p, s.robot, tick, std::string(round ? "round_end" : "start") + " threw an exception that is not a std::exception");
+    }
+  }
+  error[sizeof error - 1] = 0;
+  if (rc != 0)
+    method_fault(p, s.robot, tick, std::string(round ? "round_end" : "start") + " failed (returned " + std::to_string(rc) +
+                                       (error[0] ? std::string(": ") + error : std::string()) + ")");
+  const auto bad = [&](const char* what, double got, const char* expected) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", got);
+    method_fault(p, s.robot, tick, std::string("returned ") + what + " out of bounds (got " + buf + ", expected " + expected + ")");
+  };
+  if (!(d.EL >= 0 && d.EL <= 1)) bad("E^L", d.EL, "a battery fraction in [0, 1]");
+  if (!(d.C >= 0 && d.C <= 1)) bad("C", d.C, "a battery fraction in [0, 1]");
+  if (!(d.EL + d.C <= 1 + kReach)) bad("a charge target E^L + C above a full battery", d.EL + d.C, "E^L + C <= 1");
+  if (!(d.nest_delay_s >= 0 && d.nest_delay_s <= kMaxSeconds)) bad("nest_delay_s", d.nest_delay_s, "s in [0, 1e6]");
+  if (!(d.search_limit_s >= 0 && d.search_limit_s <= kMaxSeconds)) bad("search_limit_s", d.search_limit_s, "s in [0, 1e6], 0 for none");
+  if (!(d.leave_probability >= 0 && d.leave_probability <= 1)) bad("leave_probability", d.leave_probability, "a probability in [0, 1]");
+  return d;
+}
+
+// E^U = E^L + C, exactly 1 where the sum reaches a full battery (Eq. 6's critical point).
+void apply_decision(const ControllerParams& p, const bsw_decision& d, ControllerState& s) {
+  s.EL = d.EL;
+  s.C = d.C;
+  s.EU = d.EL + d.C >= 1.0 - kReach ? 1.0 : d.EL + d.C;
+  s.eee = d.endgame != 0;
+  s.nest_delay = std::llround(d.nest_delay_s / p.dt);
+  s.Ts_s = d.search_limit_s;
+  s.search_limit_ticks = d.search_limit_s > 0 ? liu_limit_ticks(d.search_limit_s, p.dt) : INT64_MAX;
+  s.rest = d.rest != 0;
+  s.P = d.leave_probability;
 }
 
 // One tick of searching motion: approach a seen resource, else the random walk.
@@ -82,32 +122,14 @@ void end_round(const ControllerParams& p, const Readings& r, ControllerState& s,
   rec.C_before = s.C;
   rec.nest_delay_s = double(s.nest_delay) * p.dt;
 
-  bool retire = false;
-  Energy charge_to = kFullBattery;  // baseline energy handling: always charged full
-  if (method_adaptive(p.method)) {
-    const AdaptResult ar = adapt_thresholds(cfg.adaptive, endgame_of(p.method),
-                                            {s.EL, s.C, s.EU, s.eee}, {dE, s.f, v});
-    s.EL = ar.after.EL;
-    s.C = ar.after.C;
-    s.EU = ar.after.EU;
-    s.eee = ar.after.eee;
-    charge_to = to_energy(s.EU);
-    // Null endgames retire on entering EEE; Ill retires when E^L leaves no room to forage
-    retire = (endgame_of(p.method) == Endgame::Null && s.eee) || ar.retire;
-    // Well and Ill: the delay served next round grows by tau after every round in EEE
-    if (s.eee && (p.method == Method::Well || p.method == Method::Ill)) s.nest_delay += p.tau_ticks;
-  }
-  if (method_labella(p.method)) {
-    const LabellaState ls = labella_update(cfg.labella, {s.P, s.successes, s.failures}, s.f == 1);
-    s.P = ls.P;
-    s.successes = ls.successes;
-    s.failures = ls.failures;
-    rec.P = s.P;
-  }
-  if (method_liu(p.method)) {
-    s.Ts_s = liu_update(cfg.liu, s.Ts_s, v, s.f);
-    rec.Ts_s = s.Ts_s;
-  }
+  // the policy decides the next thresholds (and the rest of bsw_decision) from the round
+  const bsw_round round{s.round, s.f, v, dE, rec.t_leave_s, rec.t_return_s, to_fraction(r.battery), s.EL, s.C, s.eee ? 1 : 0};
+  const bsw_decision d = decide(p, s, r.tick, rng, &round);
+  apply_decision(p, d, s);
+  const bool retire = d.retire != 0;
+  const Energy charge_to = to_energy(s.EU);
+  rec.P = p.method->rounds_P ? s.P : 0;
+  rec.Ts_s = p.method->rounds_Ts ? s.Ts_s : 0;
   rec.EL_after = s.EL;
   rec.C_after = s.C;
   rec.EU_after = s.EU;
@@ -123,7 +145,7 @@ void end_round(const ControllerParams& p, const Readings& r, ControllerState& s,
   }
   a.charge = true;
   a.charge_to = charge_to;
-  if (method_labella(p.method)) {
+  if (s.rest) {
     s.state = RobotState::Resting;
     set_wheels(a, nest_wander(p, r, rng));
     return;
@@ -186,8 +208,7 @@ void search_step(const ControllerParams& p, const Readings& r, ControllerState& 
     enter_retreat(p, r, s, a);
     return;
   }
-  const bool over_limit =
-      method_liu(p.method) && s.search_ticks >= liu_limit_ticks(s.Ts_s, p.dt);
+  const bool over_limit = s.search_ticks >= s.search_limit_ticks;
   if (r.battery < to_energy(s.EL) || r.battery <= 0 || over_limit) {
     if (r.on_nest) {
       arrive(p, r, s, rng, a);  // already home: no wandering off
@@ -208,30 +229,12 @@ void search_step(const ControllerParams& p, const Readings& r, ControllerState& 
 
 }  // namespace
 
-Method parse_method(const std::string& name) {
-  for (const auto& e : kMethods)
-    if (name == e.name) return e.method;
-  std::string known;
-  for (const auto& e : kMethods) known += std::string(known.empty() ? "" : ", ") + e.name;
-  throw std::invalid_argument("unknown method '" + name + "' (known: " + known + ")");
-}
-
-const char* method_name(Method m) {
-  for (const auto& e : kMethods)
-    if (m == e.method) return e.name;
-  return "?";
-}
-
-bool method_adaptive(Method m) {
-  return m == Method::Well || m == Method::Ill || m == Method::Null ||
-         m == Method::LabellaNull || m == Method::LiuNull;
-}
-bool method_labella(Method m) { return m == Method::Labella || m == Method::LabellaNull; }
-bool method_liu(Method m) { return m == Method::Liu || m == Method::LiuNull; }
+const char* method_name(const ControllerParams& params) { return params.method->name.c_str(); }
 
 ControllerParams make_controller_params(const RunConfig& config) {
   ControllerParams p;
-  p.method = parse_method(config.method);
+  p.method = &resolve_method(config);
+  for (const auto& kv : config.method.plugin.params) p.method_params.push_back(kv.second);
   p.dt = 1.0 / config.physics.control_hz;
   p.speed = config.robot.speed;
   p.wheel_base = 2.0 * config.robot.radius;  // treels at the body's sides
@@ -249,63 +252,60 @@ ControllerParams make_controller_params(const RunConfig& config) {
   return p;
 }
 
-Energy initial_battery(const ControllerParams& params) {
-  const double given = params.config.energy.initial_battery;
-  if (given > 0) return to_energy(given);  // one starting charge for every method
-  if (!method_adaptive(params.method)) return kFullBattery;
-  return to_energy(initial_thresholds(params.config.adaptive).EU);
-}
-
 ControllerState initial_controller_state(const ControllerParams& params, int robot) {
   ControllerState s;
   s.robot = robot;
   s.state = RobotState::Searching;
-  if (method_adaptive(params.method)) {
-    const Thresholds t = initial_thresholds(params.config.adaptive);
-    s.EL = t.EL;
-    s.C = t.C;
-    s.EU = t.EU;
-    s.eee = t.eee;
-  } else if (params.method == Method::RandomWalk) {
-    s.EL = 0.0;
-    s.C = 1.0;
-    s.EU = 1.0;
-  } else {
-    // baseline energy handling as thresholds: retreat below retreat_below, charge to 1
-    s.EL = params.config.baseline.retreat_below;
-    s.C = 1.0 - s.EL;
-    s.EU = 1.0;
-  }
+  s.EL = 0.0;  // a controller method's thresholds: never retreats by them, charges full
+  s.C = 1.0;
+  s.EU = 1.0;
   s.nest_delay = params.nest_delay_ticks;
+  s.P = params.config.labella.P_init;
+  s.Ts_s = 0;
+  // the start draws from a stream of the robot's own, apart from the one its steps draw from
+  Rng start_rng(params.config.seed, kMethodStartStream + uint64_t(robot));
+  if (params.method->policy) {
+    apply_decision(params, decide(params, s, 0, start_rng, nullptr), s);
+  } else if (params.method->controller) {
+    start_controller(params, s, start_rng);
+  }
   s.round = 0;
   s.leave_tick = 0;
-  s.battery_at_leave = initial_battery(params);
-  s.P = params.config.labella.P_init;
-  s.successes = s.failures = 0;
-  s.Ts_s = params.config.liu.Ts_init_s;
+  s.battery_at_leave = initial_battery(params, s);
   s.last_round.robot = robot;
   return s;
 }
 
+Energy initial_battery(const ControllerParams& params, const ControllerState& robot) {
+  const double given = params.config.energy.initial_battery;
+  if (given > 0) return to_energy(given);  // one starting charge for every method
+  if (!params.method->policy) return kFullBattery;
+  return to_energy(robot.EU);
+}
+
+Energy initial_battery(const ControllerParams& params) {
+  return initial_battery(params, initial_controller_state(params, 0));
+}
+
 Energy tick_cost(const ControllerParams& params, RobotState s) {
-  if (params.method == Method::RandomWalk) return 0;
+  if (params.method->energy_free) return 0;
   if (s == RobotState::Searching) return params.alpha_s_tick;
   if (s == RobotState::Retreating) return params.alpha_r_tick;
   return 0;
 }
 
 Energy pickup_cost(const ControllerParams& params) {
-  return params.method == Method::RandomWalk ? 0 : params.pickup_energy;
+  return params.method->energy_free ? 0 : params.pickup_energy;
 }
 
 Action control_step(const ControllerParams& params, const Readings& readings,
                     ControllerState& state, Rng& rng) {
+  return params.method->step(params, readings, state, rng);
+}
+
+Action forager_step(const ControllerParams& params, const Readings& readings,
+                    ControllerState& state, Rng& rng) {
   Action a;
-  if (params.method == Method::RandomWalk) {  // arena tests: wander forever, free of charge
-    state.state = RobotState::Searching;
-    set_wheels(a, random_walk(params, readings, rng));
-    return a;
-  }
   if (state.state == RobotState::Lost) return a;
   if (out_on_a_round(state.state)) {
     state.v += readings.encounters;  // the world counts only outside the nest
@@ -333,7 +333,7 @@ Action control_step(const ControllerParams& params, const Readings& readings,
       }
       break;
     case RobotState::Resting:
-      // Labella: leave with probability P per tick (the battery was charged when resting began)
+      // the policy's rest rule (Labella): leave with probability P per tick (charged already)
       if (rng.bernoulli(state.P)) {
         start_round(state, readings.tick, readings.battery);
         search_move(params, readings, state, rng, a);
@@ -348,8 +348,9 @@ Action control_step(const ControllerParams& params, const Readings& readings,
 }
 
 bool endgame_stop(const ControllerParams& params, const ControllerState* states, int count) {
-  if (!method_adaptive(params.method)) return false;
-  const bool null_rule = endgame_of(params.method) == Endgame::Null;
+  const bsw_policy* pol = params.method->policy;
+  if (!pol || pol->stop_rule == BSW_STOP_NEVER) return false;
+  const bool null_rule = pol->stop_rule == BSW_STOP_ALL_IN_ENDGAME;
   int live = 0;
   for (int i = 0; i < count; ++i) {
     const ControllerState& s = states[i];

@@ -6,6 +6,9 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
+
+#include <battswarm/plugin.h>
 
 #include "sim/config.h"
 #include "sim/rng.h"
@@ -50,30 +53,12 @@ struct Action {
 // physics it subtracts tick_cost(params, state.state) for the state this step left, clamped
 // at 0; a battery at 0 outside the nest makes the robot Lost (wheels 0, kept as an obstacle).
 
-// The method a run uses, parsed once from RunConfig::method.
-enum class Method : uint8_t {
-  RandomWalk,  // issue-2 arena controller: random walk with avoidance, no energy use
-  Baseline,
-  Well,
-  Ill,
-  Null,
-  Labella,
-  Liu,
-  LabellaNull,
-  LiuNull,
-};
-Method parse_method(const std::string& name);  // throws std::invalid_argument on unknown
-const char* method_name(Method m);
-// Uses the paper's adaptive thresholds with an endgame (well, ill, null, labella+null, liu+null).
-bool method_adaptive(Method m);
-// Rests in the nest after charging and leaves with Labella's probability P (labella, labella+null).
-bool method_labella(Method m);
-// Retreats when Liu's searching-time limit T_s is exceeded (liu, liu+null).
-bool method_liu(Method m);
+struct MethodImpl;  // sim/method.h: the registry's handle for one method
 
 // Derived, read-only controller parameters in ticks and energy units (built once per run).
 struct ControllerParams {
-  Method method = Method::Baseline;
+  const MethodImpl* method = nullptr;  // resolved once from config.method (sim/method.h)
+  std::vector<double> method_params;   // a plugin method's parameters, in declaration order
   double dt = 0.2;                 // s per control tick
   double speed = 0.15;             // m/s cruise
   double wheel_base = 0.116;       // m, distance between treels
@@ -124,29 +109,37 @@ struct ControllerState {
   Energy battery_at_leave = 0, battery_at_return = 0;
   int v = 0;                     // encounters this round
   int f = 0;                     // brought a resource home this round
-  int64_t search_ticks = 0;      // ticks spent searching this round (Liu)
-  // Labella
-  double P = 0.033;
-  int successes = 0, failures = 0;  // consecutive
-  // Liu
-  double Ts_s = 800.0;
+  int64_t search_ticks = 0;      // ticks spent searching this round
+  // the policy's other decisions (bsw_decision)
+  bool rest = false;             // rest in the nest after charging (Labella)
+  double P = 0.033;              // leave probability per tick while resting (Labella)
+  double Ts_s = 0;               // s, searching-time limit per round, 0 for none (Liu)
+  int64_t search_limit_ticks = INT64_MAX;  // ticks, Ts_s in ticks
   int resources_delivered = 0;
   RoundRecord last_round;
+  // the method's own per-robot state (bsw_policy::state_size bytes of it)
+  alignas(16) unsigned char method_state[BSW_MAX_STATE_BYTES] = {};
 };
 
-// A fresh robot at the start of a run, in the nest with a battery at E^U.
+// A fresh robot at the start of a run, in the nest with a battery at E^U: the policy's start
+// decision (a controller method's start). May throw MethodFault (sim/method.h).
 ControllerState initial_controller_state(const ControllerParams& params, int robot);
-// The battery a robot starts with: energy.initial_battery when set (> 0), else E^U initially
-// (1 for baseline, Labella and Liu).
+// The battery a robot starts with: energy.initial_battery when set (> 0), else E^U of its
+// policy's starting thresholds (1 for baseline, Labella, Liu and controllers).
+Energy initial_battery(const ControllerParams& params, const ControllerState& robot);
+// The same for robot 0 (the built-in policies start every robot alike).
 Energy initial_battery(const ControllerParams& params);
+// The name rounds.csv and messages use.
+const char* method_name(const ControllerParams& params);
 
 // Energy the world subtracts after a tick that ended in state s: alpha_s / control_hz while
-// Searching, alpha_r / control_hz while Retreating, 0 otherwise and always 0 for RandomWalk.
+// Searching, alpha_r / control_hz while Retreating, 0 otherwise and always 0 for random_walk.
 Energy tick_cost(const ControllerParams& params, RobotState s);
 // Energy the world subtracts once for a successful pick-up (p; 0 for RandomWalk).
 Energy pickup_cost(const ControllerParams& params);
 
-// One control step. Pure: reads params and readings, updates state, draws from rng.
+// One control step, through params.method (one indirect call). Pure: reads params and
+// readings, updates state, draws from rng; a plugin's fault throws MethodFault.
 // Timing: Collecting lasts collect_ticks ticks, the pick-up is asked on the last of them and the
 // next step reads carrying (Retreating) or not (Searching); Charging lasts nest_delay ticks from
 // the arrival tick, and the step after them ends the round (adapt, charge, record) and, in the
@@ -156,10 +149,11 @@ Action control_step(const ControllerParams& params, const Readings& readings,
                     ControllerState& state, Rng& rng);
 
 // Whether the method's own endgame stop rule holds for this swarm (paper Table 1), given every
-// robot's state. Well/Ill: every live (non-Lost) robot is in EEE and waiting in the nest, i.e.
-// not out on a round (Charging, Resting or Retired, states only entered on the nest); Null, labella+null,
-// liu+null: every live robot is in EEE. False with no live robot (that stop is all_lost) and
-// always false for baseline, labella, liu and random_walk.
+// robot's state, by the policy's stop_rule. BSW_STOP_ALL_IN_ENDGAME_HOME (Well/Ill): every live
+// (non-Lost) robot is in EEE and waiting in the nest, i.e. not out on a round (Charging, Resting
+// or Retired, states only entered on the nest); BSW_STOP_ALL_IN_ENDGAME (Null, labella+null,
+// liu+null): every live robot is in EEE. False with no live robot (that stop is all_lost) and
+// always false for baseline, labella, liu and controller methods.
 bool endgame_stop(const ControllerParams& params, const ControllerState* states, int count);
 
 }  // namespace battswarm

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sim/formats.h"
+#include "sim/method.h"
 
 namespace battswarm {
 
@@ -61,9 +62,8 @@ RunSummary summarize(const Model& model, const World& w, int rounds, const Equal
 
 Recorder::Recorder(const Model& model, const std::filesystem::path& dir)
     : model_(model), dir_(dir) {
-  const Method m = model.controller.method;
-  with_P_ = m == Method::Labella || m == Method::LabellaNull;
-  with_Ts_ = m == Method::Liu || m == Method::LiuNull;
+  with_P_ = model.controller.method->rounds_P;
+  with_Ts_ = model.controller.method->rounds_Ts;
   if (model.config.output.timeseries) {
     timeseries_.emplace(dir / "timeseries.csv");
     std::fprintf(timeseries_->get(),

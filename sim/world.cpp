@@ -41,10 +41,10 @@ World make_world(const Model& model, StopPoll stop) {
   w.on_nest.assign(n, 0);
   w.xs.resize(n);
   w.ys.resize(n);
-  const Energy start = initial_battery(model.controller);
   for (int i = 0; i < n; ++i) {
     w.rng.emplace_back(c.seed, uint64_t(i));
     w.ctrl[i] = initial_controller_state(model.controller, i);
+    const Energy start = initial_battery(model.controller, w.ctrl[i]);  // a policy may start robots apart
     w.battery[i] = start;
     w.energy_in[i] = start;  // the first charge counts as energy put in
     w.energy_start += start;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/controller.h"
+#include "sim/method.h"
 #include "tests/sim/scripted_world.h"
 
 namespace battswarm {
@@ -16,8 +17,12 @@ using testing::RoundScript;
 using testing::ScriptedWorld;
 
 TEST(Controller, MethodNamesRoundTrip) {
-  for (const std::string& name : method_names()) EXPECT_EQ(method_name(parse_method(name)), name);
-  EXPECT_THROW(parse_method("labella+liu"), std::invalid_argument);
+  // every built-in name resolves through the registry to the method of that name
+  for (const std::string& name : method_names()) EXPECT_EQ(method_name(params_for(name.c_str())), name);
+  ASSERT_EQ(builtin_methods().size(), method_names().size());
+  RunConfig c;
+  c.method = "labella+liu";
+  EXPECT_THROW(resolve_method(c), std::invalid_argument);
 }
 
 TEST(Controller, TickAndPickupCosts) {

@@ -12,6 +12,11 @@
 namespace battswarm {
 namespace {
 
+// the methods that start at the adaptive E^U (EL_init + C_init = 0.8)
+bool adaptive_method(const std::string& m) {
+  return m == "well" || m == "ill" || m == "null" || m == "labella+null" || m == "liu+null";
+}
+
 namespace fs = std::filesystem;
 
 class RecorderSummary : public ::testing::TestWithParam<const char*> {};
@@ -38,7 +43,7 @@ TEST_P(RecorderSummary, EnergySplitAndEqualWorkMatchTheTicks) {
   fs::remove_all(dir);
   ASSERT_GE(ew_tick, 0) << "the run collected only " << w.collected;
   EXPECT_EQ(s.energy_start, to_fraction(start));
-  EXPECT_EQ(s.energy_start, 16 * (method_adaptive(model.controller.method) ? 0.8 : 1.0));
+  EXPECT_EQ(s.energy_start, 16 * (adaptive_method(model.config.method) ? 0.8 : 1.0));
   // the split is exact in energy units
   EXPECT_EQ(to_energy(s.energy_start) + to_energy(s.energy_charged), to_energy(s.energy_in));
   EXPECT_GT(s.energy_charged, 0);

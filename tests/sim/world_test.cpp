@@ -14,6 +14,11 @@
 namespace battswarm {
 namespace {
 
+// the methods that start at the adaptive E^U (EL_init + C_init = 0.8)
+bool adaptive_method(const std::string& m) {
+  return m == "well" || m == "ill" || m == "null" || m == "labella+null" || m == "liu+null";
+}
+
 // No NaN, nobody outside the arena, nobody resting inside another robot.
 void expect_sound(const Model& model, const World& w) {
   const RunConfig& c = model.config;
@@ -291,7 +296,7 @@ TEST_P(InitialBattery, EveryMethodStartsAtTheGivenChargeCountedAsPutIn) {
   // -1: the method's own E^U (0.8 adaptive, 1 otherwise)
   const Model own = make_model(c);
   const World w0 = make_world(own);
-  const Energy eu = method_adaptive(own.controller.method) ? to_energy(0.8) : kFullBattery;
+  const Energy eu = adaptive_method(own.config.method) ? to_energy(0.8) : kFullBattery;
   EXPECT_EQ(w0.battery[0], eu);
   for (const double start : {0.5, 1.0}) {
     c.energy.initial_battery = start;

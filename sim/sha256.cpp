@@ -1,5 +1,5 @@
 // SHA-256 as FIPS 180-4 states it: 64-byte blocks, 64 rounds, big-endian words.
-#include "app/sha256.h"
+#include "sim/sha256.h"
 
 #include <cerrno>
 #include <cstdio>
