@@ -97,6 +97,7 @@ std::string join_list(const std::vector<std::string>& v) {
 
 // A value as shown in ids and CSV cells: the dump form, strings without YAML quotes.
 std::string display_value(const RunConfig& c, const std::string& key) {
+  if (key == "method") return c.method;  // a plugin's method by its name, as summary.csv has it
   const std::string text = dump_value(c, key);
   if (text.size() >= 2 && text.front() == '"') return YAML::Load(text).as<std::string>();
   return text;
@@ -107,7 +108,7 @@ void read_sweep_list(const YamlDoc& doc, const ConfigBuilder& base, double base_
                      const YamlEntry& e, const std::string& where, Dim& dim) {
   if (e.key == "seed")
     config_fail(doc.pos(e.key_node), where + "seed", "seeds are swept by `seeds:` (expected another key)");
-  if (!is_config_key(e.key)) {
+  if (!is_config_key(e.key) && !is_method_param_key(base.config, e.key)) {
     ConfigBuilder probe = base;  // reuse the run loader's "unknown key" message
     probe.set(e.key, doc, e.value, doc.pos(e.key_node));
   }

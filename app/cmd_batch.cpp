@@ -421,7 +421,8 @@ std::vector<const BatchRun*> prepare_folder(const BatchOptions& o, const BatchSp
   for (const BatchRun* r : mine) {
     poll_stop();
     check_same(config_file(o.out, *r), configs[size_t(r->index)],
-               "run " + r->id + "'s resolved config changed since the batch was started (did its base change?)");
+               "run " + r->id + "'s resolved config changed since the batch was started (did its base or its "
+               "method plugin change?)");
   }
   // a finished run is taken as this batch's only if it is whole and ran this batch's config
   // (every shard's: runs.csv lists any finished run the folder holds)

@@ -1,4 +1,5 @@
 // battswarm check / show: validate a run or batch config, print the resolved config.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -38,9 +39,16 @@ bool parse(const char* verb, const Args& args, ConfigArgs& out) {
 }
 
 // Every key with its type, default and range, as a Markdown table (docs/config.md).
-void print_keys() {
+// With a config whose method is a plugin, its declared parameters follow `method`.
+void print_keys(const RunConfig* config = nullptr) {
   std::printf("| key | type | default | range |\n| --- | --- | --- | --- |\n");
-  for (const ConfigKey& k : config_keys()) {
+  std::vector<ConfigKey> keys = config_keys();
+  if (config) {
+    const std::vector<ConfigKey> extra = method_param_keys(*config);
+    const auto at = std::find_if(keys.begin(), keys.end(), [](const ConfigKey& k) { return k.path == "method"; });
+    keys.insert(at == keys.end() ? keys.end() : at + 1, extra.begin(), extra.end());
+  }
+  for (const ConfigKey& k : keys) {
     if (k.is_section || k.path.ends_with(".x") || k.path.ends_with(".y")) continue;
     std::printf("| `%s` | %s | `%s` | %s |\n", k.path.c_str(), k.type.c_str(), k.deflt.c_str(),
                 k.range.c_str());
@@ -78,7 +86,7 @@ int cmd_check(const Args& args) {
 int cmd_show(const Args& args) {
   ConfigArgs a;
   if (!parse("show", args, a)) return 2;
-  if (a.keys) {
+  if (a.keys && a.path.empty()) {
     print_keys();
     return 0;
   }
@@ -94,7 +102,12 @@ int cmd_show(const Args& args) {
       std::fputs(manifest_csv(load_batch(doc)).c_str(), stdout);
       return 0;
     }
-    std::fputs(dump_run_config(load_run_config(doc, a.overrides)).c_str(), stdout);
+    const RunConfig config = load_run_config(doc, a.overrides);
+    if (a.keys) {  // show --keys CONFIG: the keys, with its plugin method's parameters
+      print_keys(&config);
+      return 0;
+    }
+    std::fputs(dump_run_config(config).c_str(), stdout);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -342,8 +342,8 @@ int cmd_merge(const Args& args) {
       digests.push_back(r);
       if (r != digests[0])
         throw MergeRefused((d / kResolvedFile).string() + " differs from " + (dirs[0] / kResolvedFile).string() +
-                           ": the batch resolved to other configs (a base file edited between shards, or another "
-                           "base beside the same batch text); merge shards resolved alike only");
+                           ": the batch resolved to other configs (a base file edited between shards, another "
+                           "base beside the same batch text, or a method plugin rebuilt); merge shards resolved alike only");
     }
     const std::string &version = versions[0], &batch = batches[0], &manifest = manifests[0], &digest = digests[0];
     const Manifest parsed = parse_manifest(manifest);

@@ -59,6 +59,9 @@ std::string provenance_json(const Provenance& p) {
   }
   j += "\n  },\n";
   j += "  \"compiler\": \"" BATTSWARM_COMPILER "\",\n";
+  for (const Provenance::Plugin& pl : p.plugins)
+    j += "  \"plugin\": {\"method\": \"" + json_escape(pl.method) + "\", \"path\": \"" + json_escape(pl.path) +
+         "\", \"sha256\": \"" + pl.sha256 + "\", \"version\": \"" + json_escape(pl.version) + "\"},\n";
   j += "  \"host\": \"" + json_escape(host_name()) + "\",\n";
   j += "  \"command\": [";
   for (size_t i = 0; i < p.command.size(); ++i)

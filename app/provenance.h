@@ -16,6 +16,11 @@ struct Provenance {
   uint64_t seed = 0;
   std::string started_at;            // UTC, ISO 8601
   std::string ended_at;              // empty while running
+  // a run whose method came from a plugin: what was loaded (written as "plugin": {...})
+  struct Plugin {
+    std::string method, path, sha256, version;
+  };
+  std::vector<Plugin> plugins;
 };
 
 std::string utc_now();  // "2026-12-14T04:05:06Z"

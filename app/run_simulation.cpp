@@ -6,6 +6,7 @@
 
 #include "app/progress.h"
 #include "app/provenance.h"
+#include "sim/plugin.h"
 #include "app/stop_signals.h"
 #include "render/live_renderer.h"
 #include "sim/config_yaml.h"
@@ -58,6 +59,10 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   prov.has_seed = true;
   prov.seed = config.seed;
   prov.started_at = utc_now();
+  if (config.method.is_plugin()) {
+    const LoadedPlugin& lib = load_plugin(config.method.plugin.path);
+    prov.plugins.push_back({config.method, lib.path, lib.sha256, lib.version});
+  }
   write_text(dir / "config.yaml", dump_run_config(config));
   write_provenance(prov, dir);
 

@@ -304,11 +304,14 @@ struct Reader {
     std::error_code ec;
     const fs::path abs = fs::absolute(file, ec).lexically_normal();
     const SourcePos lib_pos = doc.pos(e["plugin"].value);
+    if (!fs::is_regular_file(abs, ec))
+      config_fail(lib_pos, join(path, "plugin"), "no such file (got " + message_text(abs.string()) +
+                                                     ", expected a plugin library; a relative path starts at the file naming it)");
     const LoadedPlugin* loaded = nullptr;
     try {
       loaded = &load_plugin(abs.string());
     } catch (const PluginError& err) {
-      config_fail(lib_pos, join(path, "plugin"), std::string(err.what()) + " (got " + message_text(abs.string()) + ")");
+      config_fail(lib_pos, join(path, "plugin"), message_text(abs.string()) + ": " + err.what());
     }
     if (e.count("sha256")) {
       std::string want;
