@@ -304,9 +304,12 @@ struct Reader {
     std::error_code ec;
     const fs::path abs = fs::absolute(file, ec).lexically_normal();
     const SourcePos lib_pos = doc.pos(e["plugin"].value);
-    if (!fs::is_regular_file(abs, ec))
+    if (!fs::exists(abs, ec))
       config_fail(lib_pos, join(path, "plugin"), "no such file (got " + message_text(abs.string()) +
                                                      ", expected a plugin library; a relative path starts at the file naming it)");
+    if (!fs::is_regular_file(abs, ec))
+      config_fail(lib_pos, join(path, "plugin"), "not a regular file (got " + message_text(abs.string()) +
+                                                     ", expected a plugin library, a .so file)");
     const LoadedPlugin* loaded = nullptr;
     try {
       loaded = &load_plugin(abs.string());
@@ -997,6 +1000,9 @@ void ConfigBuilder::apply_mapping(const YamlDoc& doc, const YAML::Node& mapping,
 
 void ConfigBuilder::set(const std::string& key_path, const YamlDoc& doc, const YAML::Node& value,
                         const SourcePos& key_pos) {
+  if (key_path.rfind(kParamsPrefix, 0) == 0 && !config.method.is_plugin())
+    config_fail(key_pos, key_path, "a built-in method takes no method.params (got method " + message_text(config.method) +
+                                       "; the built-ins read adaptive, baseline, labella and liu; a plugin method declares its own)");
   if (is_method_param_key(config, key_path)) {  // method.params.NAME of a plugin method
     Reader rd{*this, doc};
     rd.key_mark = std::nullopt;

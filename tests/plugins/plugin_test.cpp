@@ -14,6 +14,7 @@ const fs::path kPlugins = TEST_PLUGIN_DIR;
 const std::string kFaulty = (kPlugins / "libtest_faulty_policy.so").string();
 const std::string kOtherAbi = (kPlugins / "libtest_other_abi.so").string();
 const std::string kWander = (kPlugins / "libtest_wander_controller.so").string();
+const std::string kNoEntry = (kPlugins / "libtest_no_entry.so").string();
 
 // A short run: 4 robots, 600 s (every robot ends a round or two), small outputs.
 const std::string kRun = "swarm: {size: 4}\nstop: {time_limit_s: 600}\n";
@@ -88,6 +89,8 @@ TEST(Plugins, DeclaredParametersAreCheckedLikeBuiltInKeys) {
   const std::string abi = check("{plugin: " + kOtherAbi + ", name: future}");
   EXPECT_EQ(abi, "c.yaml:2:18: method.plugin: " + kOtherAbi + ": plugin built for another interface (got ABI version 2, "
                  "expected 1, this battswarm's; rebuild it against this battswarm's headers)");
+  EXPECT_EQ(check("{plugin: " + kNoEntry + ", name: x}"),
+            "c.yaml:2:18: method.plugin: " + kNoEntry + ": not a battswarm plugin (no battswarm_plugin symbol; declare it extern \"C\")");
   const std::string missing = check("{plugin: no/such/lib.so, name: x}");
   EXPECT_EQ(missing, "c.yaml:2:18: method.plugin: no such file (got " + (t / "no/such/lib.so").string() +
                          ", expected a plugin library; a relative path starts at the file naming it)");
