@@ -18,7 +18,7 @@ gtest_discover_tests(plugin_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LA
 
 # the examples, configured and built from the source tree with cmake as a user would, then run
 add_test(NAME plugins_examples
-         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBINARY=$<TARGET_FILE:battswarm>
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/examples_work -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.cmake)
 set_tests_properties(plugins_examples PROPERTIES LABELS plugins TIMEOUT 900)

@@ -1,7 +1,7 @@
 # The steps of docs/extending.md, run as a user runs them: build the example plugins with their
 # own CMakeLists against the in-tree headers and against installed ones, then run both in a
 # small batch beside a built-in method through the real binary.
-# -DSOURCE=battswarm source tree -DBINARY=battswarm binary -DWORK=scratch folder -DGENERATOR=...
+# -DSOURCE=battswarm source tree -DBUILD=its build folder -DWORK=scratch folder -DGENERATOR=...
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -18,8 +18,9 @@ run(${CMAKE_COMMAND} -S ${SOURCE}/examples/plugins -B ${WORK}/build -G "${GENERA
     -DBATTSWARM_INCLUDE_DIR=${SOURCE}/include)
 run(${CMAKE_COMMAND} --build ${WORK}/build)
 
-# 2. against an installed battswarm's include/ (the header as `cmake --install` puts it)
-file(INSTALL ${SOURCE}/include/battswarm/plugin.h DESTINATION ${WORK}/prefix/include/battswarm)
+# 2. against an installed battswarm: `cmake --install`, then its include/ and its bin/battswarm
+run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
+set(BINARY ${WORK}/prefix/bin/battswarm)
 run(${CMAKE_COMMAND} -S ${SOURCE}/examples/plugins -B ${WORK}/build-installed -G "${GENERATOR}"
     -DBATTSWARM_INCLUDE_DIR=${WORK}/prefix/include)
 run(${CMAKE_COMMAND} --build ${WORK}/build-installed)
