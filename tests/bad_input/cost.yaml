@@ -43,7 +43,9 @@ cases:
     generate: {big.yaml: {prefix: "stop: {time_limit_s: 20000}\nrender: {frames_at_s: [", text: "1, ", repeat: 9999, suffix: "2]}\n"}}
     files: {x.yaml: "base: big.yaml\nseeds: 100000\n"}
     run: [check, x.yaml]
-    message: "big.yaml:2:23: render.frames_at_s: the batch's runs are too large to expand (got 100000 runs x about 81.2 kB = 8.1 GB; largest in a run: render.frames_at_s 80.0 kB; expected at most 1 GiB: fewer seeds or swept values, or shorter lists)"
+    # the per-run size is estimated from sizeof(BatchRun) too, which grows with the config's fields
+    message: "big.yaml:2:23: render.frames_at_s: the batch's runs are too large to expand (got 100000 runs x about 81."
+    regex: "kB = 8\\.1 GB; largest in a run: render\\.frames_at_s 80\\.0 kB; expected at most 1 GiB: fewer seeds or swept values, or shorter lists\\)"
   - name: batch_of_long_swept_lists
     generate: {x.yaml: {prefix: "base: base.yaml\nseeds: 50000\nsweep:\n  render.frames_at_s:\n  - [", text: "1, ", repeat: 9999, suffix: "2]\n  - [1]\n"}}
     run: [batch, x.yaml, -o, out]
