@@ -45,7 +45,8 @@ const Verb kVerbs[] = {
     {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...]         print the resolved config",
      "Prints the fully resolved config (defaults, base files and overrides applied) as YAML.\n"
      "  key=value      overrides\n"
-     "  --keys         every key with its type, default and range, as a Markdown table"},
+     "  --keys         every key with its type, default and range, as a Markdown table; with\n"
+     "                 CONFIG.yaml, also its plugin method's method.params.* (docs/extending.md)"},
     {"batch", battswarm::cmd_batch,
      "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]   a sweep of runs",
      "Every run of a batch (sweeps, zips, seeds), each in its own worker process. Finished runs\n"
