@@ -49,7 +49,8 @@ const Verb kVerbs[] = {
      "Prints the fully resolved config (defaults, base files and overrides applied) as YAML; for a\n"
      "batch file, its manifest (one line per run: run_id, the swept values, seed).\n"
      "  key=value      overrides\n"
-     "  --keys         every key with its type, default and range, as a Markdown table\n"
+     "  --keys         every key with its type, default and range, as a Markdown table; with\n"
+     "                 CONFIG.yaml, also its plugin method's method.params.* (docs/extending.md)\n"
      "Exit: 0 shown, 2 bad input, with FILE:LINE:COL: key: what is wrong."},
     {"batch", battswarm::cmd_batch,
      "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]   a sweep of runs",
