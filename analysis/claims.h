@@ -8,11 +8,10 @@
 
 #include "analysis/compare.h"
 #include "analysis/data.h"
+#include "analysis/declared.h"
 
 namespace battswarm::analysis {
 
-enum class Verdict { Holds, DoesNotHold, CannotJudge };
-const char* verdict_name(Verdict v);  // "holds", "does not hold", "cannot be judged"
 
 struct Claim {
   int id = 0;
@@ -39,9 +38,13 @@ struct Claim {
 //   below 0;
 // 4 labella+null beats labella and liu+null beats liu at each size where both ran: every
 //   comparison significantly for.
-// A claim missing a method it needs is "cannot be judged"; its comparisons are still made.
+// They are the entries of the shipped declaration configs/analyses/paper_claims.yaml, judged by
+// analysis/declared.h. A claim missing a method it needs is "cannot be judged"; its comparisons are still made.
 // A claim that would hold on the comparisons it could make but has untestable ones (listed in
 // its reason) is "cannot be judged" too; one that fails on the tested ones does not hold.
+// A claim record from a judgement of a paper_claims entry.
+Claim claim_of(const Judgement& j);
+
 std::vector<Claim> evaluate_claims(const std::vector<Group>& groups, const std::string& measure = "eta_prime");
 
 }  // namespace battswarm::analysis

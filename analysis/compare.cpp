@@ -37,7 +37,7 @@ bool Comparison::tests_disagree() const {
 }
 
 Comparison compare(const Group& a, const Group& b, const std::string& measure, const std::string& label,
-                   double factor, bool claim_greater) {
+                   double factor, bool claim_greater, bool with_ci) {
   Comparison c;
   c.label = label;
   c.measure = measure;
@@ -50,7 +50,7 @@ Comparison compare(const Group& a, const Group& b, const std::string& measure, c
   std::vector<double> scaled = sb.values;
   for (double& v : scaled) v *= factor;
   c.ratio = c.b.mean != 0 ? c.a.mean / c.b.mean : kNaN;
-  c.ratio_ci = bootstrap_bca({sa.values, sb.values}, ratio_of_means);
+  c.ratio_ci = with_ci ? bootstrap_bca({sa.values, sb.values}, ratio_of_means) : Interval{kNaN, kNaN};
   c.welch = welch_t_test(sa.values, scaled);
   c.mwu = mann_whitney_u(sa.values, scaled);
   // pairs by seed: the methods share placement and resources for a seed

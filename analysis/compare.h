@@ -41,8 +41,9 @@ struct Comparison {
   bool tests_disagree() const;
 };
 
+// with_ci = false leaves the ratio's CI undefined (a seed resample needs only the verdict).
 Comparison compare(const Group& a, const Group& b, const std::string& measure, const std::string& label,
-                   double factor = 1, bool claim_greater = true);
+                   double factor = 1, bool claim_greater = true, bool with_ci = true);
 
 // Holm-corrects each test across `family` and sets the directions (alone: a family of one).
 void correct_family(std::vector<Comparison>& family);

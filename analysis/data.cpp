@@ -46,7 +46,7 @@ const std::vector<std::string>& measure_names() {
       "eta_prime",      "eta",         "resources_collected", "energy_in",          "energy_start",
       "energy_charged", "energy_used", "energy_left",         "energy_per_resource", "equal_work_seconds",
       "equal_work_energy_in", "eta_prime_equal_work", "ticks", "sim_seconds", "resources_existed",
-      "completion"};
+      "completion", "robots_lost", "robots_retired", "rounds"};
   return m;
 }
 
@@ -221,6 +221,11 @@ BatchData load_batch(const std::string& dir) {
           throw InputError(t.where(r, summary_col("resources_existed")) +
                            ": resources_existed is below resources_collected");
         if (e->second > 0) row.values["completion"] = row.values.at("resources_collected") / e->second;
+      } else if (t.str(r, summary_col("stop_reason")) == "all_collected") {
+        // written before resources_existed: a run that stopped with every resource collected had
+        // exactly as many as it collected; any other run's count is not recorded
+        row.values["resources_existed"] = row.values.at("resources_collected");
+        if (row.values.at("resources_collected") > 0) row.values["completion"] = 1;
       }
     } else if (row.status == "failed" || row.status == "missing") {
       // `battswarm batch` lists runs that never finished as missing; neither has a summary

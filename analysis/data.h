@@ -10,7 +10,9 @@
 
 namespace battswarm::analysis {
 
-inline constexpr double kTotalResources = 125;  // resources of a run: 100 respawned + 25 left (spec)
+// The paper's resources per run (25 on the field + 100 respawned). Only the `collected` figure
+// still divides by it; the report and the analyses use each run's resources_existed (completion).
+inline constexpr double kTotalResources = 125;
 
 // summary.csv's columns, in the order docs/formats.md gives them.
 const std::vector<std::string>& summary_columns();
@@ -23,7 +25,9 @@ const std::vector<std::vector<std::string>>& summary_column_readings();
 const std::vector<std::string>& equal_work_columns();
 // The measures aggregated per point: eta_prime, eta, resources_collected, then the energy
 // terms (energy_in, energy_start, energy_charged, energy_used, energy_left), energy_per_resource
-// (energy_used / r, a run's own ratio), the equal-work ones, ticks and sim_seconds.
+// (energy_used / r, a run's own ratio), the equal-work ones, ticks, sim_seconds,
+// resources_existed, completion (r / resources_existed; for a file without that column, 1 for a
+// run whose stop_reason is all_collected, else absent), robots_lost, robots_retired and rounds.
 const std::vector<std::string>& measure_names();
 // Methods in the paper's order (for sorting tables and legends); unknown methods sort after.
 int method_rank(const std::string& method);

@@ -35,6 +35,13 @@ std::string equal_work_count(const BatchData& batch) {
   return s;
 }
 
+// mean r / resources_existed over a point's runs; "not recorded" for a batch without the column
+// whose runs did not all collect everything (docs/analysis.md, "Completion")
+std::string completion_mean(const Group& g) {
+  const Stats& c = g.stats.at("completion");
+  return c.n > 0 ? f4(c.mean) : std::string("not recorded");
+}
+
 void point_columns(std::ostringstream& md, const BatchData& batch, const Group& g) {
   md << "| " << g.key.method << " |";
   for (const auto& e : g.key.extra) md << " " << e << " |";
@@ -55,7 +62,7 @@ void table_head(std::ostringstream& md, const BatchData& batch, const std::vecto
 void stats_table(std::ostringstream& md, const BatchData& batch, const std::vector<Group>& groups,
                  const std::string& measure, bool with_r) {
   std::vector<std::string> cols = {"n", "failed", "missing", "mean", "std", "median", "q1", "q3", "CI95 low", "CI95 high"};
-  if (with_r) cols.insert(cols.end(), {"r mean", "r/125"});
+  if (with_r) cols.insert(cols.end(), {"r mean", "completion"});
   table_head(md, batch, cols);
   for (const auto& g : groups) {
     const Stats& s = g.stats.at(measure);
@@ -65,7 +72,7 @@ void stats_table(std::ostringstream& md, const BatchData& batch, const std::vect
        << f4(s.ci_high) << " |";
     if (with_r) {
       const double r = g.stats.at("resources_collected").mean;
-      md << " " << f4(r) << " | " << f4(r / kTotalResources) << " |";
+      md << " " << f4(r) << " | " << completion_mean(g) << " |";
     }
     md << "\n";
   }
@@ -88,7 +95,7 @@ void drivers_table(std::ostringstream& md, const BatchData& batch, const std::ve
   if (!batch.has_added_columns)
     md << " This batch was recorded before energy_start and energy_charged existed: they read \"not recorded\".";
   md << "\n\n";
-  table_head(md, batch, {"n", "η′ [95% CI]", "r", "r/125", "E_in", "E_start", "E_charged", "E_start / E_in", "E_left",
+  table_head(md, batch, {"n", "η′ [95% CI]", "r", "completion", "E_in", "E_start", "E_charged", "E_start / E_in", "E_left",
                          "E_used / r"});
   for (const auto& g : groups) {
     if (g.n_ok == 0) continue;
@@ -96,7 +103,7 @@ void drivers_table(std::ostringstream& md, const BatchData& batch, const std::ve
     const double in = g.stats.at("energy_in").mean, r = g.stats.at("resources_collected").mean;
     const std::string share =
         batch.has_added_columns ? f4(g.stats.at("energy_start").mean / in) : std::string("not recorded");
-    md << " " << g.n_ok << " | " << mean_ci(g.stats.at("eta_prime")) << " | " << f4(r) << " | " << f4(r / kTotalResources)
+    md << " " << g.n_ok << " | " << mean_ci(g.stats.at("eta_prime")) << " | " << f4(r) << " | " << completion_mean(g)
        << " | " << f4(in) << " | " << recorded_mean(batch, g, "energy_start") << " | "
        << recorded_mean(batch, g, "energy_charged") << " | " << share << " | " << f4(g.stats.at("energy_left").mean)
        << " | " << f4(g.stats.at("energy_per_resource").mean) << " |\n";
@@ -131,22 +138,9 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
   md << "\n" << reached << " of " << runs << " ok runs reached " << count << " resources.\n\n";
 }
 
-std::vector<std::vector<std::string>> extras_combos(const std::vector<Group>& groups) {
-  std::vector<std::vector<std::string>> combos;
-  for (const auto& g : groups)
-    if (std::find(combos.begin(), combos.end(), g.key.extra) == combos.end()) combos.push_back(g.key.extra);
-  if (combos.empty()) combos.push_back({});
-  return combos;
-}
-
-std::vector<Group> with_extras(const std::vector<Group>& groups, const std::vector<std::string>& combo) {
-  std::vector<Group> sub;
-  for (const auto& g : groups)
-    if (g.key.extra == combo) sub.push_back(g);
-  return sub;
-}
-
-void claims_section(std::ostringstream& md, const BatchData& batch, const std::vector<Group>& groups) {
+// the paper's claims, as today's report words them, from the judgements of the paper_claims entries
+void claims_section(std::ostringstream& md, const BatchData& batch, const std::vector<Judgement>& full,
+                    const std::vector<Judgement>& ew) {
   md << "## The paper's claims\n\n"
         "Each claim is a family of comparisons (method A against method B at a size). For each: the ratio of "
         "mean η′ with a 95% BCa bootstrap CI (" << kBootstrapResamples << " resamples, seeded by the values), "
@@ -157,15 +151,19 @@ void claims_section(std::ostringstream& md, const BatchData& batch, const std::v
         "floor: the smallest two-sided p of the exact signed-rank test with n pairs is 2 / 2^n (0.031 with 6 "
         "pairs, 0.002 with 10), and of the exact Mann-Whitney U test (at most 8 runs on a side) 2 / C(n + m, n); "
         "with more runs U takes the normal approximation (smallest p 1.8e-4 for 10 against 10). So after Holm "
-        "over a large family they may not reach 0.05 where Welch does. Cells: mean η′ [95% t CI], r/125. A claim "
+        "over a large family they may not reach 0.05 where Welch does. Cells: mean η′ [95% t CI], completion "
+        "(r / the resources that existed). A claim "
         "is \"cannot be judged\" when a method it needs is absent, or when it would hold on the comparisons "
         "made but some could not be made (listed as not testable: the methods ran at that size, but a side "
-        "has no value, as at equal work when no run reached the count).\n\n";
-  for (const auto& combo : extras_combos(groups)) {
-    if (!batch.extra_keys.empty()) md << "### " << extras_label(batch.extra_keys, combo) << "\n\n";
-    for (const Claim& c : evaluate_claims(with_extras(groups, combo)))
-      md << "**Claim " << c.id << "**: " << c.statement << ". **" << verdict_name(c.verdict) << "**: " << c.reason
-         << ".\n\n" << c.evidence << "\n";
+        "has no value, as at equal work when no run reached the count). Stability: the share of seed resamples "
+        "(the batch's seeds drawn with replacement) that give the same verdict; below 80% it is fragile.\n\n";
+  std::string split = "\x01";
+  for (const Judgement& j : full) {
+    if (j.claim == 0) continue;
+    if (j.split != split && !batch.extra_keys.empty()) md << "### " << j.split << "\n\n";
+    split = j.split;
+    md << "**Claim " << j.claim << "**: " << j.statement << ". **" << j.verdict << "**: " << j.reason << ".\n\n"
+       << "Stability: " << stability_text(j) << ".\n\n" << j.evidence << "\n";
   }
   md << "## The claims at equal work\n\n";
   if (!batch.has_added_columns) {
@@ -175,17 +173,81 @@ void claims_section(std::ostringstream& md, const BatchData& batch, const std::v
   md << "The same tests on η′ up to each run's " << equal_work_count(batch)
      << "th resource, over the runs that reached it (a run that never did is left out, which favours "
         "methods that quit early less than the full-run η′ does).\n\n";
-  for (const auto& combo : extras_combos(groups)) {
-    if (!batch.extra_keys.empty()) md << "### " << extras_label(batch.extra_keys, combo) << "\n\n";
-    for (const Claim& c : evaluate_claims(with_extras(groups, combo), "eta_prime_equal_work"))
-      md << "- **Claim " << c.id << "**: **" << verdict_name(c.verdict) << "**: " << c.reason << ".\n";
-    md << "\n";
+  split = "\x01";
+  for (const Judgement& j : ew) {
+    if (j.claim == 0) continue;
+    if (j.split != split) {
+      if (split != "\x01") md << "\n";
+      if (!batch.extra_keys.empty()) md << "### " << j.split << "\n\n";
+    }
+    split = j.split;
+    md << "- **Claim " << j.claim << "**: **" << j.verdict << "**: " << j.reason << " (stability " << stability_text(j) << ").\n";
   }
+  md << "\n";
+}
+
+std::string where_text(const Judgement& j) { return j.split.empty() ? "all runs" : j.split; }
+
+// the declared entries that are not the paper's claims: one section each
+void declared_section(std::ostringstream& md, const Declaration& d, const std::vector<Judgement>& js,
+                      const std::vector<Judgement>& also) {
+  md << "## Declared analyses\n\n";
+  md << "From " << d.source << ". Comparisons: Holm-corrected over each entry's family, the declared test deciding "
+        "at 0.05; equivalence: TOST (two one-sided Welch tests) against the stated margin; factor effects: the gain "
+        "at each level, its change between levels and over the trend (95% BCa CIs), and the interaction F test of "
+        "the two-way model (docs/analysis.md). Stability: the share of " << d.stability_resamples
+     << " seed resamples giving the same verdict; fragile below 80%.\n\n";
+  md << "| analysis | where | kind | verdict | stability |\n| --- | --- | --- | --- | --- |\n";
+  for (const auto* list : {&js, &also})
+    for (const Judgement& j : *list)
+      md << "| " << (j.claim ? "claim " + std::to_string(j.claim) + ": " : std::string()) << j.entry << " | " << where_text(j) << " | " << j.kind << " | " << j.verdict << " | " << stability_text(j) << " |\n";
+  md << "\n";
+  for (const Judgement& j : js) {
+    if (j.claim) continue;
+    md << "### " << j.entry << (j.split.empty() ? "" : " (" + j.split + ")") << "\n\n";
+    if (!j.statement.empty()) md << j.statement << ". ";
+    md << "**" << j.verdict << "**: " << j.reason << ". Stability: " << stability_text(j) << ".\n\n" << j.evidence << "\n";
+  }
+  for (const Judgement& j : also)
+    if (!j.claim) md << "- " << j.entry << (j.split.empty() ? "" : " (" + j.split + ")") << ": **" << j.verdict << "**: " << j.reason << ".\n";
+  md << "\n";
+}
+
+// no declaration: every method against the baseline at every point where both ran, one Holm family
+void automatic_section(std::ostringstream& md, const BatchData& batch, const std::vector<Group>& groups) {
+  std::set<std::string> methods;
+  for (const auto& g : groups)
+    if (g.n_ok > 0 && g.key.method != "baseline") methods.insert(g.key.method);
+  md << "## Each method against the baseline\n\n";
+  bool baseline = false;
+  for (const auto& g : groups) baseline = baseline || (g.n_ok > 0 && g.key.method == "baseline");
+  if (!baseline || methods.empty()) {
+    md << "Not made: the batch " << (baseline ? "has no method besides the baseline" : "has no baseline run")
+       << ". Declare comparisons in the batch's `analysis:` section (docs/analysis.md).\n\n";
+    return;
+  }
+  std::vector<std::string> ms(methods.begin(), methods.end());
+  std::sort(ms.begin(), ms.end(), [](const std::string& a, const std::string& b) {
+    return method_rank(a) != method_rank(b) ? method_rank(a) < method_rank(b) : a < b;
+  });
+  Declaration d;
+  ComparisonDecl c;
+  c.name = "each method against the baseline";
+  c.treatment = {{"method", ms, false, {}}};
+  c.reference = {{"method", {"baseline"}, false, {}}};
+  d.comparisons.push_back(c);
+  const auto js = evaluate(d, batch, groups, {});
+  md << "No analysis is declared for this batch, so this table compares every method with the baseline at every "
+        "point where both ran, on η′: ratio of means with its 95% BCa CI, Welch's t-test deciding, Holm-corrected "
+        "over the whole table (MWU and the paired Wilcoxon beside it). Cells: mean η′ [95% t CI], completion. "
+        "Declare your own question in the batch's `analysis:` section or with `report --analysis FILE` "
+        "(docs/analysis.md).\n\n";
+  for (const Judgement& j : js) md << j.counts.text() << ".\n\n" << j.evidence << "\n";
 }
 
 }  // namespace
 
-std::string batch_report(const BatchData& batch, const std::vector<Group>& groups) {
+std::string batch_report(const BatchData& batch, const std::vector<Group>& groups, const Declaration& decl) {
   std::ostringstream md;
   int ok = 0, failed = 0, missing = 0;
   for (const auto& r : batch.runs) {
@@ -210,7 +272,34 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
     for (const auto& f : factors)
       if (f.keys.size() > 1) md << "- zip group (its keys vary together): " << f.name() << "\n";
   }
-  md << "\n## Statistics per point\n\n";
+  md << "\n";
+  // the declared analyses lead; without any, one automatic comparison table
+  if (decl.empty()) {
+    automatic_section(md, batch, groups);
+  } else {
+    check_declaration(decl, batch);
+    EvalOptions o;
+    o.stability_resamples = decl.stability_resamples;
+    const std::vector<Judgement> js = evaluate(decl, batch, groups, o);
+    std::vector<Judgement> also;
+    std::vector<std::vector<Judgement>> also_paper;
+    for (const auto& m : decl.also_measures) {
+      if (m.rfind("eta_prime_equal_work", 0) == 0 && !batch.has_added_columns) continue;
+      o.measure = m;
+      auto more = evaluate(decl, batch, groups, o);
+      for (auto& j : more) j.entry += " on " + m;
+      also_paper.push_back(more);
+      also.insert(also.end(), more.begin(), more.end());
+    }
+    declared_section(md, decl, js, also);
+    if (std::any_of(js.begin(), js.end(), [](const Judgement& j) { return j.claim > 0; })) {
+      std::vector<Judgement> ew;
+      for (size_t i = 0; i < decl.also_measures.size() && i < also_paper.size(); ++i)
+        if (decl.also_measures[i] == "eta_prime_equal_work") ew = also_paper[i];
+      claims_section(md, batch, js, ew);
+    }
+  }
+  md << "## Statistics per point\n\n";
   md << "Per (method, swarm size" << (batch.extra_keys.empty() ? "" : ", swept keys")
      << "), over the ok runs: n, mean, sample std (n - 1), median and quartiles (type 7, linear "
         "interpolation), and the 95% CI of the mean, mean ± t(0.975, n - 1) · std / √n. "
@@ -219,11 +308,10 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
   stats_table(md, batch, groups, "eta_prime", true);
   md << "### η = r / t (resources / s): figure eta\n\n";
   stats_table(md, batch, groups, "eta", false);
-  md << "### resources collected r: figure collected shows r / 125\n\n";
+  md << "### resources collected r (completion = r / the resources that existed in the run): figure collected\n\n";
   stats_table(md, batch, groups, "resources_collected", true);
   drivers_table(md, batch, groups);
   equal_work_table(md, batch, groups);
-  claims_section(md, batch, groups);
   md << fidelity_section(batch, groups);
   return md.str();
 }
@@ -258,13 +346,16 @@ std::string run_report(const std::string& dir) {
   return md.str();
 }
 
-std::string write_report(const std::string& dir) {
+std::string write_report(const std::string& dir, const std::string& analysis_file) {
   const DirKind kind = detect_dir(dir);
   std::string text;
   if (kind == DirKind::Batch) {
     const BatchData batch = load_batch(dir);
-    text = batch_report(batch, aggregate(batch));
+    const Declaration decl = analysis_file.empty() ? batch_declaration(dir) : load_declaration_file(analysis_file);
+    text = batch_report(batch, aggregate(batch), decl);
   } else {
+    if (!analysis_file.empty())
+      throw InputError(dir + ": --analysis needs a batch folder (runs.csv); one run has nothing to compare");
     text = run_report(dir);
   }
   const std::string path = (fs::path(dir) / "report.md").string();

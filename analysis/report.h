@@ -8,14 +8,18 @@
 
 #include "analysis/claims.h"
 #include "analysis/data.h"
+#include "analysis/declared.h"
 
 namespace battswarm::analysis {
 
-std::string batch_report(const BatchData& batch, const std::vector<Group>& groups);
+// The batch's report: its declared analyses first (the paper's claims among them when declared),
+// or, with none declared, every method against the baseline; then the statistics per point.
+std::string batch_report(const BatchData& batch, const std::vector<Group>& groups, const Declaration& decl = {});
 // Report of one run folder: its summary; the claims need a batch.
 std::string run_report(const std::string& dir);
 // Writes DIR/report.md for a batch or run folder; returns its path. Throws InputError on bad input.
-std::string write_report(const std::string& dir);
+// The declaration is `analysis_file` when given, else DIR/batch.yaml's `analysis:` section.
+std::string write_report(const std::string& dir, const std::string& analysis_file = "");
 
 // The fidelity section of a batch that sweeps swarm.fidelity ("" when it does not).
 std::string fidelity_section(const BatchData& batch, const std::vector<Group>& groups);

@@ -19,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
-    "usage: battswarm report DIR   (a batch folder with runs.csv or a run folder: DIR/report.md)\n"
+    "usage: battswarm report DIR [--analysis FILE]   (a batch folder with runs.csv or a run folder: DIR/report.md;\n"
+    "         the batch's declared analyses from FILE, else from its batch.yaml's analysis: section)\n"
     "       battswarm report DIR... [-o FILE]   (a study over batch folders, or one folder holding them: "
     "FILE, default study.md in their parent)";
 
@@ -75,7 +76,7 @@ std::string not_replaceable(const fs::path& file) {
 
 int cmd_report(const Args& args) {
   std::vector<std::string> dirs;
-  std::string out;
+  std::string out, analysis_file;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
@@ -84,6 +85,10 @@ int cmd_report(const Args& args) {
     } else if (a == "-o") {
       if (i + 1 >= args.size() || args[i + 1].empty()) return bad("-o needs a file name");
       out = args[++i];
+    } else if (a == "--analysis") {
+      if (i + 1 >= args.size() || args[i + 1].empty()) return bad("--analysis needs a file name");
+      if (!analysis_file.empty()) return bad("--analysis given twice");
+      analysis_file = args[++i];
     } else if (!a.empty() && a[0] == '-') {
       return bad("unknown option '" + a + "'");
     } else {
@@ -100,9 +105,10 @@ int cmd_report(const Args& args) {
     if (dirs.size() == 1 && out.empty() && (is_batch_or_run(dirs[0]) || !fs::is_directory(dirs[0]))) {
       const auto locks = lock_batches(dirs);
       if (const std::string why = not_replaceable(fs::path(dirs[0]) / "report.md"); !why.empty()) return refuse(why);
-      std::printf("wrote %s\n", analysis::write_report(dirs[0]).c_str());
+      std::printf("wrote %s\n", analysis::write_report(dirs[0], analysis_file).c_str());
       return 0;
     }
+    if (!analysis_file.empty()) return bad("--analysis applies to one batch folder (a study reports each batch's own)");
     // a study: the batch folders given, or those inside the one folder given
     std::vector<std::string> batches = dirs;
     if (dirs.size() == 1 && !is_batch_or_run(dirs[0])) {
