@@ -8,6 +8,8 @@
 #include <map>
 #include <set>
 
+#include "analysis/csv.h"
+#include "analysis/declared.h"
 #include "app/batch_files.h"
 #include "app/stop_signals.h"
 #include "render/outputs.h"
@@ -87,7 +89,7 @@ bool overlapping(const std::string& a, const std::string& b) {
          (longer.size() == shorter.size() || longer[shorter.size()] == '.');
 }
 
-const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos"};
+const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos", "analysis"};
 
 std::string join_list(const std::vector<std::string>& v) {
   std::string out;
@@ -238,6 +240,29 @@ std::string sanitize(const std::string& s) {
     out += safe ? c : '_';
   }
   return out;
+}
+
+// The `analysis:` section, read strictly and checked against the batch's swept keys and values.
+// It is kept out of the runs (so out of manifest.csv, the configs and resolved.sha256): a report
+// reads it back from the folder's batch.yaml.
+void check_analysis(const YamlDoc& doc, const YAML::Node& node, const BatchSpec& spec) {
+  analysis::BatchData b;
+  b.dir = doc.source();
+  for (const auto& k : spec.swept_keys)
+    if (k != "method" && k != "swarm.size") b.extra_keys.push_back(k);
+  for (const BatchRun& r : spec.runs) {
+    analysis::RunRow row;
+    row.method = r.config.method;
+    row.swarm_size = r.config.swarm.size;
+    for (size_t i = 0; i < spec.swept_keys.size(); ++i)
+      if (spec.swept_keys[i] != "method" && spec.swept_keys[i] != "swarm.size") row.extra.push_back(r.values[i]);
+    b.runs.push_back(std::move(row));
+  }
+  try {
+    analysis::check_declaration(analysis::parse_declaration_text(node, doc.source(), "analysis.", doc.text()), b);
+  } catch (const analysis::InputError& e) {
+    throw ConfigError(e.what());
+  }
 }
 
 }  // namespace
@@ -491,6 +516,7 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
   }
   for (const Selector& sel : videos)
     if (!sel.used) config_fail(sel.pos, "videos", "selector matches no run of the batch (expected swept values)");
+  if (top.count("analysis")) check_analysis(doc, top["analysis"].value, spec);
   return spec;
 }
 

@@ -69,7 +69,7 @@ TEST(Fidelity, ComparesEachPointAndTheClaims) {
   // the claims under each fidelity: 4 verdicts each, compared
   EXPECT_NE(md.find("of 4 claim verdicts are the same under both fidelities"), std::string::npos) << md;
   // the whole report carries the section, and claims are judged per fidelity too
-  const std::string report = batch_report(batch, groups);
+  const std::string report = batch_report(batch, groups, paper_claims_declaration());
   EXPECT_NE(report.find("## Fidelities compared"), std::string::npos);
   EXPECT_NE(report.find("### swarm.fidelity=full"), std::string::npos);
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "analysis/figures.h"
@@ -223,12 +225,39 @@ TEST(Claims, ComparisonsThatCannotBeMadeAreListedAndKeepAClaimFromHolding) {
   EXPECT_EQ(none.untestable, std::vector<std::string>{"labella at 2 (no labella run has a value)"}) << none.reason;
 }
 
+// the batch folder's batch.yaml declares the paper's claims, as the paper's batch files do
+void declare_paper_claims(const std::string& dir) {
+  std::ofstream(dir + "/batch.yaml") << "base: paper.yaml\nanalysis:\n  include: [paper_claims]\n";
+}
+
+TEST(Report, WithoutADeclarationOneAutomaticTable) {
+  const std::string dir = testing::temp_dir("auto");
+  write_batch(dir, paper_spec());
+  const std::string md = testing::read_file(write_report(dir));
+  EXPECT_EQ(md.find("## The paper's claims"), std::string::npos);
+  EXPECT_EQ(md.find("Claim 1"), std::string::npos);
+  const size_t at = md.find("## Each method against the baseline");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(at, md.find("## Statistics per point"));
+  // one row per method and size where both ran: 3 adaptive variants + labella, liu and their
+  // +null forms, at 8 sizes
+  const std::string table = md.substr(at, md.find("## Statistics per point") - at);
+  EXPECT_EQ(testing::count_of(table, "| null vs baseline at "), 8);
+  EXPECT_NE(table.find(" comparisons: "), std::string::npos);
+  // --analysis FILE gives the paper's claims to the same folder
+  std::ofstream(dir + "/claims.yaml") << "include: [paper_claims]\n";
+  const std::string with = testing::read_file(write_report(dir, dir + "/claims.yaml"));
+  EXPECT_NE(with.find("## The paper's claims"), std::string::npos);
+  EXPECT_EQ(with.find("## Each method against the baseline"), std::string::npos);
+}
+
 TEST(Report, BatchReportCarriesNumbersAndCounts) {
   const std::string dir = testing::temp_dir("report");
   testing::BatchSpec spec = paper_spec();
   spec.failed = {0, 1};
   spec.left_out = {7};
   write_batch(dir, spec);
+  declare_paper_claims(dir);
   const std::string path = write_report(dir);
   EXPECT_EQ(path, dir + "/report.md");
   const std::string md = testing::read_file(path);
@@ -248,9 +277,16 @@ TEST(Report, BatchReportCarriesNumbersAndCounts) {
   ASSERT_LT(claims_at, equal_at);
   EXPECT_EQ(testing::count_of(md.substr(claims_at, equal_at - claims_at), "**holds**"), 4);
   EXPECT_EQ(testing::count_of(md.substr(equal_at), "- **Claim "), 4);
-  EXPECT_NE(md.find("r/125"), std::string::npos);
+  EXPECT_EQ(md.find("r/125"), std::string::npos);
+  EXPECT_NE(md.find("completion"), std::string::npos);
+  // the declared analyses lead, with each verdict's stability
+  EXPECT_LT(md.find("## Declared analyses"), md.find("## Statistics per point"));
+  EXPECT_LT(md.find("## The paper's claims"), md.find("## Statistics per point"));
+  EXPECT_EQ(testing::count_of(md, "\nStability: "), 4);
   EXPECT_NE(md.find("## What drives η′"), std::string::npos);
-  EXPECT_EQ(md.find("not recorded"), std::string::npos);
+  // every column is recorded but resources_existed (the synthetic runs predate it): completion only
+  EXPECT_EQ(md.find("| not recorded | not recorded |"), std::string::npos);
+  EXPECT_NE(md.find("completion not recorded"), std::string::npos);
   // the equal-work count: the runs with r >= 100 (summary_row fills the columns for those)
   int reached = 0, ok = 0;
   for (const auto& r : load_batch(dir).runs)
@@ -286,6 +322,7 @@ TEST(Report, OlderBatchesSayNotRecorded) {
   testing::BatchSpec spec = paper_spec();
   spec.legacy = true;
   write_batch(dir, spec);
+  declare_paper_claims(dir);
   const std::string md = testing::read_file(write_report(dir));
   EXPECT_NE(md.find("| not recorded | not recorded | not recorded |"), std::string::npos);
   EXPECT_NE(md.find("## η′ at equal work\n\nNot recorded"), std::string::npos);
