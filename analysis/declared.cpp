@@ -194,10 +194,35 @@ struct Family {
     });
     return out;
   }
+  std::vector<bool> shown;  // over keys a label names: those that vary, less zip partners of earlier ones
+  void choose_shown() {
+    shown.assign(over.size(), false);
+    const auto values = [&](size_t i) {
+      std::vector<std::string> v;
+      for (const Group* g : ran) v.push_back(sp->value(*g, over[i]));
+      return v;
+    };
+    std::vector<std::vector<std::string>> cols;
+    for (size_t i = 0; i < over.size(); ++i) cols.push_back(values(i));
+    for (size_t i = 0; i < over.size(); ++i) {
+      const std::set<std::string> distinct(cols[i].begin(), cols[i].end());
+      bool partner = false;
+      for (size_t j = 0; j < i && !partner; ++j) {
+        std::set<std::pair<std::string, std::string>> both;
+        for (size_t r = 0; r < cols[i].size(); ++r) both.insert({cols[j][r], cols[i][r]});
+        const std::set<std::string> dj(cols[j].begin(), cols[j].end());
+        partner = shown[j] && both.size() == distinct.size() && dj.size() == distinct.size();
+      }
+      // the paper's claims name the size alone, however many sizes there are
+      shown[i] = !partner && (distinct.size() > 1 || over.size() == 1);
+    }
+  }
   std::string pos_text(const std::vector<std::string>& pos) const {
     std::string t;
+    size_t n = 0;
+    for (size_t i = 0; i < over.size(); ++i) n += shown[i];
     for (size_t i = 0; i < over.size(); ++i)
-      append(t, sp->keys[over[i]] == "swarm.size" && over.size() == 1 ? pos[i] : sp->keys[over[i]] + "=" + pos[i]);
+      if (shown[i]) append(t, sp->keys[over[i]] == "swarm.size" && n == 1 ? pos[i] : sp->keys[over[i]] + "=" + pos[i]);
     return t;
   }
   // "missing methods: a, b" (no ok run) and "no run with a value: c", or "" when all have values
@@ -293,15 +318,23 @@ struct Split {
 std::vector<Split> splits(const Space& sp, const std::vector<Group>& groups, const std::vector<size_t>& split_keys) {
   std::vector<Split> out;
   std::vector<std::vector<std::string>> seen;
+  // method or swarm size with one level splits nothing: it stays out of the labels
+  std::vector<bool> varies(split_keys.size(), false);
+  for (size_t i = 0; i < split_keys.size(); ++i)
+    for (const Group& g : groups) varies[i] = varies[i] || sp.value(g, split_keys[i]) != sp.value(groups[0], split_keys[i]);
   for (const Group& g : groups) {
     std::vector<std::string> v;
     for (size_t k : split_keys) v.push_back(sp.value(g, k));
     auto it = std::find(seen.begin(), seen.end(), v);
     if (it == seen.end()) {
       seen.push_back(v);
-      std::vector<std::string> names;
-      for (size_t k : split_keys) names.push_back(sp.keys[k]);
-      out.push_back({extras_label(names, v), {}});
+      std::vector<std::string> names, shown;
+      for (size_t i = 0; i < split_keys.size(); ++i) {
+        const std::string& key = sp.keys[split_keys[i]];
+        if (!varies[i] && (key == "method" || key == "swarm.size")) continue;
+        names.push_back(key), shown.push_back(v[i]);
+      }
+      out.push_back({extras_label(names, shown), {}});
       it = seen.end() - 1;
     }
     if (g.n_ok > 0) out[size_t(it - seen.begin())].groups.push_back(&g);
@@ -315,11 +348,24 @@ struct Roles {
   std::vector<size_t> over, pool, split;
 };
 
-Roles roles(const Space& sp, const std::vector<Side>& sides, const Placement& w, const std::string& factor = "") {
+Roles roles(const Space& sp, const std::vector<Group>& groups, const std::vector<Side>& sides, const Placement& w,
+            const std::string& factor = "") {
   Roles r;
+  const auto zipped = [&](size_t a, size_t b) {
+    std::set<std::string> va, vb;
+    std::set<std::pair<std::string, std::string>> both;
+    for (const Group& g : groups) {
+      va.insert(sp.value(g, a)), vb.insert(sp.value(g, b));
+      both.insert({sp.value(g, a), sp.value(g, b)});
+    }
+    return a != b && va.size() > 1 && va.size() == vb.size() && both.size() == va.size();
+  };
   std::set<size_t> named;
   for (const Side* s : {&sides[0], &sides[1]})
     for (const auto& k : *s) named.insert(size_t(sp.index(k.key)));
+  // a key zipped with one the sides name varies with it: the sides name it too
+  for (size_t k = 0; k < sp.keys.size(); ++k)
+    if (std::any_of(named.begin(), named.end(), [&](size_t n) { return zipped(n, k); })) named.insert(k);
   for (const auto& k : w.pool) r.pool.push_back(size_t(sp.index(k)));
   if (!factor.empty()) r.over.push_back(size_t(sp.index(factor)));
   for (const auto& k : w.over)
@@ -331,6 +377,14 @@ Roles roles(const Space& sp, const std::vector<Side>& sides, const Placement& w,
     if (!w.over_given && factor.empty()) r.over.push_back(k);
     else r.split.push_back(k);
   }
+  // a key zipped with an over (or pooled) key varies with it: it joins it rather than split
+  std::vector<size_t> split;
+  for (size_t k : r.split) {
+    if (std::any_of(r.over.begin(), r.over.end(), [&](size_t o) { return zipped(o, k); })) r.over.push_back(k);
+    else if (std::any_of(r.pool.begin(), r.pool.end(), [&](size_t o) { return zipped(o, k); })) r.pool.push_back(k);
+    else split.push_back(k);
+  }
+  r.split = split;
   std::sort(r.over.begin() + (factor.empty() ? 0 : 1), r.over.end());
   return r;
 }
@@ -343,6 +397,7 @@ Family family_of(const Space& sp, const Split& s, const Roles& r, const std::str
   f.pool = r.pool;
   f.measure = measure;
   f.store = &store;
+  f.choose_shown();
   return f;
 }
 
@@ -737,7 +792,7 @@ std::vector<Judgement> evaluate_once(const Declaration& d, const Space& sp, cons
   std::vector<Judgement> out;
   std::deque<Group> store;
   for (const auto& c : d.comparisons) {
-    const Roles r = roles(sp, {c.treatment, c.reference}, c.where);
+    const Roles r = roles(sp, groups, {c.treatment, c.reference}, c.where);
     for (const Split& s : splits(sp, groups, r.split)) {
       Judgement j = judge_comparisons(c, family_of(sp, s, r, o.measure.empty() ? c.measure : o.measure, store), o);
       j.split = s.label;
@@ -746,7 +801,7 @@ std::vector<Judgement> evaluate_once(const Declaration& d, const Space& sp, cons
     }
   }
   for (const auto& e : d.equivalences) {
-    const Roles r = roles(sp, {e.treatment, e.reference}, e.where);
+    const Roles r = roles(sp, groups, {e.treatment, e.reference}, e.where);
     for (const Split& s : splits(sp, groups, r.split)) {
       Judgement j = judge_equivalence(e, family_of(sp, s, r, o.measure.empty() ? e.measure : o.measure, store), o);
       j.split = s.label;
@@ -754,7 +809,7 @@ std::vector<Judgement> evaluate_once(const Declaration& d, const Space& sp, cons
     }
   }
   for (const auto& fe : d.factor_effects) {
-    const Roles r = roles(sp, {fe.treatment, fe.reference}, fe.where, fe.factor);
+    const Roles r = roles(sp, groups, {fe.treatment, fe.reference}, fe.where, fe.factor);
     for (const Split& s : splits(sp, groups, r.split)) {
       Judgement j = judge_factor(fe, family_of(sp, s, r, o.measure.empty() ? fe.measure : o.measure, store), o);
       j.split = s.label;
@@ -835,7 +890,7 @@ void check_declaration(const Declaration& d, const BatchData& batch) {
     place_ok(c.where, c.pos, c.name, c.treatment, c.reference);
     if (!c.unit.empty()) {
       key_ok(c.unit, c.pos, c.name + ".unit");
-      const Roles r = roles(Space{keys}, {c.treatment, c.reference}, c.where);
+      const Roles r = roles(Space{keys}, {}, {c.treatment, c.reference}, c.where);
       if (std::none_of(r.over.begin(), r.over.end(), [&](size_t k) { return keys[k] == c.unit; }))
         throw InputError(c.pos.text() + ": " + c.name + ".unit: not a key the comparisons are made over (got " + c.unit + ")");
     }

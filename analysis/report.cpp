@@ -13,6 +13,7 @@
 #include "analysis/csv.h"
 #include "analysis/factors.h"
 #include "analysis/figures.h"
+#include "analysis/sensitivity.h"
 
 namespace battswarm::analysis {
 
@@ -186,6 +187,41 @@ void claims_section(std::ostringstream& md, const BatchData& batch, const std::v
   md << "\n";
 }
 
+// a one-factor batch: every method's gain over the baseline at each level and size (as the study
+// report and the sensitivity figure give them), so the folder's own report answers "per level"
+void gain_section(std::ostringstream& md, const BatchData& batch, const std::vector<Group>& groups) {
+  Factor f;
+  try {
+    f = sensitivity_factor(batch);
+  } catch (const InputError&) {
+    return;  // no factor, or several: the declared factor effects say more
+  }
+  const std::vector<Gain> gains = gains_over_baseline(groups, f);
+  if (gains.empty()) return;
+  md << "## Gain over the baseline per level of " << f.name() << "\n\n"
+     << "Each method's ratio of mean η′ to the baseline's at the same level and size, 95% BCa CI; Welch's t-test "
+        "Holm-corrected over the table: ▲ significantly above 1, ▼ below, no mark not detectably different.\n\n";
+  md << "| method | size |";
+  for (const auto& l : f.levels) md << " " << f.keys[0] << "=" << l << " |";
+  md << "\n|---|---|";
+  for (size_t i = 0; i < f.levels.size(); ++i) md << "---|";
+  md << "\n";
+  std::vector<std::pair<std::string, long long>> order;
+  for (const auto& g : gains)
+    if (std::find(order.begin(), order.end(), std::make_pair(g.method, g.size)) == order.end()) order.push_back({g.method, g.size});
+  for (const auto& [m, size] : order) {
+    md << "| " << m << " | " << size << " |";
+    for (size_t l = 0; l < f.levels.size(); ++l) {
+      const auto it = std::find_if(gains.begin(), gains.end(),
+                                   [&](const Gain& g) { return g.method == m && g.size == size && g.level == int(l); });
+      const char* mark = it == gains.end() ? "" : it->c.direction == Direction::For ? " ▲" : it->c.direction == Direction::Against ? " ▼" : "";
+      md << " " << (it == gains.end() ? std::string("–") : ratio_ci_text(it->c) + mark) << " |";
+    }
+    md << "\n";
+  }
+  md << "\n";
+}
+
 std::string where_text(const Judgement& j) { return j.split.empty() ? "all runs" : j.split; }
 
 // the declared entries that are not the paper's claims: one section each
@@ -299,6 +335,7 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
       claims_section(md, batch, js, ew);
     }
   }
+  gain_section(md, batch, groups);
   md << "## Statistics per point\n\n";
   md << "Per (method, swarm size" << (batch.extra_keys.empty() ? "" : ", swept keys")
      << "), over the ok runs: n, mean, sample std (n - 1), median and quartiles (type 7, linear "

@@ -11,3 +11,6 @@ sweep:
   swarm.size: [2, 4, 8, 16, 32, 64, 128, 256]
   swarm.fidelity: [planar, full]
 seeds: 10
+# the paper's four claims, judged in the report (configs/analyses/paper_claims.yaml)
+analysis:
+  include: [paper_claims]

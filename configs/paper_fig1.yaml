@@ -8,3 +8,6 @@ sweep:
   method: [well, ill, null, baseline]
   swarm.size: [2, 4, 8, 16, 32, 64, 128, 256]
 seeds: 20
+# the paper's four claims, judged in the report (configs/analyses/paper_claims.yaml)
+analysis:
+  include: [paper_claims]

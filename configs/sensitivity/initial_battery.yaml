@@ -12,3 +12,6 @@ sweep:
   method: [baseline, well, ill, null, labella, liu, labella+null, liu+null]
   swarm.size: [4, 16, 64, 256]
 seeds: 10
+# the paper's four claims, judged in the report (configs/analyses/paper_claims.yaml)
+analysis:
+  include: [paper_claims]
