@@ -903,7 +903,7 @@ void check_declaration(const Declaration& d, const BatchData& batch) {
   for (const auto& fe : d.factor_effects) {
     side_ok(fe.treatment, "treatment", fe.name + ".treatment");
     side_ok(fe.reference, "reference", fe.name + ".reference");
-    key_ok(fe.factor, fe.pos, fe.name + ".factor");
+    key_ok(fe.factor, fe.factor_pos, fe.name + ".factor");
     place_ok(fe.where, fe.pos, fe.name, fe.treatment, fe.reference);
   }
 }

@@ -76,6 +76,7 @@ struct FactorEffectDecl {
   int claim = 0;
   Side treatment, reference;
   std::string factor;            // the swept key whose levels the gain is followed over
+  DeclPos factor_pos;
   Placement where;               // pool/over of the remaining keys (over: split by default)
   std::string measure = "eta_prime";
   bool ratio = true;             // gain = mean ratio (else the difference of means)

@@ -294,7 +294,7 @@ void parse_into(Declaration& d, const Reader& r, const YAML::Node& node, const s
             else if (f == "claim") fe.claim = int(r.number(x, fk, "a claim number"));
             else if (f == "treatment") fe.treatment = r.side(x, fk, true);
             else if (f == "reference") fe.reference = r.side(x, fk, false);
-            else if (f == "factor") fe.factor = r.keys(x, fk).front();
+            else if (f == "factor") fe.factor = r.keys(x, fk).front(), fe.factor_pos = r.pos(x);
             else if (f == "over") fe.where.over = r.keys(x, fk), fe.where.over_given = true;
             else if (f == "pool") fe.where.pool = r.keys(x, fk);
             else if (f == "measure") check_measure(r, x, fk, fe.measure = r.scalar(x, fk, "a measure"));
