@@ -11,6 +11,14 @@ sweep:
   swarm.size: [2, 4, 8, 16, 32, 64, 128, 256]
   swarm.fidelity: [planar, full]
 seeds: 10
-# the paper's four claims, judged in the report (configs/analyses/paper_claims.yaml)
+# the paper's four claims, judged in the report (configs/analyses/paper_claims.yaml), and
+# whether the two fidelities agree within 5 % on eta' at each method and size (TOST)
 analysis:
   include: [paper_claims]
+  equivalence:
+    - name: fidelities_agree
+      statement: the full 3D s-bot and the planar model agree within 5 % on η′
+      treatment: {swarm.fidelity: full}
+      reference: {swarm.fidelity: planar}
+      margin: 0.05
+      relative: true
