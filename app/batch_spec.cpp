@@ -89,7 +89,7 @@ bool overlapping(const std::string& a, const std::string& b) {
          (longer.size() == shorter.size() || longer[shorter.size()] == '.');
 }
 
-const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos", "analysis"};
+const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos", "slurm", "analysis"};
 
 std::string join_list(const std::vector<std::string>& v) {
   std::string out;
@@ -334,6 +334,8 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
                   "expected at most 100 letters, digits, _ . + or - (got " + describe_node(doc, n) + ")");
     spec.name = given;
   }
+
+  if (top.count("slurm")) spec.slurm = read_slurm_section(doc, top["slurm"].value);
 
   // the base config: a file relative to the batch file, then the inline run config on top
   ConfigBuilder base;
