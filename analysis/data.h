@@ -10,10 +10,6 @@
 
 namespace battswarm::analysis {
 
-// The paper's resources per run (25 on the field + 100 respawned). Only the `collected` figure
-// still divides by it; the report and the analyses use each run's resources_existed (completion).
-inline constexpr double kTotalResources = 125;
-
 // summary.csv's columns, in the order docs/formats.md gives them.
 const std::vector<std::string>& summary_columns();
 // The summary columns that older batches lack (energy_start .. eta_prime_equal_work, appended
