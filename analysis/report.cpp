@@ -209,7 +209,9 @@ void gain_section(std::ostringstream& md, const BatchData& batch, const std::vec
   std::vector<std::pair<std::string, long long>> order;
   for (const auto& g : gains)
     if (std::find(order.begin(), order.end(), std::make_pair(g.method, g.size)) == order.end()) order.push_back({g.method, g.size});
-  for (const auto& [m, size] : order) {
+  for (const auto& row : order) {
+    const std::string& m = row.first;  // not a structured binding: clang 14 (the fuzz build) cannot capture one
+    const long long size = row.second;
     md << "| " << m << " | " << size << " |";
     for (size_t l = 0; l < f.levels.size(); ++l) {
       const auto it = std::find_if(gains.begin(), gains.end(),

@@ -75,6 +75,10 @@ void check_table(const std::string& path, const bsw_plugin* t) {
 }  // namespace
 
 const LoadedPlugin& load_plugin(const std::string& path) {
+#ifdef BATTSWARM_FUZZING
+  // a fuzzed config names arbitrary files: loading one would run its constructors
+  throw PluginError("plugins are not loaded by the fuzz targets (got " + path + ")");
+#endif
   std::string sha;
   try {
     sha = sha256_file_hex(path);
