@@ -102,11 +102,18 @@ const Verb kVerbs[] = {
      "(resources energy thresholds states), drawn from the recorded CSVs.\n"
      "  --figure NAME     one figure, or all (default)\n"
      "  --format LIST     png,svg,pdf (default: all three)"},
-    {"report", battswarm::cmd_report, "report DIR... [-o FILE]                  Markdown report",
-     "Writes DIR/report.md: tables of a batch (or a run) and the paper's claims checked against\n"
-     "the measured numbers (docs/analysis.md), with a fidelity comparison when the batch sweeps\n"
-     "swarm.fidelity. Several batch folders, or a folder of batch folders, make one study report\n"
-     "(study.md in their parent folder, or FILE with -o)."},
+    {"report", battswarm::cmd_report, "report DIR... [--analysis FILE] [-o FILE]   Markdown report",
+     "Writes DIR/report.md: a batch's declared analyses first (its batch.yaml's analysis: section,\n"
+     "or --analysis FILE), each verdict with its test, CI and seed-bootstrap stability; without a\n"
+     "declaration, per-point statistics and each method against the baseline (docs/analysis.md).\n"
+     "A run folder gets its summary. Several batch folders, or a folder of batch folders, make one\n"
+     "study report.\n"
+     "  --analysis FILE  the analyses to judge, instead of the batch's own (e.g. configs/analyses/\n"
+     "                   paper_claims.yaml, or a question asked after the batch ran)\n"
+     "  -o FILE          where the report goes (default DIR/report.md, or study.md in the folders'\n"
+     "                   parent); it replaces only a report battswarm wrote\n"
+     "Exit: 0 written, 1 an output failure (a full disk, a busy folder), 2 bad input (a folder that\n"
+     "is no batch or run, a bad runs.csv or declaration, with FILE:LINE:COL)."},
     {"render", battswarm::cmd_render, "render RUN_DIR... | BATCH_DIR --where K=V,... --by KEY [-o FILE.mp4] [--force] [key=value ...]   re-render 1-4 runs side by side",
      "Renders recorded runs (their trajectory.bin) again, without simulating: 1-4 panels on one\n"
      "clock with a chart strip under them (docs/render.md). Writes RUN_DIR/render_<camera>.mp4, or\n"
