@@ -386,6 +386,10 @@ std::string run_report(const std::string& dir) {
 }
 
 std::string write_report(const std::string& dir, const std::string& analysis_file) {
+  return write_report_to(dir, analysis_file, (fs::path(dir) / "report.md").string());
+}
+
+std::string write_report_to(const std::string& dir, const std::string& analysis_file, const std::string& out) {
   const DirKind kind = detect_dir(dir);
   std::string text;
   if (kind == DirKind::Batch) {
@@ -397,9 +401,8 @@ std::string write_report(const std::string& dir, const std::string& analysis_fil
       throw InputError(dir + ": --analysis needs a batch folder (runs.csv); one run has nothing to compare");
     text = run_report(dir);
   }
-  const std::string path = (fs::path(dir) / "report.md").string();
-  write_text_atomic(path, text);
-  return path;
+  write_text_atomic(out, text);
+  return out;
 }
 
 }  // namespace battswarm::analysis

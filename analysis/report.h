@@ -20,6 +20,8 @@ std::string run_report(const std::string& dir);
 // Writes DIR/report.md for a batch or run folder; returns its path. Throws InputError on bad input.
 // The declaration is `analysis_file` when given, else DIR/batch.yaml's `analysis:` section.
 std::string write_report(const std::string& dir, const std::string& analysis_file = "");
+// The same report written to `out` (a path of the caller's choice) instead of DIR/report.md.
+std::string write_report_to(const std::string& dir, const std::string& analysis_file, const std::string& out);
 
 // The fidelity section of a batch that sweeps swarm.fidelity ("" when it does not).
 std::string fidelity_section(const BatchData& batch, const std::vector<Group>& groups);

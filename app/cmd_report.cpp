@@ -101,11 +101,12 @@ int cmd_report(const Args& args) {
       if (fs::absolute(dirs[i]).lexically_normal() == fs::absolute(dirs[j]).lexically_normal())
         return bad("folder '" + dirs[i] + "' given twice");
   try {
-    // one batch or run folder: its own report, as always
-    if (dirs.size() == 1 && out.empty() && (is_batch_or_run(dirs[0]) || !fs::is_directory(dirs[0]))) {
+    // one batch or run folder: its own report, in DIR/report.md or where -o says
+    if (dirs.size() == 1 && (is_batch_or_run(dirs[0]) || !fs::is_directory(dirs[0]))) {
       const auto locks = lock_batches(dirs);
-      if (const std::string why = not_replaceable(fs::path(dirs[0]) / "report.md"); !why.empty()) return refuse(why);
-      std::printf("wrote %s\n", analysis::write_report(dirs[0], analysis_file).c_str());
+      const std::string file = out.empty() ? (fs::path(dirs[0]) / "report.md").string() : out;
+      if (const std::string why = not_replaceable(file); !why.empty()) return refuse(why);
+      std::printf("wrote %s\n", analysis::write_report_to(dirs[0], analysis_file, file).c_str());
       return 0;
     }
     if (!analysis_file.empty()) return bad("--analysis applies to one batch folder (a study reports each batch's own)");

@@ -118,6 +118,11 @@ TEST(CmdReport, StudyOverBatchFolders) {
   fs::remove(parent + "/a/report.md");
   EXPECT_EQ(run(cmd_report, {parent + "/a"}).first, 0);
   EXPECT_TRUE(fs::exists(parent + "/a/report.md"));
+  // one batch folder with -o: that batch's report in FILE, not a study of one batch
+  EXPECT_EQ(run(cmd_report, {parent + "/a", "-o", parent + "/a_report.md"}).first, 0);
+  const std::string one = analysis::testing::read_file(parent + "/a_report.md");
+  EXPECT_EQ(one.rfind("# battswarm report: " + parent + "/a", 0), 0u) << one.substr(0, 200);
+  EXPECT_EQ(one.find("battswarm study"), std::string::npos);
 }
 
 }  // namespace
