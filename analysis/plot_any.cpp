@@ -316,6 +316,18 @@ std::string gain_figure_name(const GainPlot& p) {
          name_tail(canonical_key(p.x), canonical_key(p.by), canonical_key(p.facet), p.logx, p.logy);
 }
 
+// The series of the --by level `bi` of `k`: its label, colour, marker, line style and offset.
+Series by_series(const Design& d, int bi, int k, bool logx) {
+  Series s;
+  if (!d.by.empty()) s.label = series_label(d.by, d.bl.values[size_t(bi)]);
+  s.color = series_color(d.by, d.bl.values[size_t(bi)], bi);
+  s.markers = true;
+  s.width = 1.1;
+  style_series(s, bi);
+  s.x_dodge = x_dodge(d, logx, bi, k);
+  return s;
+}
+
 PlotResult plot_measure(const std::string& dir, const MeasurePlot& given, const std::vector<std::string>& formats,
                         const std::string& out_dir) {
   check_formats(formats);
@@ -357,13 +369,7 @@ PlotResult plot_measure(const std::string& dir, const MeasurePlot& given, const 
   for (int fi = 0; fi < int(d.fl.values.size()); ++fi) {
     Chart c = base_chart(d, p.logx, p.logy, measure_label(p.y));
     for (int bi = 0; bi < k; ++bi) {
-      Series s;
-      if (!d.by.empty()) s.label = series_label(d.by, d.bl.values[size_t(bi)]);
-      s.color = series_color(d.by, d.bl.values[size_t(bi)], bi);
-      s.markers = true;
-      s.width = 1.1;
-      style_series(s, bi);
-      s.x_dodge = x_dodge(d, p.logx, bi, k);
+      Series s = by_series(d, bi, k, p.logx);
       for (int xi = 0; xi < int(d.xl.values.size()); ++xi) {
         const CellKey key{fi, bi, xi};
         const auto it = values.find(key);
@@ -442,13 +448,7 @@ PlotResult plot_gain(const std::string& dir, const GainPlot& p, const std::vecto
     Chart c = base_chart(d, p.logx, p.logy, symbol + " ratio: " + method_label(p.of) + " / " + method_label(p.over));
     c.hlines = {1};  // no gain
     for (int bi = 0; bi < k; ++bi) {
-      Series s;
-      if (!d.by.empty()) s.label = series_label(d.by, d.bl.values[size_t(bi)]);
-      s.color = series_color(d.by, d.bl.values[size_t(bi)], bi);
-      s.markers = true;
-      s.width = 1.1;
-      style_series(s, bi);
-      s.x_dodge = x_dodge(d, p.logx, bi, k);
+      Series s = by_series(d, bi, k, p.logx);
       for (int xi = 0; xi < int(d.xl.values.size()); ++xi) {
         const CellKey key{fi, bi, xi};
         const auto it = values.find(key);
