@@ -367,11 +367,16 @@ JOB=$(BATTSWARM_WORKER="$T/slow.sh" submit "$(printed "$SLURM_TXT" submit:)")
 first_run_done() { compgen -G "$T/requeued/shard-0/runs/*/summary.csv" > /dev/null; }
 wait_for "a first run of job $JOB" first_run_done
 scontrol requeue "$JOB" || fail "scontrol requeue $JOB failed"
-# Slurm holds a requeued batch job back (Reason=BeginTime, about two minutes): let it start now
-pending_again() { grep -q "JobState=PENDING" <<< "$(scontrol show job "$JOB" -o 2> /dev/null || true)"; }
-wait_for "job $JOB to pend again" pending_again
-scontrol update JobId="$JOB" StartTime=now || fail "could not release requeued job $JOB"
-requeued_done() { grep -q "JobState=COMPLETED" <<< "$(scontrol show job "$JOB" -o 2> /dev/null || true)"; }
+# Slurm holds a requeued batch job back (Reason=BeginTime, about two minutes): released whenever it
+# is seen held, since the hold is set only once the first attempt has ended (slower under ASan)
+requeued_done() {
+  local state
+  state=$(scontrol show job "$JOB" -o 2> /dev/null || true)
+  if grep -q "JobState=PENDING" <<< "$state" && grep -q "Reason=BeginTime" <<< "$state"; then
+    scontrol update JobId="$JOB" StartTime=now > /dev/null 2>&1 || true
+  fi
+  grep -q "JobState=COMPLETED" <<< "$state"
+}
 wait_for "requeued job $JOB to complete" requeued_done
 grep -q "Restarts=1" <<< "$(scontrol show job "$JOB" -o)" || fail "job $JOB was not restarted: $(scontrol show job "$JOB" -o)"
 TASK_LOG=$(compgen -G "$T/requeued/slurm-${JOB}_0.out")
