@@ -367,12 +367,16 @@ JOB=$(BATTSWARM_WORKER="$T/slow.sh" submit "$(printed "$SLURM_TXT" submit:)")
 first_run_done() { compgen -G "$T/requeued/shard-0/runs/*/summary.csv" > /dev/null; }
 wait_for "a first run of job $JOB" first_run_done
 scontrol requeue "$JOB" || fail "scontrol requeue $JOB failed"
-# Slurm holds a requeued batch job back (Reason=BeginTime, about two minutes): released whenever it
-# is seen held, since the hold is set only once the first attempt has ended (slower under ASan)
+# Slurm holds a requeued batch job back (Reason=BeginTime, over two minutes): released whenever it
+# is seen held, since the hold is set only once the first attempt has ended (slower under ASan), and
+# not within 3 s of the requeue: slurmd refuses a relaunch whose credential dates from the second
+# it revoked the first one in ("Job credential revoked"), which ends the job FAILED
+REQUEUED_AT=$SECONDS
 requeued_done() {
   local state
   state=$(scontrol show job "$JOB" -o 2> /dev/null || true)
-  if grep -q "JobState=PENDING" <<< "$state" && grep -q "Reason=BeginTime" <<< "$state"; then
+  if [ $((SECONDS - REQUEUED_AT)) -ge 3 ] && grep -q "JobState=PENDING" <<< "$state" &&
+    grep -q "Reason=BeginTime" <<< "$state"; then
     scontrol update JobId="$JOB" StartTime=now > /dev/null 2>&1 || true
   fi
   grep -q "JobState=COMPLETED" <<< "$state"
