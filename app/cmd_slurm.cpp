@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -125,6 +126,27 @@ void check_layout(const fs::path& out, const Snapshot& snap, const BatchSpec& sp
   }
 }
 
+// Writes the folders of `tasks` shards at `out`: checked (before and again under the output
+// folder's lock, so a refusal writes nothing), the output folder's snapshot, then each shard's with
+// the resolved configs of its runs; `then` runs while the lock is still held (the scripts).
+void write_layout(const fs::path& out, const Snapshot& snap, const BatchSpec& spec, int tasks,
+                  const std::function<void()>& then) {
+  check_layout(out, snap, spec, tasks);
+  // the output folder becomes a batch folder of this batch (merge's default output)
+  prepare_batch_folder(out, "the output folder of `battswarm slurm`", true);
+  FolderLock lock(out, "slurm");
+  check_layout(out, snap, spec, tasks);  // again, now that nobody else writes here
+  write_snapshot(out, snap, spec, nullptr, true);
+  for (int k = 0; k < shards_with_runs(spec, tasks); ++k) {
+    const fs::path dir = shard_dir(out, k);
+    prepare_batch_folder(dir, "a shard folder", true);
+    FolderLock shard_lock(dir, "slurm");
+    const Shard shard{k, tasks};
+    write_snapshot(dir, snap, spec, &shard, true);
+  }
+  then();
+}
+
 // The number in environment variable `name`, or 0 when it is unset or not a plain count.
 int env_count(const char* name) {
   const char* v = std::getenv(name);
@@ -152,18 +174,8 @@ int run_inside_allocation(const BatchSpec& spec, const std::string& batch_path, 
   const std::string binary = fs::read_symlink("/proc/self/exe").string();
   const std::string batch_file = fs::absolute(batch_path).lexically_normal().string();
   try {
-    const Snapshot snap{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)};
-    check_layout(out, snap, spec, steps);
-    prepare_batch_folder(out, "the output folder of `battswarm slurm`", true);
-    FolderLock lock(out, "slurm");
-    check_layout(out, snap, spec, steps);
-    write_snapshot(out, snap, spec, nullptr, true);
-    for (int k = 0; k < shards; ++k) {
-      prepare_batch_folder(shard_dir(out, k), "a shard folder", true);
-      FolderLock shard_lock(shard_dir(out, k), "slurm");
-      const Shard shard{k, steps};
-      write_snapshot(shard_dir(out, k), snap, spec, &shard, true);
-    }
+    write_layout(out, Snapshot{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)}, spec, steps,
+                 [] {});
   } catch (const SlurmRefused& e) {
     std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 2;
@@ -361,24 +373,12 @@ int cmd_slurm(const Args& args) {
     return 1;
   }
   try {
-    const Snapshot snap{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)};
-    check_layout(s.out_dir, snap, spec, array);
-    // the output folder becomes a batch folder of this batch (merge's default output)
-    prepare_batch_folder(s.out_dir, "the output folder of `battswarm slurm`", true);
-    FolderLock lock(s.out_dir, "slurm");
-    check_layout(s.out_dir, snap, spec, array);  // again, now that nobody else writes here
     const fs::path script = s.out_dir / "slurm.sbatch";
-    write_snapshot(s.out_dir, snap, spec, nullptr, true);
-    // each task's shard folder holds what it must run: the resolved configs of its runs
-    for (int k = 0; k < shards_with_runs(spec, array); ++k) {
-      const fs::path dir = shard_dir(s.out_dir, k);
-      prepare_batch_folder(dir, "a shard folder", true);
-      FolderLock shard_lock(dir, "slurm");
-      const Shard shard{k, array};
-      write_snapshot(dir, snap, spec, &shard, true);
-    }
-    write_text_atomic(script, script_text);
-    if (opts.merge_job) write_text_atomic(s.out_dir / "merge.sbatch", merge_text);
+    write_layout(s.out_dir, Snapshot{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)}, spec, array,
+                 [&] {
+                   write_text_atomic(script, script_text);
+                   if (opts.merge_job) write_text_atomic(s.out_dir / "merge.sbatch", merge_text);
+                 });
     std::printf("wrote %s (%zu runs, %d array tasks, -j %d, time limit %s)\n", script.c_str(), spec.runs.size(), array,
                 cpus, s.time_note.c_str());
     for (const std::string& w : warnings) std::fprintf(stderr, "battswarm slurm: warning: %s\n", w.c_str());
