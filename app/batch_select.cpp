@@ -68,17 +68,17 @@ std::vector<SelectedRun> select_runs(const fs::path& batch_dir, const std::strin
                                      int* skipped) {
   const std::map<std::string, std::string> terms = parse_where(where, verb);
   if (folder_kind(batch_dir) != FolderKind::Batch)
-    throw std::runtime_error("battswarm " + verb + ": " + message_text(batch_dir.string()) +
+    throw std::runtime_error("battswarm " + verb + ": " + path_text(batch_dir.string()) +
                              ": not a batch folder (no version.yaml written by battswarm batch)");
   const fs::path manifest_file = batch_dir / "manifest.csv";
   std::string text;
   if (!read_text_if_exists(manifest_file, text))
-    throw std::runtime_error("battswarm " + verb + ": " + message_text(manifest_file.string()) + ": no such file");
+    throw std::runtime_error("battswarm " + verb + ": " + path_text(manifest_file.string()) + ": no such file");
   Manifest m;
   try {
     m = parse_manifest(text);
   } catch (const std::exception& e) {
-    throw std::runtime_error("battswarm " + verb + ": " + message_text(manifest_file.string()) + ": " + e.what());
+    throw std::runtime_error("battswarm " + verb + ": " + path_text(manifest_file.string()) + ": " + e.what());
   }
   const std::vector<std::string> keys(m.header.begin() + 1, m.header.end());
   std::vector<size_t> cols;

@@ -371,7 +371,7 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
     const fs::path base_path = fs::path(path).parent_path() / n.Scalar();
     std::error_code ec;
     if (!fs::is_regular_file(base_path, ec))
-      config_fail(doc.pos(n), "base", "no such run config file (got \"" + message_text(n.Scalar()) +
+      config_fail(doc.pos(n), "base", "no such run config file (got \"" + path_text(n.Scalar()) +
                                           "\", expected a file next to the batch: " + base_path.string() + ")");
     base.apply(YamlDoc::from_file(base_path.string()));
     base.first_source = base_path.string();

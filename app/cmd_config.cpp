@@ -68,7 +68,7 @@ int cmd_check(const Args& args) {
     if (is_batch(doc)) {
       if (!a.overrides.empty()) {
         std::fprintf(stderr, "battswarm check: overrides apply to run configs, not to a batch (%s)\n",
-                     message_text(a.path).c_str());
+                     path_text(a.path).c_str());
         return 2;
       }
       const BatchSpec spec = load_batch(doc);
@@ -97,7 +97,7 @@ int cmd_show(const Args& args) {
       // a batch shows its manifest: one line per run
       if (!a.overrides.empty()) {
         std::fprintf(stderr, "battswarm show: overrides apply to run configs, not to a batch (%s)\n",
-                     message_text(a.path).c_str());
+                     path_text(a.path).c_str());
         return 2;
       }
       std::fputs(manifest_csv(load_batch(doc)).c_str(), stdout);

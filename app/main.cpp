@@ -214,7 +214,7 @@ int dispatch(int argc, char** argv, std::string& verb) {
   } catch (const battswarm::InputInterrupted& e) {
     // a stop signal while waiting on a pipe or FIFO: nothing was done yet
     std::fprintf(stderr, "battswarm %s: stopped by %s while reading %s (nothing done)\n", v->name,
-                 battswarm::signal_name(e.signal), battswarm::message_text(e.path, 200).c_str());
+                 battswarm::signal_name(e.signal), battswarm::path_text(e.path).c_str());
     return battswarm::stopped_exit_code(e.signal);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "battswarm %s: %s\n", v->name, battswarm::message_text(e.what(), std::string::npos).c_str());

@@ -312,16 +312,16 @@ struct Reader {
     const fs::path abs = fs::absolute(file, ec).lexically_normal();
     const SourcePos lib_pos = doc.pos(e["plugin"].value);
     if (!fs::exists(abs, ec))
-      config_fail(lib_pos, join(path, "plugin"), "no such file (got " + message_text(abs.string()) +
+      config_fail(lib_pos, join(path, "plugin"), "no such file (got " + path_text(abs.string()) +
                                                      ", expected a plugin library; a relative path starts at the file naming it)");
     if (!fs::is_regular_file(abs, ec))
-      config_fail(lib_pos, join(path, "plugin"), "not a regular file (got " + message_text(abs.string()) +
+      config_fail(lib_pos, join(path, "plugin"), "not a regular file (got " + path_text(abs.string()) +
                                                      ", expected a plugin library, a .so file)");
     const LoadedPlugin* loaded = nullptr;
     try {
       loaded = &load_plugin(abs.string());
     } catch (const PluginError& err) {
-      config_fail(lib_pos, join(path, "plugin"), message_text(abs.string()) + ": " + err.what());
+      config_fail(lib_pos, join(path, "plugin"), path_text(abs.string()) + ": " + err.what());
     }
     if (e.count("sha256")) {
       std::string want;
@@ -329,7 +329,7 @@ struct Reader {
       if (want != loaded->sha256)
         config_fail(doc.pos(e["sha256"].value), join(path, "sha256"),
                     "the plugin binary changed since this config was resolved (got " + loaded->sha256 + " for " +
-                        message_text(abs.string()) + ", expected " + message_text(want) + ")");
+                        path_text(abs.string()) + ", expected " + message_text(want) + ")");
     }
     const PluginMethod pm = find_plugin_method(*loaded, name);
     if (!pm.plugin)
@@ -1267,7 +1267,7 @@ void ConfigBuilder::validate() const {
                              " bytes, expected at most " + std::to_string(kMaxDirBytes) + ")");
   // a NUL would cut the folder's name short, and control bytes do not survive the config as run
   if (std::any_of(rn.dir.begin(), rn.dir.end(), [](unsigned char ch) { return ch < 0x20 || ch == 0x7f; }))
-    fail({"render.dir"}, "expected a folder name without control characters (got \"" + message_text(rn.dir) + "\")");
+    fail({"render.dir"}, "expected a folder name without control characters (got \"" + path_text(rn.dir) + "\")");
   for (size_t i = 0; i < rn.frames_at_s.size(); ++i)
     if (rn.frames_at_s[i] > c.stop.time_limit_s)
       fail({"stop.time_limit_s", "render.frames_at_s"},

@@ -69,4 +69,8 @@ inline std::string message_text(const std::string& text, size_t max_bytes = 60) 
   return out;
 }
 
+// A file or folder name in a message: escaped like message_text but never cut short, since a
+// path cut in the middle names no file. PATH_MAX (4096) bounds what the system accepts anyway.
+inline std::string path_text(const std::string& path) { return message_text(path, 4096); }
+
 }  // namespace battswarm

@@ -9,6 +9,10 @@ cases:
     files: {x.yaml: "method: {plugin: no/such/libx.so, name: x}\n"}
     message: "x.yaml:1:18: method.plugin: no such file (got "
     regex: "no/such/libx\\.so, expected a plugin library; a relative path starts at the file naming it\\)\n"
+  - name: long_library_path_is_named_whole
+    # a path is never cut short in a message: a cut path names no file
+    files: {x.yaml: "method: {plugin: a_rather_long_folder_name_for_plugins/another_long_folder_name_here/libmy_policy_plugin.so, name: x}\n"}
+    message: "/a_rather_long_folder_name_for_plugins/another_long_folder_name_here/libmy_policy_plugin.so, expected a plugin library; a relative path starts at the file naming it)"
   - name: library_is_a_folder
     dirs: [lib.so]
     files: {x.yaml: "method: {plugin: lib.so, name: x}\n"}

@@ -127,6 +127,9 @@ TEST(ConfigYaml, MessagesShowInputTextOnOneShortLine) {
   EXPECT_EQ(message_text(std::string(100, 'z'), 10), "zzzzzzzzzz... (100 bytes)");
   // never cut inside a UTF-8 character: "é" is two bytes
   EXPECT_EQ(message_text("abcdefghi\xc3\xa9xyz", 10), "abcdefghi\xc3\xa9... (14 bytes)");
+  // a path is escaped but never cut: a path cut short names no file
+  const std::string deep = "/" + std::string(300, 'd') + "/lib\n.so";
+  EXPECT_EQ(path_text(deep), "/" + std::string(300, 'd') + "/lib\\n.so");
   const std::string e = error_of("method: \"x\\ny\"\n");
   EXPECT_EQ(e, "x.yaml:1:9: method: unknown name (got \"x\\ny\", expected one of baseline, well, ill, null, "
                "labella, liu, labella+null, liu+null, random_walk)");
