@@ -27,6 +27,10 @@ for t in "${TARGETS[@]}"; do
   [ "$t" = csv ] && dict=(-dict=tests/fuzz/csv.dict)
   [ "$t" = trajectory ] && dict=()  # binary records: no text dictionary
   echo "fuzz: $t for ${SECONDS_PER_TARGET}s"
+  # the targets' scratch folders go under BUILD_DIR, emptied after each target: libFuzzer ends
+  # with _Exit at its time limit, so a target's own atexit cleanup does not run
+  TMPDIR=$(cd "$BUILD_DIR" && pwd)/tmp; export TMPDIR
+  rm -rf "$TMPDIR" && mkdir -p "$TMPDIR"
   # the first corpus folder takes new inputs, the committed one only seeds; log to a file,
   # print the last lines: libFuzzer's status lines are noise in CI logs
   if ! "$BUILD_DIR/tests/fuzz/fuzz_$t" "$BUILD_DIR/corpus/$t" "tests/fuzz/corpus/$t" "${dict[@]}" \
@@ -37,6 +41,7 @@ for t in "${TARGETS[@]}"; do
     status=1
     continue
   fi
+  rm -rf "$TMPDIR"
   grep -E "^stat::(number_of_executed_units|peak_rss_mb|new_units_added)" "$BUILD_DIR/fuzz_$t.log" | tr '\n' ' '
   echo
 done
