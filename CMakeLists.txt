@@ -71,6 +71,7 @@ add_subdirectory(render)
 add_subdirectory(analysis)
 add_subdirectory(viewer)
 add_subdirectory(app)
+add_subdirectory(tools)
 
 enable_testing()
 add_subdirectory(tests)

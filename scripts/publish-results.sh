@@ -4,15 +4,44 @@
 # its report and its figure (PNG and SVG, in media/); for the sensitivity study, each factor's
 # report and sensitivity figure and the study report, in the same layout as the study folder so
 # that their links hold. Folders that are absent are skipped with a note.
+# Then it regenerates the batch reports and the results docs from what docs/results/ now holds
+# (below, "--docs").
 #   scripts/publish-results.sh [OUT [STUDY]]   OUT: where main.sh paper / paper-full wrote (default
 #                                              out/main); STUDY: the study's folder (default
 #                                              out/sensitivity, as scripts/sensitivity.sh writes it)
+#   scripts/publish-results.sh --docs          only regenerate, from the committed docs/results/:
+#     each docs/results/NAME_report.md by `battswarm report` on a folder rebuilt from NAME_runs.csv
+#     and configs/NAME.yaml, then the generated regions of README.md, docs/reproduction.md and
+#     docs/analysis.md (tools/docgen; `ctest -R DocNumbers` checks them)
+# BATTSWARM and DOCGEN name the binaries (default build/app/battswarm, build/tools/docgen).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-OUT=${1:-out/main}
-S=${2:-out/sensitivity}
 R=$ROOT/docs/results
 M=$ROOT/media
+B=${BATTSWARM:-$ROOT/build/app/battswarm}
+G=${DOCGEN:-$ROOT/build/tools/docgen}
+regenerate() {
+  local t name
+  for x in "$B" "$G"; do
+    [ -x "$x" ] || { echo "publish: no $x; build first (scripts/build.sh)" >&2; exit 1; }
+  done
+  t=$(mktemp -d)
+  trap 'rm -rf "$t"' RETURN
+  # the reports: the same `battswarm report` a batch folder gets, on the committed runs
+  "$G" "$ROOT" --rebuild-batches "$t" > "$t/names"
+  while read -r name; do
+    (cd "$t" && "$B" report "$name" > /dev/null)
+    cp "$t/$name/report.md" "$R/${name}_report.md"
+    echo "publish: docs/results/${name}_report.md regenerated from docs/results/${name}_runs.csv"
+  done < "$t/names"
+  "$G" "$ROOT"
+}
+if [ "${1:-}" = "--docs" ]; then
+  regenerate
+  exit 0
+fi
+OUT=${1:-out/main}
+S=${2:-out/sensitivity}
 mkdir -p "$R" "$M"
 publish_batch() {  # BATCH FIGURE
   local b=$1 fig=$2 d=$OUT/$1
@@ -34,7 +63,10 @@ publish_batch paper_fig2_full fig2
 publish_batch fidelity_fig1 fig1_fidelity
 if [ -f "$S/study.md" ]; then
   mkdir -p "$R/sensitivity"
-  cp "$S/study.md" "$R/sensitivity/study.md"
+  # the study's folder as the repository names it, never an absolute path of the machine it ran on
+  rel=$(realpath -m --relative-to="$ROOT" "$S")
+  sed "1s|^# battswarm study: .*|# battswarm study: $rel\n\nMade by \`scripts/sensitivity.sh run\` and \`scripts/sensitivity.sh report\` in \`$rel\` (relative to the repository root); its raw runs are not committed, only these reports.|" \
+    "$S/study.md" > "$R/sensitivity/study.md"
   for d in "$S"/*/; do
     f=$(basename "$d")
     [ -f "$d/report.md" ] || continue
@@ -48,3 +80,4 @@ if [ -f "$S/study.md" ]; then
 else
   echo "publish: no study report in $S; skipped" >&2
 fi
+regenerate

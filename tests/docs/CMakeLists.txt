@@ -1,0 +1,6 @@
+# every number of the results docs comes from docs/results/: the committed docs must be what docgen makes
+add_test(NAME DocNumbers.CommittedDocsMatchResults COMMAND docgen ${PROJECT_SOURCE_DIR} --check)
+# and the check fails on a changed number or a hand-typed one
+add_test(NAME DocNumbers.CheckCatchesHandEdits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_numbers_test.sh $<TARGET_FILE:docgen> ${PROJECT_SOURCE_DIR})
+set_tests_properties(DocNumbers.CommittedDocsMatchResults DocNumbers.CheckCatchesHandEdits PROPERTIES TIMEOUT 600)
