@@ -4,6 +4,7 @@
 //   docgen ROOT            rewrite every region of README.md, docs/reproduction.md, docs/analysis.md
 //   docgen ROOT --check    exit 1 (naming each region and line) when a committed doc differs from
 //                          what the results give, or when a digit stands outside a region
+//   docgen ROOT --lint     only the digit check (no results are read)
 //   docgen ROOT --rebuild-batches DIR   DIR/NAME/{runs.csv,manifest.csv,batch.yaml} for each
 //                          committed docs/results/NAME_runs.csv, for `battswarm report DIR/NAME`
 //
@@ -917,7 +918,7 @@ class Generator {
     if (fn == "fid_differ") {
       need(1);
       const FidelityCheck c = fidelity_check(R, R.batch(w[1]));
-      return std::to_string(c.differ_eta) + " on η′ and " + std::to_string(c.differ_r) + " on r";
+      return std::to_string(c.differ_eta) + " differ on η′ and " + std::to_string(c.differ_r) + " on r";
     }
     if (fn == "fid_range") {
       need(1);
@@ -1124,13 +1125,18 @@ class Generator {
             sig += !gain_cell(f, m, to_ll(s), l).mark.empty();
           }
         }
-      return sig == 0 ? "none of the " + std::to_string(n) + " significantly" : std::to_string(sig) + " of the " + std::to_string(n) + " significantly";
+      return (sig == 0 ? std::string("none") : std::to_string(sig)) + " of the " + std::to_string(n);
     }
     if (fn == "s_spread") {  // s_spread F LEVELS METHODS SIZES: the largest change of a gain across the levels
       need(4);
       const Factor& f = factor(st, w[1]);
       double spread = 0;
-      for (const auto& m : split_on(w[3], ','))
+      std::vector<std::string> methods = split_on(w[3], ',');
+      if (w[3] == "*") {
+        methods.clear();
+        for (const auto& [m, by_size] : f.gains) methods.push_back(m);
+      }
+      for (const auto& m : methods)
         for (const auto& s : split_on(w[4], ',')) {
           double lo = 1e300, hi = -1e300;
           for (size_t l : level_list(f, w[2])) {
@@ -1214,6 +1220,27 @@ class Generator {
             counts = c.counts;
           } else if (k == best && !is_default(st, f, l)) {
             at.push_back(name);
+          }
+        }
+      return counts + " at " + and_list(at);
+    }
+    if (fn == "s_worst_claim") {  // s_worst_claim N: the levels with the most comparisons against claim N
+      need(1);
+      const int n = int(to_ll(w[1]));
+      int worst = -1;
+      std::vector<std::string> at;
+      std::string counts;
+      for (const auto& f : st.factors)
+        for (size_t l = 0; l < f.levels.size(); ++l) {
+          const ClaimCell& c = f.claims.at(n)[l];
+          const int k = int(to_ll(split_on(c.counts, '/')[2]));
+          const std::string name = f.name + " " + f.levels[l];
+          if (k > worst) {
+            worst = k;
+            at = {name};
+            counts = c.counts;
+          } else if (k == worst && !is_default(st, f, l)) {
+            at.push_back(name + " (" + c.counts + ")");
           }
         }
       return counts + " at " + and_list(at);
@@ -1395,7 +1422,7 @@ const std::vector<std::string> kDocs = {"README.md", "docs/reproduction.md", "do
 
 int main(int argc, char** argv) {
   if (argc < 2 || argc > 4) {
-    std::cerr << "usage: docgen ROOT [--check | --rebuild-batches DIR]\n";
+    std::cerr << "usage: docgen ROOT [--check | --lint | --rebuild-batches DIR]\n";
     return 2;
   }
   const fs::path root = argv[1];
@@ -1406,23 +1433,28 @@ int main(int argc, char** argv) {
       rebuild_batches(root, argv[3]);
       return 0;
     }
-    if (!mode.empty() && mode != "--check") throw GenError("unknown option " + mode);
+    if (!mode.empty() && mode != "--check" && mode != "--lint") throw GenError("unknown option " + mode);
     const bool check = mode == "--check";
     Results results(root);
     Generator g(results);
     int bad = 0;
     for (const auto& doc : kDocs) {
       const fs::path path = root / doc;
-      const std::string text = read_file(path), filled = fill(g, text, doc);
+      const std::string text = read_file(path);
       // the results pages carry no number outside a region
       std::vector<std::string> hand;
-      if (doc == "docs/reproduction.md") hand = hand_numbers(filled, 1, 1 << 30, doc);
+      if (doc == "docs/reproduction.md") hand = hand_numbers(text, 1, 1 << 30, doc);
       if (doc == "README.md") {
-        const auto [a, z] = section_lines(filled, "## Results");
-        hand = hand_numbers(filled, a, z, doc);
+        const auto [a, z] = section_lines(text, "## Results");
+        hand = hand_numbers(text, a, z, doc);
       }
       for (const auto& h : hand) std::cerr << h << "\n";
       bad += int(hand.size());
+      if (mode == "--lint") {
+        regions(text, doc);  // the markers must still pair up
+        continue;
+      }
+      const std::string filled = fill(g, text, doc);
       if (filled == text) continue;
       if (check) {
         // name the first differing line of each region that differs
