@@ -358,6 +358,18 @@ BatchData seed_subset(const BatchData& d, long long lo, long long hi) {
 
 // ---------------------------------------------------------------- the claims, in words
 
+// the "for" comparison with the largest Holm p: the one a verdict that holds leans on most
+std::string weakest(const Judgement& j) {
+  const Comparison* weak = nullptr;
+  for (const auto* c : in_direction(j, Direction::For))
+    if (!weak || c->p_holm > weak->p_holm) weak = c;
+  if (!weak) return "no comparison";
+  const auto g = by_method({weak->label});
+  return "Null against " + method_title(g[0].first) + " at " + std::to_string(g[0].second[0]) + " robots (Holm p " +
+         fixed(weak->p_holm, 3) + "; Mann-Whitney " + fixed(weak->p_holm_mwu, 3) + ", Wilcoxon " +
+         fixed(weak->p_holm_wilcoxon, 3) + ")";
+}
+
 std::string claim_cell(Results& R, Batch& b, int n, const std::string& measure = "") {
   const Judgement& j = R.claim(b, n, measure);
   std::ostringstream s;
@@ -382,16 +394,7 @@ std::string claim_cell(Results& R, Batch& b, int n, const std::string& measure =
     s << ", not distinguishable from the best at " << j.counts.n_none;
     if (j.counts.n_none) s << " (" << sizes_text(b.sizes, sizes_of(j.counts.none_list)) << ")";
     s << ", beaten at " << j.counts.n_against;
-    // the weakest comparison that the verdict needs
-    const Comparison* weak = nullptr;
-    for (const auto* c : f)
-      if (!weak || c->p_holm > weak->p_holm) weak = c;
-    if (weak && j.claim_verdict == Verdict::Holds) {
-      const auto g = by_method({weak->label});
-      s << "; the weakest size rests on Null against " << method_title(g[0].first) << " at " << g[0].second[0]
-        << " robots (Holm p " << fixed(weak->p_holm, 3) << "; Mann-Whitney " << fixed(weak->p_holm_mwu, 3)
-        << ", Wilcoxon " << fixed(weak->p_holm_wilcoxon, 3) << ")";
-    }
+    if (j.claim_verdict == Verdict::Holds) s << "; the weakest size rests on " << weakest(j);
   } else if (n == 3) {
     const auto gains = best_gains(R, b, measure.empty() ? "eta_prime" : measure);
     s << "the best variant's gain over the baseline is ";
@@ -890,6 +893,7 @@ class Generator {
       Batch& b = R.batch(w[1]);
       return claim_cell(R, b, int(to_ll(w[2])), w.size() == 4 ? jmeasure(w[3]) : "");
     }
+    if (fn == "weakest") return need(2), weakest(R.claim(R.batch(w[1]), int(to_ll(w[2]))));
     if (fn == "halves") return need(2), halves(R.batch(w[1]), int(to_ll(w[2])));
     if (fn == "claim1_at") {  // claim1_at B SIZE: who wins and who loses against the baseline there
       need(2);
