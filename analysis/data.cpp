@@ -221,12 +221,9 @@ BatchData load_batch(const std::string& dir) {
           throw InputError(t.where(r, summary_col("resources_existed")) +
                            ": resources_existed is below resources_collected");
         if (e->second > 0) row.values["completion"] = row.values.at("resources_collected") / e->second;
-      } else if (t.str(r, summary_col("stop_reason")) == "all_collected") {
-        // written before resources_existed: a run that stopped with every resource collected had
-        // exactly as many as it collected; any other run's count is not recorded
-        row.values["resources_existed"] = row.values.at("resources_collected");
-        if (row.values.at("resources_collected") > 0) row.values["completion"] = 1;
       }
+      // written before resources_existed: completion is not recorded for any run. (Filling it in
+      // for the runs that collected everything would make a point's mean completion 1.)
     } else if (row.status == "failed" || row.status == "missing") {
       // `battswarm batch` lists runs that never finished as missing; neither has a summary
       row.method = method_col >= 0 ? t.str(r, size_t(method_col)) : t.str(r, summary_col("method"));
