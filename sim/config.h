@@ -96,6 +96,9 @@ struct EnergyConfig {
   // battery fraction every robot starts with (counted as energy put in); -1: each method's own
   // E^U (EL_init + C_init for the adaptive methods, 1 for baseline, Labella and Liu)
   double initial_battery = -1.0;
+  // how initial_battery is read: auto (-1 own E^U, a level: every method at it) | own (each method
+  // at initial_battery x its own E^U, so own at 1 is the spec) | same (every method at initial_battery)
+  std::string initial_rule = "auto";
 };
 
 struct AdaptiveConfig {
@@ -271,6 +274,7 @@ template <class V> void visit_fields(V& v, EnergyConfig& c) {
   v("p", c.p, kUnit);
   v("nest_delay_s", c.nest_delay_s, kSeconds);
   v("initial_battery", c.initial_battery, Range{-1.0, 1.0});
+  v("initial_rule", c.initial_rule);
 }
 template <class V> void visit_fields(V& v, AdaptiveConfig& c) {
   v("EL_init", c.EL_init, kUnit);

@@ -1113,6 +1113,7 @@ void ConfigBuilder::validate() const {
              {"single_source", "uniform", "clusters", "powerlaw"});
   check_name(*this, "swarm.placement", c.swarm.placement, {"nest", "scatter"});
   check_name(*this, "swarm.fidelity", c.swarm.fidelity, {"planar", "full"});
+  check_name(*this, "energy.initial_rule", c.energy.initial_rule, {"auto", "own", "same"});
   check_name(*this, "render.camera", c.render.camera, {"top", "overview", "follow"});
 
   // fail(keys, what): the error points at the last-set of the involved keys
@@ -1140,6 +1141,11 @@ void ConfigBuilder::validate() const {
   if (ib != -1.0 && ib <= 0.0)
     fail({"energy.initial_battery"}, "a robot cannot start empty (got " + f(ib) +
                                          ", expected -1 for each method's own E^U, or a value in (0, 1])");
+  // own and same scale or replace E^U by a level, so -1 ("no level") means nothing under them
+  if (c.energy.initial_rule != "auto" && ib == -1.0)
+    fail({"energy.initial_rule", "energy.initial_battery"},
+         "initial_rule " + c.energy.initial_rule + " needs a starting level (got initial_battery -1, expected " +
+             "initial_battery in (0, 1], or initial_rule auto)");
   // an onset beyond the re-arm distance would fire again every tick the pair stays between them
   if (2 * c.robot.radius + c.robot.encounter_range >= c.robot.encounter_reset)
     fail({"robot.radius", "robot.encounter_reset", "robot.encounter_range"},

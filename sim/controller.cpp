@@ -277,8 +277,10 @@ ControllerState initial_controller_state(const ControllerParams& params, int rob
 }
 
 Energy initial_battery(const ControllerParams& params, const ControllerState& robot) {
-  const double given = params.config.energy.initial_battery;
-  if (given > 0) return to_energy(given);  // one starting charge for every method
+  const EnergyConfig& e = params.config.energy;
+  // own: the level times the spec's start (E^U, or a full battery for a method without thresholds)
+  if (e.initial_rule == "own") return to_energy(e.initial_battery * (params.method->policy ? robot.EU : 1.0));
+  if (e.initial_battery > 0) return to_energy(e.initial_battery);  // one starting charge for every method
   if (!params.method->policy) return kFullBattery;
   return to_energy(robot.EU);
 }

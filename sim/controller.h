@@ -124,8 +124,9 @@ struct ControllerState {
 // A fresh robot at the start of a run, in the nest with a battery at E^U: the policy's start
 // decision (a controller method's start). May throw MethodFault (sim/method.h).
 ControllerState initial_controller_state(const ControllerParams& params, int robot);
-// The battery a robot starts with: energy.initial_battery when set (> 0), else E^U of its
-// policy's starting thresholds (1 for baseline, Labella, Liu and controllers).
+// The battery a robot starts with: E^U of its policy's starting thresholds (1 for baseline, Labella,
+// Liu and controllers), times energy.initial_battery under initial_rule own; energy.initial_battery
+// itself under same, or under auto when it is set (> 0).
 Energy initial_battery(const ControllerParams& params, const ControllerState& robot);
 // The same for robot 0 (the built-in policies start every robot alike).
 Energy initial_battery(const ControllerParams& params);

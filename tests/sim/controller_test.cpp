@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "sim/controller.h"
 #include "sim/method.h"
@@ -42,6 +44,27 @@ TEST(Controller, TickAndPickupCosts) {
   EXPECT_EQ(tick_cost(rw, RobotState::Searching), 0);
   EXPECT_EQ(tick_cost(rw, RobotState::Retreating), 0);
   EXPECT_EQ(pickup_cost(rw), 0);
+}
+
+TEST(Controller, StartingRules) {
+  // own: the level times the method's own E^U (own at 1 is the spec); same and auto with a level:
+  // the level for every method; baseline's E^U is 1, so there both rules agree
+  const std::vector<std::pair<const char*, Energy>> spec = {
+      {"baseline", kFullBattery}, {"well", 800'000'000}, {"null", 800'000'000}, {"labella", kFullBattery}, {"liu", kFullBattery}};
+  for (const auto& [m, start] : spec) {
+    RunConfig c;
+    c.method = m;
+    EXPECT_EQ(initial_battery(make_controller_params(c)), start) << m;
+    c.energy.initial_rule = "own";
+    c.energy.initial_battery = 1.0;
+    EXPECT_EQ(initial_battery(make_controller_params(c)), start) << m;
+    c.energy.initial_battery = 0.5;
+    EXPECT_EQ(initial_battery(make_controller_params(c)), start / 2) << m;
+    c.energy.initial_rule = "same";
+    EXPECT_EQ(initial_battery(make_controller_params(c)), 500'000'000) << m;
+    c.energy.initial_rule = "auto";
+    EXPECT_EQ(initial_battery(make_controller_params(c)), 500'000'000) << m;
+  }
 }
 
 TEST(Controller, InitialStates) {
