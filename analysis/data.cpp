@@ -46,7 +46,7 @@ const std::vector<std::string>& measure_names() {
       "eta_prime",      "eta",         "resources_collected", "energy_in",          "energy_start",
       "energy_charged", "energy_used", "energy_left",         "energy_per_resource", "equal_work_seconds",
       "equal_work_energy_in", "eta_prime_equal_work", "ticks", "sim_seconds", "resources_existed",
-      "completion", "robots_lost", "robots_retired", "rounds"};
+      "completion", "robots_lost", "robots_retired", "rounds", "eta_charged", "eta_used", "eta_charged_equal_work"};
   return m;
 }
 
@@ -215,6 +215,17 @@ BatchData load_batch(const std::string& dir) {
       row.seed = static_cast<long long>(t.id(r, summary_col("seed")));
       if (row.values.at("resources_collected") > 0)
         row.values["energy_per_resource"] = row.values.at("energy_used") / row.values.at("resources_collected");
+      // efficiency with the starting charge left out of the energy: over what was charged at the
+      // nest after the start, and over what was used (E_d); absent where the denominator is 0
+      if (const double u = row.values.at("energy_used"); u > 0)
+        row.values["eta_used"] = row.values.at("resources_collected") / u;
+      if (const auto c = row.values.find("energy_charged"); c != row.values.end() && c->second > 0)
+        row.values["eta_charged"] = row.values.at("resources_collected") / c->second;
+      // at equal work: the count (eta' x energy in, both up to then) over what was charged up to then
+      if (const auto ew = row.values.find("equal_work_energy_in"); ew != row.values.end()) {
+        const double charged = ew->second - row.values.at("energy_start");
+        if (charged > 0) row.values["eta_charged_equal_work"] = row.values.at("eta_prime_equal_work") * ew->second / charged;
+      }
       // the share of the task done: r over the resources that existed in this run
       if (const auto e = row.values.find("resources_existed"); e != row.values.end()) {
         if (e->second < row.values.at("resources_collected"))

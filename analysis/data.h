@@ -23,7 +23,10 @@ const std::vector<std::string>& equal_work_columns();
 // terms (energy_in, energy_start, energy_charged, energy_used, energy_left), energy_per_resource
 // (energy_used / r, a run's own ratio), the equal-work ones, ticks, sim_seconds,
 // resources_existed, completion (r / resources_existed; for a file without that column, 1 for a
-// run whose stop_reason is all_collected, else absent), robots_lost, robots_retired and rounds.
+// run whose stop_reason is all_collected, else absent), robots_lost, robots_retired and rounds;
+// then the measures that leave the starting charge out: eta_charged (r / energy_charged), eta_used
+// (r / energy_used) and eta_charged_equal_work (the equal-work count / the energy charged up to it),
+// each a run's own ratio, absent where its denominator is 0 or its columns were not recorded.
 const std::vector<std::string>& measure_names();
 // Methods in the paper's order (for sorting tables and legends); unknown methods sort after.
 int method_rank(const std::string& method);

@@ -48,6 +48,9 @@ void check_measure(const BatchData& b, const std::string& flag, const std::strin
   if ((m == "completion" || m == "resources_existed") && !b.has_resources_existed)
     throw InputError(flag + ": " + m + " needs the resources_existed column, which " + runs_csv(b) +
                      " lacks (an older batch); choose another measure or rerun the batch");
+  if ((m == "eta_charged" || m == "eta_charged_equal_work") && !b.has_added_columns)
+    throw InputError(flag + ": " + m + " needs the energy_start and energy_charged columns, which " + runs_csv(b) +
+                     " lacks (an older batch); choose another measure or rerun the batch");
 }
 
 std::string value_of(const BatchData& b, const RunRow& r, const std::string& key) {
@@ -130,6 +133,9 @@ std::string measure_label(const std::string& m) {
       {"equal_work_seconds", "time to equal work (s)"},
       {"equal_work_energy_in", "energy in at equal work (batteries)"},
       {"eta_prime_equal_work", "η′ at equal work (resources / battery)"},
+      {"eta_charged", "r / energy charged (resources / battery)"},
+      {"eta_used", "r / energy used (resources / battery)"},
+      {"eta_charged_equal_work", "r / energy charged at equal work (resources / battery)"},
       {"ticks", "ticks"},
       {"sim_seconds", "simulated time (s)"}};
   const auto it = labels.find(m);

@@ -92,19 +92,28 @@ void drivers_table(std::ostringstream& md, const BatchData& batch, const std::ve
   md << "## What drives η′\n\n"
         "η′ = r / E_in, with E_in = Σ(E_d + E_b) the energy put in: the starting charges plus what was charged "
         "later. Means over the ok runs (batteries). E_used / r is each run's energy used per resource, "
-        "averaged; E_left is what stayed in the batteries at the end, which a method that stops early keeps.";
+        "averaged; E_left is what stayed in the batteries at the end, which a method that stops early keeps. "
+        "r / E_charged (eta_charged) and r / E_used (eta_used) leave the starting charge out: each run's r over "
+        "what it charged at the nest after the start, or over what it used, averaged (a run that charged nothing "
+        "has no r / E_charged; the count of runs that have one is in brackets when it is not n).";
   if (!batch.has_added_columns)
-    md << " This batch was recorded before energy_start and energy_charged existed: they read \"not recorded\".";
+    md << " This batch was recorded before energy_start and energy_charged existed: they and r / E_charged read "
+          "\"not recorded\".";
   md << "\n\n";
-  table_head(md, batch, {"n", "η′ [95% CI]", "r", "completion", "E_in", "E_start", "E_charged", "E_start / E_in", "E_left",
-                         "E_used / r"});
+  table_head(md, batch, {"n", "η′ [95% CI]", "r / E_charged [95% CI]", "r / E_used [95% CI]", "r", "completion", "E_in",
+                         "E_start", "E_charged", "E_start / E_in", "E_left", "E_used / r"});
   for (const auto& g : groups) {
     if (g.n_ok == 0) continue;
     point_columns(md, batch, g);
     const double in = g.stats.at("energy_in").mean, r = g.stats.at("resources_collected").mean;
     const std::string share =
         batch.has_added_columns ? f4(g.stats.at("energy_start").mean / in) : std::string("not recorded");
-    md << " " << g.n_ok << " | " << mean_ci(g.stats.at("eta_prime")) << " | " << f4(r) << " | " << completion_mean(g)
+    const Stats& ec = g.stats.at("eta_charged");
+    const std::string charged = !batch.has_added_columns ? std::string("not recorded")
+                                : ec.n == 0              ? std::string("–")
+                                                         : mean_ci(ec) + (ec.n == g.n_ok ? "" : " (" + std::to_string(ec.n) + ")");
+    md << " " << g.n_ok << " | " << mean_ci(g.stats.at("eta_prime")) << " | " << charged << " | "
+       << mean_ci(g.stats.at("eta_used")) << " | " << f4(r) << " | " << completion_mean(g)
        << " | " << f4(in) << " | " << recorded_mean(batch, g, "energy_start") << " | "
        << recorded_mean(batch, g, "energy_charged") << " | " << share << " | " << f4(g.stats.at("energy_left").mean)
        << " | " << f4(g.stats.at("energy_per_resource").mean) << " |\n";
@@ -123,8 +132,11 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
   md << "η′ up to the time each run collected its first " << count << " resources (" << count
      << " / the energy put in by then), beside the full run's η′, so that efficiency can be "
         "told from quitting. Only the runs that reached the count enter the equal-work columns.\n\n";
+  md << "r / E_charged at equal work (eta_charged_equal_work) is the count over what was charged after the start "
+        "up to then, which leaves the starting charges out (– where a run charged nothing by then).\n\n";
   table_head(md, batch, {"runs", "reached " + count, "η′ full run [95% CI]", "η′ equal work [95% CI]",
-                         "time to " + count + " (s)", "E_in to " + count});
+                         "r / E_charged equal work [95% CI]", "time to " + count + " (s)", "E_in to " + count,
+                         "E_start"});
   int runs = 0, reached = 0;
   for (const auto& g : groups) {
     if (g.n_ok == 0) continue;
@@ -133,8 +145,10 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
     reached += ew.n;
     point_columns(md, batch, g);
     md << " " << g.n_ok << " | " << ew.n << " | " << mean_ci(g.stats.at("eta_prime")) << " | "
-       << (ew.n ? mean_ci(ew) : "–") << " | " << f4(g.stats.at("equal_work_seconds").mean) << " | "
-       << f4(g.stats.at("equal_work_energy_in").mean) << " |\n";
+       << (ew.n ? mean_ci(ew) : "–") << " | "
+       << (g.stats.at("eta_charged_equal_work").n ? mean_ci(g.stats.at("eta_charged_equal_work")) : "–") << " | "
+       << f4(g.stats.at("equal_work_seconds").mean) << " | " << f4(g.stats.at("equal_work_energy_in").mean) << " | "
+       << f4(g.stats.at("energy_start").mean) << " |\n";
   }
   md << "\n" << reached << " of " << runs << " ok runs reached " << count << " resources.\n\n";
 }
@@ -322,7 +336,7 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
     std::vector<Judgement> also;
     std::vector<std::vector<Judgement>> also_paper;
     for (const auto& m : decl.also_measures) {
-      if (m.rfind("eta_prime_equal_work", 0) == 0 && !batch.has_added_columns) continue;
+      if ((m.rfind("eta_prime_equal_work", 0) == 0 || m.rfind("eta_charged", 0) == 0) && !batch.has_added_columns) continue;
       o.measure = m;
       auto more = evaluate(decl, batch, groups, o);
       for (auto& j : more) j.entry += " on " + m;
