@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -998,7 +999,17 @@ std::string stability_text(const Judgement& j) {
 
 double welch_one_sided(const std::vector<double>& a, const std::vector<double>& b, bool greater) {
   const TestResult t = welch_t_test(a, b);
-  if (std::isnan(t.p)) return kNaN;
+  if (std::isnan(t.p)) {
+    // no spread on either side (r where every run collected everything): the means decide the side
+    const auto flat = [](const std::vector<double>& v) {
+      return v.size() >= 2 && std::adjacent_find(v.begin(), v.end(), std::not_equal_to<>()) == v.end();
+    };
+    if (flat(a) && flat(b)) {
+      const double d = mean_of(a) - mean_of(b);
+      return (greater ? d > 0 : d < 0) ? 0.0 : 1.0;
+    }
+    return kNaN;
+  }
   // two-sided p = 2 P(T > |t|): the side the statistic points to has half of it
   const bool toward = greater ? t.statistic > 0 : t.statistic < 0;
   return toward ? t.p / 2 : 1 - t.p / 2;

@@ -189,7 +189,8 @@ struct Tost {
 };
 Tost tost(const std::vector<double>& a, const std::vector<double>& b, double margin, bool relative,
           bool with_ci = true);
-// One-sided Welch p for H1: mean(a) > mean(b) (greater) or < (less); NaN when undefined.
+// One-sided Welch p for H1: mean(a) > mean(b) (greater) or < (less); NaN when undefined. Two
+// samples of at least 2 values with no spread on either side give 0 when their means lie that way, else 1.
 double welch_one_sided(const std::vector<double>& a, const std::vector<double>& b, bool greater);
 // The (1 - 2 alpha) Welch CI of mean(a) - mean(b), alpha = 0.05 gives the 90% CI.
 Interval welch_diff_ci(const std::vector<double>& a, const std::vector<double>& b, double level);

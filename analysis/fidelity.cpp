@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "analysis/claims.h"
+#include "analysis/declared.h"
 #include "analysis/factors.h"
 #include "analysis/report.h"
 
@@ -24,6 +25,25 @@ const char* point_verdict(const Comparison& eta, const Comparison& r) {
   if (de) return "differ (η′)";
   if (dr) return "differ (r)";
   return "agree";
+}
+
+// The margins the fidelities are judged at (relative, of the reference's mean).
+constexpr double kMargins[] = {0.05, 0.10};
+
+// TOST verdicts of a family of points, Holm over the points as a declared equivalence does;
+// "different" says which way the treatment lies beyond the margin.
+std::vector<std::string> tost_verdicts(const std::vector<Tost>& ts) {
+  std::vector<double> p, lo, hi;
+  for (const auto& t : ts) p.push_back(t.p), lo.push_back(t.p_beyond_low), hi.push_back(t.p_beyond_high);
+  p = holm(p), lo = holm(lo), hi = holm(hi);
+  std::vector<std::string> v;
+  for (size_t i = 0; i < ts.size(); ++i) {
+    if (p[i] < kAlpha) v.push_back("equivalent");
+    else if (lo[i] < kAlpha && !(hi[i] < lo[i])) v.push_back("different (lower)");
+    else if (hi[i] < kAlpha) v.push_back("different (higher)");
+    else v.push_back("not determined");
+  }
+  return v;
 }
 
 }  // namespace
@@ -94,6 +114,51 @@ std::string fidelity_section(const BatchData& batch, const std::vector<Group>& g
       differ_r += r[i].direction != Direction::None;
     }
     md << "\n" << differ_eta << " of " << rows.size() << " points differ on η′ and " << differ_r << " on r.\n\n";
+    // equivalence: what the Welch table cannot say, whether a difference beyond a margin is ruled out
+    const std::vector<std::pair<std::string, std::string>> measures = {{"eta_prime", "η′"}, {"resources_collected", "r"}};
+    std::vector<std::vector<std::string>> verdicts;  // per (measure, margin): one verdict per point
+    std::vector<std::vector<Tost>> tosts;
+    for (const auto& [m, name] : measures)
+      for (double margin : kMargins) {
+        std::vector<Tost> ts;
+        for (const Row& row : rows)
+          ts.push_back(tost(row.a->samples.at(m).values, row.b->samples.at(m).values, margin, true, margin == kMargins[0]));
+        verdicts.push_back(tost_verdicts(ts));
+        tosts.push_back(std::move(ts));
+      }
+    md << "**Equivalence (TOST).** Per point, " << fid << " / " << ref
+       << " as the ratio of means with its 90% BCa CI, and two one-sided Welch tests against the reference's runs "
+          "scaled by 1 - m and 1 + m, at m = 5% and 10%, Holm-corrected across the "
+       << rows.size() << " points (each measure and margin a family): **equivalent** when the TOST p is below 0.05 "
+          "(a difference beyond the margin is ruled out), **different** when a reversed one-sided test puts the mean "
+          "beyond the margin (lower or higher: " << fid << " against " << ref
+       << "), **not determined** otherwise (too few runs to tell). Samples without spread on both sides (r where "
+          "every run collected everything) are judged by their means.\n\n";
+    md << "| method | size |";
+    for (const auto& k : other_keys) md << " " << k << " |";
+    md << " η′ ratio [90% CI] | η′ ±5% | η′ ±10% | r ratio [90% CI] | r ±5% | r ±10% |\n|---|---|";
+    for (size_t i = 0; i < other_keys.size(); ++i) md << "---|";
+    md << "---|---|---|---|---|---|\n";
+    std::vector<std::vector<int>> counts(verdicts.size(), std::vector<int>(3, 0));
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const Group& g = *rows[i].a;
+      md << "| " << g.key.method << " | " << g.key.swarm_size << " |";
+      for (const auto& e : without(g.key.extra, col)) md << " " << e << " |";
+      for (size_t m = 0; m < measures.size(); ++m) {
+        const Tost& t = tosts[2 * m][i];
+        md << " " << f4(t.estimate) << " [" << f4(t.ci90.low) << ", " << f4(t.ci90.high) << "] | "
+           << verdicts[2 * m][i] << " | " << verdicts[2 * m + 1][i] << " |";
+      }
+      md << "\n";
+      for (size_t k = 0; k < verdicts.size(); ++k)
+        ++counts[k][verdicts[k][i] == "equivalent" ? 0 : verdicts[k][i].rfind("different", 0) == 0 ? 1 : 2];
+    }
+    md << "\n";
+    for (size_t k = 0; k < verdicts.size(); ++k)
+      md << "- " << measures[k / 2].second << " within ±" << int(kMargins[k % 2] * 100 + 0.5) << "%: " << counts[k][0]
+         << " equivalent, " << counts[k][1] << " different, " << counts[k][2] << " not determined of " << rows.size()
+         << " points\n";
+    md << "\n";
     // the claims under each fidelity, per combination of the other swept keys
     md << "The paper's claims under each fidelity (the verdicts of \"The paper's claims\" above):\n\n";
     md << "| claim |";
