@@ -120,10 +120,10 @@ TEST(StartingCharge, MeasuresLeaveTheStartOutOfEachRunsOwnColumns) {
   // plot --y eta_charged draws each point's mean of those ratios
   const Result p = run_battswarm({"plot", dir.string(), "--x", "swarm.size", "--y", "eta_charged", "--format", "svg"});
   ASSERT_EQ(p.exit_code, 0) << p.output;
-  const std::vector<Row> fig = read_csv(dir / "figures" / "eta_charged_vs_swarm.size.csv");
+  const std::vector<Row> fig = read_csv(dir / "figures" / "eta_charged_vs_swarm.size_by_method.csv");
   ASSERT_EQ(fig.size(), 4u);
   for (const Row& f : fig) {
-    const std::string point = f.at("method") + "," + f.at("swarm_size");
+    const std::string point = f.at("method") + "," + f.at("swarm.size");
     ASSERT_EQ(charged_n.count(point), 1u) << point;
     EXPECT_NEAR(num(f.at("mean")), charged_sum[point] / charged_n[point], 1e-5 * num(f.at("mean"))) << point;
   }

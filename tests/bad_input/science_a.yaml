@@ -43,4 +43,4 @@ cases:
     files:
       b.yaml: "base: base.yaml\nseeds: 2\nsweep:\n  method: [baseline, null]\nanalysis:\n  also_measures: [eta_charge]\n"
     run: [check, b.yaml]
-    regex: "^b\\.yaml:6:19: analysis\\.also_measures(\\[0\\])?: unknown measure \\(got \"eta_charge\", expected one of .*eta_charged, eta_used, eta_charged_equal_work\\)$"
+    regex: "^b\\.yaml:6:18: analysis\\.also_measures: unknown measure \\(got \"eta_charge\", expected one of .*eta_charged, eta_used, eta_charged_equal_work\\)"
