@@ -4,10 +4,11 @@
 # is the spec; same: every method at the level) against the level (0.5, 0.8, 1.0), at 16, 64 and 256
 # robots, Fig. 1's four methods. For the baseline (E^U = 1) both rules start at the level, so its runs
 # under own and same are the same runs twice; the rule moves only the adaptive methods' starts.
-# 2 rules x 3 levels x 4 methods x 3 sizes x 20 seeds = 1440 runs.
+# 2 rules x 3 levels x 4 methods x 3 sizes x 10 seeds = 720 runs (seeds: 20 doubles it; 10 fitted the
+# time this study had: docs/results/starting_charge.md).
 #   battswarm batch configs/starting_charge.yaml -o out/starting_charge
 #   battswarm report out/starting_charge
-# Seeds are innermost, so `--shard K/20` runs seed K at every cell (shards add up in one -o folder).
+# Seeds are innermost, so `--shard K/N` (N seeds) runs seed K at every cell (shards add up in one -o folder).
 name: starting_charge
 base: paper.yaml
 run:                   # the analysis reads summaries only
@@ -17,7 +18,7 @@ sweep:
   energy.initial_battery: [0.5, 0.8, 1.0]
   method: [baseline, well, ill, null]
   swarm.size: [16, 64, 256]
-seeds: 20
+seeds: 10
 # the gain of each adaptive method over the baseline (ratio of mean eta'), followed over the level
 # under each rule and over the rule at each level (split by the other swept keys), each with the
 # interaction F test of side x factor on log eta'; judged again on the measures that leave the
