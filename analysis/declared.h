@@ -110,6 +110,8 @@ Declaration parse_declaration_text(const YAML::Node& node, const std::string& so
                                    const std::string& text);
 // A whole file (at most 1 MiB): its top level is the analysis mapping, or holds `analysis:`.
 Declaration load_declaration_file(const std::string& path);
+// The keys a declaration (an `analysis:` section) holds, for `battswarm show --schema`.
+const std::vector<std::string>& declaration_keys();
 // DIR/batch.yaml's `analysis:` section when it has one; an empty declaration otherwise.
 Declaration batch_declaration(const std::string& dir);
 

@@ -16,6 +16,12 @@ namespace battswarm::analysis {
 
 namespace fs = std::filesystem;
 
+const std::vector<std::string>& declaration_keys() {
+  static const std::vector<std::string> keys = {"include", "comparisons", "equivalence", "factor_effects",
+                                                "also_measures", "stability"};
+  return keys;
+}
+
 namespace {
 
 constexpr size_t kMaxDeclarationBytes = size_t(1) << 20;
@@ -152,8 +158,7 @@ struct Reader {
   }
 };
 
-const std::vector<std::string> kTop = {"include", "comparisons", "equivalence", "factor_effects", "also_measures",
-                                       "stability"};
+const std::vector<std::string>& kTop = declaration_keys();
 
 void check_measure(const Reader& r, const YAML::Node& n, const std::string& key, const std::string& m) {
   const auto& names = measure_names();

@@ -17,6 +17,11 @@
 #include "sim/config_yaml.h"
 
 namespace battswarm {
+const std::vector<std::string>& batch_keys() {
+  static const std::vector<std::string> keys = {"name", "base", "run", "sweep", "seeds", "videos", "slurm", "analysis"};
+  return keys;
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -90,7 +95,7 @@ bool overlapping(const std::string& a, const std::string& b) {
          (longer.size() == shorter.size() || longer[shorter.size()] == '.');
 }
 
-const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos", "slurm", "analysis"};
+const std::vector<std::string>& kBatchKeys = batch_keys();
 
 std::string join_list(const std::vector<std::string>& v) {
   std::string out;

@@ -55,6 +55,9 @@ BatchSpec load_batch(const std::string& path, size_t max_runs = kMaxBatchRuns);
 // The same from a file already read and parsed (YamlDoc::from_file).
 BatchSpec load_batch(const YamlDoc& doc, size_t max_runs = kMaxBatchRuns);
 
+// A batch file's top-level keys, in the order docs/config.md gives them.
+const std::vector<std::string>& batch_keys();
+
 // True when a parsed YAML file is a batch (has a top-level base, run, sweep or seeds key).
 bool is_batch_file(const std::string& path);
 bool is_batch(const YamlDoc& doc);

@@ -70,12 +70,36 @@ std::string refusal_reason(const std::exception& e, const std::string& key) {
 
 }  // namespace
 
-const std::vector<std::string>& slurm_section_keys() {
-  static const std::vector<std::string> keys = {
-      "partition", "account", "qos",   "mem",         "constraint", "gres",           "mail_user", "mail_type",
-      "extra",     "setup",   "cpus",  "array",       "time",       "max_running",    "requeue",   "signal_grace_s",
-      "merge_job"};
+const std::vector<SlurmKey>& slurm_keys() {
+  using K = SlurmKey;
+  static const std::vector<SlurmKey> keys = {
+      {"partition", K::Text, 0, 0, "#SBATCH --partition"},
+      {"account", K::Text, 0, 0, "#SBATCH --account"},
+      {"qos", K::Text, 0, 0, "#SBATCH --qos"},
+      {"mem", K::Text, 0, 0, "#SBATCH --mem, e.g. 8G"},
+      {"constraint", K::Text, 0, 0, "#SBATCH --constraint, e.g. skylake&ib"},
+      {"gres", K::Text, 0, 0, "#SBATCH --gres, e.g. gpu:1"},
+      {"mail_user", K::Text, 0, 0, "#SBATCH --mail-user"},
+      {"mail_type", K::Text, 0, 0, "#SBATCH --mail-type, e.g. END,FAIL"},
+      {"extra", K::List, 0, 0, "more #SBATCH directives, each --option=value or --flag"},
+      {"setup", K::List, 0, 0, "shell lines run before battswarm in each task, e.g. module load ode"},
+      {"cpus", K::Count, 1, 1024, "CPUs per task (--cpus-per-task), the task's batch -j"},
+      {"array", K::Count, 1, 1000000, "array tasks (shards)"},
+      {"time", K::Text, 0, 0, "the tasks' time limit, e.g. 90, 2:00:00 or 1-12:00:00 (default: estimated)"},
+      {"max_running", K::Count, 1, 1000000, "at most this many tasks at once (--array=0-K%N)"},
+      {"requeue", K::Flag, 0, 0, "#SBATCH --requeue: Slurm may requeue a task; its shard resumes"},
+      {"signal_grace_s", K::Count, 0, 86400, "s, SIGTERM each task this long before its limit (0: none)"},
+      {"merge_job", K::Flag, 0, 0, "write merge.sbatch, run after the array with --dependency=afterany"}};
   return keys;
+}
+
+const std::vector<std::string>& slurm_section_keys() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const SlurmKey& k : slurm_keys()) out.push_back(k.name);
+    return out;
+  }();
+  return names;
 }
 
 SlurmOptions read_slurm_section(const YamlDoc& doc, const YAML::Node& section) {
@@ -103,26 +127,27 @@ SlurmOptions read_slurm_section(const YamlDoc& doc, const YAML::Node& section) {
       }
       return s;
     };
+    const SlurmKey& info = *std::find_if(slurm_keys().begin(), slurm_keys().end(),
+                                         [&](const SlurmKey& k) { return e.key == k.name; });
     if (std::string* f = text_field(o, e.key)) {
       *f = checked(n, path, e.key);
-    } else if (e.key == "extra" || e.key == "setup") {
+    } else if (info.kind == SlurmKey::List) {
       if (!n.IsSequence() || n.size() == 0)
         config_fail(doc.pos(n), path, "expected a non-empty list of strings (got " + describe_node(doc, n) + ")");
       for (size_t i = 0; i < n.size(); ++i)
         (e.key == "extra" ? o.extra : o.setup).push_back(checked(n[i], path + "[" + std::to_string(i) + "]", e.key));
-    } else if (e.key == "requeue" || e.key == "merge_job") {
+    } else if (info.kind == SlurmKey::Flag) {
       const std::string s = scalar(n, path);
       if (s != "true" && s != "false")
         config_fail(doc.pos(n), path, "expected true or false (got " + describe_node(doc, n) + ")");
       (e.key == "requeue" ? o.requeue : o.merge_job) = s == "true";
     } else {  // counts
       const std::string s = scalar(n, path);
-      const int max = e.key == "cpus" ? 1024 : e.key == "signal_grace_s" ? 86400 : 1000000;
       int v = 0;
-      if (!(e.key == "signal_grace_s" && s == "0") && !read_count(s, max, v))
+      if (!(info.min == 0 && s == "0") && !read_count(s, info.max, v))
         config_fail(doc.pos(n), path,
-                    "expected an integer from " + std::string(e.key == "signal_grace_s" ? "0" : "1") + " to " +
-                        std::to_string(max) + " (got " + describe_node(doc, n) + ")");
+                    "expected an integer from " + std::to_string(info.min) + " to " + std::to_string(info.max) +
+                        " (got " + describe_node(doc, n) + ")");
       if (e.key == "cpus") o.cpus = v;
       else if (e.key == "array") o.array = v;
       else if (e.key == "max_running") o.max_running = v;

@@ -34,7 +34,17 @@ struct SlurmOptions {
 // cannot go into an #SBATCH line are ConfigErrors at their FILE:LINE:COL.
 SlurmOptions read_slurm_section(const YamlDoc& doc, const YAML::Node& section);
 
-// The slurm section's keys, for messages and docs.
+// The slurm section's keys: what each holds, its limits and a doc line. The loader reads by it,
+// and `battswarm show --schema` and `completion` list it.
+struct SlurmKey {
+  enum Kind { Text, List, Flag, Count };  // a string; a list of strings; true/false; an integer
+  const char* name;
+  Kind kind;
+  int min = 0, max = 0;  // a Count's range
+  const char* doc;
+};
+const std::vector<SlurmKey>& slurm_keys();
+// Their names, for messages and docs.
 const std::vector<std::string>& slurm_section_keys();
 
 // Reads a `battswarm slurm` flag at args[i] into `o` (advancing i past its value): true when it was

@@ -168,6 +168,23 @@ std::string expected_in(const Range& r) {
   return t.empty() ? "any value" : (t[0] == '[' ? "a value in " + t : "a value " + t);
 }
 
+// The names each string key takes (the method's are method_names()), for validation and the key list.
+const std::vector<std::pair<std::string, std::vector<std::string>>>& key_choices() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> choices = {
+      {"method", method_names()},
+      {"resources.distribution", {"single_source", "uniform", "clusters", "powerlaw"}},
+      {"swarm.placement", {"nest", "scatter"}},
+      {"swarm.fidelity", {"planar", "full"}},
+      {"render.camera", {"top", "overview", "follow"}}};
+  return choices;
+}
+const std::vector<std::string>& choices_of(const std::string& path) {
+  static const std::vector<std::string> none;
+  for (const auto& [key, names] : key_choices())
+    if (key == path) return names;
+  return none;
+}
+
 // "; did you mean swarm.size?" for key `key` under section `path`, among that section's `names`.
 std::string suggestion(const std::string& path, const std::string& key, const std::vector<std::string>& names) {
   const std::string near = nearest_name(key, names);
@@ -525,15 +542,15 @@ struct KeysVisitor {
     std::string range = range_text(r);
     if constexpr (std::is_same_v<T, uint64_t>) range = "[0, 18446744073709551615]";  // the type's own
     if constexpr (std::is_same_v<T, std::vector<double>>) range += ", at most " + std::to_string(kMaxListItems) + " items";
-    keys.push_back({path, type_text<T>(), value_text(v), range, false});
+    keys.push_back({path, type_text<T>(), value_text(v), range, false, r, choices_of(path)});
     if constexpr (std::is_same_v<T, Vec2>) {
-      keys.push_back({path + ".x", "number", format_double(v.x), range_text(r), false});
-      keys.push_back({path + ".y", "number", format_double(v.y), range_text(r), false});
+      keys.push_back({path + ".x", "number", format_double(v.x), range_text(r), false, r, {}});
+      keys.push_back({path + ".y", "number", format_double(v.y), range_text(r), false, r, {}});
     }
   }
   template <class S> void section(const char* key, S& s) {
     const std::string path = join(prefix, key);
-    keys.push_back({path, "section", "", "", true});
+    keys.push_back({path, "section", "", "", true, kAny, {}});
     const std::string saved = prefix;
     prefix = path;
     visit_fields(*this, s);
@@ -951,7 +968,8 @@ std::vector<ConfigKey> method_param_keys(const RunConfig& config) {
     const bsw_param& p = pm.params[i];
     const char* type = p.type == BSW_BOOL ? "bool" : p.type == BSW_INTEGER ? "integer" : "number";
     const std::string range = p.type == BSW_BOOL ? "" : range_text(Range{p.min, p.max});
-    out.push_back({kParamsPrefix + p.name, type, param_text(p, p.deflt), range, false});
+    out.push_back({kParamsPrefix + p.name, type, param_text(p, p.deflt), range, false,
+                   p.type == BSW_BOOL ? kAny : Range{p.min, p.max}, {}});
   }
   return out;
 }
@@ -1108,12 +1126,11 @@ void ConfigBuilder::validate() const {
   RangeVisitor rv{*this, ""};
   visit_fields(rv, copy);
 
-  if (!c.method.is_plugin()) check_name(*this, "method", c.method, method_names());
-  check_name(*this, "resources.distribution", c.resources.distribution,
-             {"single_source", "uniform", "clusters", "powerlaw"});
-  check_name(*this, "swarm.placement", c.swarm.placement, {"nest", "scatter"});
-  check_name(*this, "swarm.fidelity", c.swarm.fidelity, {"planar", "full"});
-  check_name(*this, "render.camera", c.render.camera, {"top", "overview", "follow"});
+  if (!c.method.is_plugin()) check_name(*this, "method", c.method, choices_of("method"));
+  check_name(*this, "resources.distribution", c.resources.distribution, choices_of("resources.distribution"));
+  check_name(*this, "swarm.placement", c.swarm.placement, choices_of("swarm.placement"));
+  check_name(*this, "swarm.fidelity", c.swarm.fidelity, choices_of("swarm.fidelity"));
+  check_name(*this, "render.camera", c.render.camera, choices_of("render.camera"));
 
   // fail(keys, what): the error points at the last-set of the involved keys
   auto fail = [&](const std::vector<std::string>& keys, const std::string& what) {

@@ -116,6 +116,8 @@ struct ConfigKey {
   std::string deflt;    // default as YAML
   std::string range;    // "", ">= 0", "[1, 100000]", ...
   bool is_section = false;
+  Range limits;                      // the range as numbers (kAny for strings, bools, sections)
+  std::vector<std::string> choices;  // the names a string key takes (render.camera: top, ...); empty: any
 };
 const std::vector<ConfigKey>& config_keys();
 // A plugin method's declared parameters as keys (method.params.NAME), for `show --keys CONFIG`.
