@@ -5,6 +5,7 @@
 
 #include "app/batch_spec.h"
 #include "app/commands.h"
+#include "app/config_schema.h"
 #include "sim/config_yaml.h"
 
 namespace battswarm {
@@ -14,12 +15,14 @@ struct ConfigArgs {
   std::string path;
   std::vector<std::string> overrides;
   bool keys = false;
+  bool schema = false;
 };
 
 // Returns false (after printing the error) on bad arguments.
 bool parse(const char* verb, const Args& args, ConfigArgs& out) {
   for (const std::string& a : args) {
     if (a == "--keys" && std::string(verb) == "show") out.keys = true;
+    else if (a == "--schema" && std::string(verb) == "show") out.schema = true;
     else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "battswarm %s: unknown option '%s'%s\n", verb, message_text(a).c_str(),
                    option_hint(verb, a).c_str());
@@ -32,8 +35,12 @@ bool parse(const char* verb, const Args& args, ConfigArgs& out) {
       return false;
     }
   }
-  if (out.path.empty() && !out.keys) {
-    std::fprintf(stderr, "usage: battswarm %s CONFIG.yaml [key=value ...]\n", verb);
+  if (out.schema && (out.keys || !out.path.empty() || !out.overrides.empty())) {
+    std::fprintf(stderr, "battswarm %s: --schema takes no config, overrides or --keys (it describes every config)\n", verb);
+    return false;
+  }
+  if (out.path.empty() && !out.keys && !out.schema) {
+    std::fprintf(stderr, "battswarm %s: no config file given (usage: battswarm %s CONFIG.yaml [key=value ...])\n", verb, verb);
     return false;
   }
   return true;
@@ -87,6 +94,10 @@ int cmd_check(const Args& args) {
 int cmd_show(const Args& args) {
   ConfigArgs a;
   if (!parse("show", args, a)) return 2;
+  if (a.schema) {
+    std::fputs(config_schema_json().c_str(), stdout);
+    return 0;
+  }
   if (a.keys && a.path.empty()) {
     print_keys();
     return 0;

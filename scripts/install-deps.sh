@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs battswarm's Debian 12 packages with apt-get; skips what is already installed.
 # Usage: scripts/install-deps.sh [GROUP...]. With no group it installs what the build, the tests
-# (chromium for the browser tests of `battswarm view`) and the figures need. Optional groups,
+# (chromium for the browser tests of `battswarm view`, python3-jsonschema for the test of
+# `battswarm show --schema`) and the figures need. Optional groups,
 # installed only on request:
 #   slurm   Debian's slurm-wlm (slurmctld, slurmd, sbatch) and munge, for the live Slurm test
 #           (tests/slurm/live_test.sh); no daemon starts by itself.
@@ -10,7 +11,8 @@ set -euo pipefail
 PACKAGES=(build-essential cmake pkg-config git
           libode-dev libosmesa6-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
           libbenchmark-dev libgtest-dev libcairo2-dev ffmpeg fonts-dejavu-core
-          libavcodec-dev libavformat-dev libswscale-dev nodejs chromium)
+          libavcodec-dev libavformat-dev libswscale-dev nodejs chromium
+          python3-jsonschema python3-yaml)
 # npm: the build installs three.js for `battswarm view` with it; a nodejs that bundles its own
 # npm (and conflicts with Debian's) already has one
 command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
