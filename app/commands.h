@@ -18,12 +18,24 @@ int cmd_slurm(const Args& args);   // slurm BATCH.yaml --array N [-o DIR] [-j C]
 int cmd_plot(const Args& args);    // plot DIR [--figure NAME|all] [--format png,svg,pdf]
 int cmd_report(const Args& args);  // report DIR | report DIR... [-o FILE] (a study)
 int cmd_render(const Args& args);  // render RUN_DIR [camera=...] [key=value ...]
-int cmd_view(const Args& args);    // view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]
+int cmd_view(const Args& args);
+int cmd_completion(const Args& args);  // completion bash: the bash completion script    // view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]
 
 // "; did you mean --resume?" for an option `option` that verb `verb` does not take, from the
 // options its help lists (battswarm help VERB); "" when none is near, or no help is registered.
 std::string option_hint(const std::string& verb, const std::string& option);
 // The verbs' usage and help text, which main registers (the verb table lives with main()).
 void set_help_text_source(std::string (*help_of)(const std::string& verb));
+// Every "-x" and "--name" a verb's usage line and help text list, in their order.
+std::vector<std::string> help_options(const std::string& verb);
+// The verbs in main's table, which main registers too.
+void set_verb_list_source(std::vector<std::string> (*verbs)());
+std::vector<std::string> verb_list();
+
+// render's own keys (from=, to=, ...) and its shorthand for render.* keys (camera=top), as the
+// lines of its help, from the tables cmd_render parses with.
+std::string render_keys_help();
+// The bare keys render takes: its own, then the render.* shorthand.
+std::vector<std::string> render_bare_keys();
 
 }  // namespace battswarm

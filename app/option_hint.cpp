@@ -1,4 +1,4 @@
-// "Did you mean" for a verb's options, from the options its own help text lists.
+// "Did you mean" and shell completion for a verb's options, from the options its own help text lists.
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -10,12 +10,15 @@ namespace battswarm {
 
 namespace {
 std::string (*g_help_of)(const std::string&) = nullptr;
+std::vector<std::string> (*g_verbs)() = nullptr;
 }  // namespace
 
 void set_help_text_source(std::string (*help_of)(const std::string& verb)) { g_help_of = help_of; }
+void set_verb_list_source(std::vector<std::string> (*verbs)()) { g_verbs = verbs; }
+std::vector<std::string> verb_list() { return g_verbs ? g_verbs() : std::vector<std::string>{}; }
 
-std::string option_hint(const std::string& verb, const std::string& option) {
-  if (!g_help_of) return "";
+std::vector<std::string> help_options(const std::string& verb) {
+  if (!g_help_of) return {};
   const std::string text = g_help_of(verb);
   // every "-x" or "--name" word of the verb's usage line and help text
   std::vector<std::string> options;
@@ -30,7 +33,11 @@ std::string option_hint(const std::string& verb, const std::string& option) {
     }
     i = j;
   }
-  return did_you_mean(option.substr(0, option.find('=')), options);
+  return options;
+}
+
+std::string option_hint(const std::string& verb, const std::string& option) {
+  return did_you_mean(option.substr(0, option.find('=')), help_options(verb));
 }
 
 }  // namespace battswarm
