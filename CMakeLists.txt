@@ -44,9 +44,11 @@ target_include_directories(battswarm_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PRO
 # the plugin interface, for plugins built out of tree (docs/extending.md)
 install(FILES include/battswarm/plugin.h DESTINATION include/battswarm)
 
-# Library versions for provenance, read once at configure time.
+# Library versions, read once at configure time: the runtime ones battswarm links (recorded in
+# every provenance.json), and the test-only ones (GoogleTest, Google Benchmark) that only
+# `--version` names, apart, since no output depends on them.
 set(BATTSWARM_LIB_VERSIONS "")
-foreach(_m ode osmesa opencv4 eigen3 yaml-cpp cairo benchmark)
+foreach(_m ode osmesa opencv4 eigen3 yaml-cpp cairo)
   execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --modversion ${_m} OUTPUT_VARIABLE _v
                   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   string(APPEND BATTSWARM_LIB_VERSIONS "{\"${_m}\", \"${_v}\"}, ")
@@ -55,9 +57,12 @@ execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6
                 OUTPUT_VARIABLE MESA_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 execute_process(COMMAND dpkg-query -W -f=\${Version} libgtest-dev
                 OUTPUT_VARIABLE GTEST_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-string(APPEND BATTSWARM_LIB_VERSIONS "{\"mesa\", \"${MESA_VERSION}\"}, {\"gtest\", \"${GTEST_VERSION}\"}")
+execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --modversion benchmark OUTPUT_VARIABLE BENCHMARK_VERSION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+string(APPEND BATTSWARM_LIB_VERSIONS "{\"mesa\", \"${MESA_VERSION}\"}")
+set(BATTSWARM_TEST_LIB_VERSIONS "{\"gtest\", \"${GTEST_VERSION}\"}, {\"benchmark\", \"${BENCHMARK_VERSION}\"}")
 file(WRITE ${PROJECT_BINARY_DIR}/generated/battswarm_libs.h.in
-     "#pragma once\n#define BATTSWARM_LIB_VERSIONS ${BATTSWARM_LIB_VERSIONS}\n#define BATTSWARM_COMPILER \"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"\n")
+     "#pragma once\n#define BATTSWARM_LIB_VERSIONS ${BATTSWARM_LIB_VERSIONS}\n#define BATTSWARM_TEST_LIB_VERSIONS ${BATTSWARM_TEST_LIB_VERSIONS}\n#define BATTSWARM_COMPILER \"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"\n")
 configure_file(${PROJECT_BINARY_DIR}/generated/battswarm_libs.h.in ${PROJECT_BINARY_DIR}/generated/battswarm_libs.h COPYONLY)
 
 # Version and git commit baked in for provenance (re-read at every build).

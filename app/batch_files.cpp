@@ -121,11 +121,7 @@ std::string version_record() {
   r += "git_commit: " BATTSWARM_GIT_COMMIT "\n";
   r += std::string("git_dirty: ") + (BATTSWARM_GIT_DIRTY ? "true" : "false") + "\n";
   r += "compiler: " BATTSWARM_COMPILER "\n";
-  for (const auto& [name, version] : libs) {
-    const std::string n = name;
-    if (n == "benchmark" || n == "gtest") continue;  // test tools: no output depends on them
-    r += n + ": " + version + "\n";
-  }
+  for (const auto& [name, version] : libs) r += std::string(name) + ": " + version + "\n";
   return r;
 }
 

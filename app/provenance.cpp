@@ -15,6 +15,8 @@
 namespace battswarm {
 
 const std::pair<const char*, const char*> kLibraries[] = {BATTSWARM_LIB_VERSIONS};
+// the test and benchmark suites' libraries: not linked into battswarm, so in no provenance
+const std::pair<const char*, const char*> kTestLibraries[] = {BATTSWARM_TEST_LIB_VERSIONS};
 
 std::string json_escape(const std::string& s) {
   std::string out;
@@ -122,11 +124,17 @@ std::string shell_command(const std::vector<std::string>& words) {
 
 std::string version_text() {
   std::string t = "battswarm " BATTSWARM_VERSION "\n";
-  t += std::string("git commit ") + BATTSWARM_GIT_COMMIT + (BATTSWARM_GIT_DIRTY ? " (with uncommitted changes)" : "") + "\n";
+  // dirty: tracked files changed, or files the binary is built from not yet in git (version.cmake)
+  t += std::string("git commit ") + BATTSWARM_GIT_COMMIT +
+       (BATTSWARM_GIT_DIRTY ? " (dirty: built with uncommitted changes; its runs name this commit but not its code)"
+                            : " (clean)") + "\n";
   t += "compiler " BATTSWARM_COMPILER "\n";
-  for (const auto& [name, version] : kLibraries) t += std::string(name) + " " + version + "\n";
+  t += "runtime libraries (recorded in every run's provenance.json):\n";
+  for (const auto& [name, version] : kLibraries) t += std::string("  ") + name + " " + version + "\n";
   // not in kLibraries: the viewer's page changes no run output, so batches need not match on it
-  t += std::string("three.js ") + (*BATTSWARM_THREE_VERSION ? BATTSWARM_THREE_VERSION " (battswarm view)" : "none (built without npm: battswarm view unavailable)") + "\n";
+  t += std::string("  three.js ") + (*BATTSWARM_THREE_VERSION ? BATTSWARM_THREE_VERSION " (battswarm view only)" : "none (built without npm: battswarm view unavailable)") + "\n";
+  t += "test-only libraries (the test and benchmark suites; not linked into battswarm):\n";
+  for (const auto& [name, version] : kTestLibraries) t += std::string("  ") + name + " " + (*version ? version : "not found") + "\n";
   return t;
 }
 
