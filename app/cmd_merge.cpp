@@ -384,7 +384,7 @@ int cmd_merge(const Args& args) {
     }
   }
   if (dirs.empty()) {
-    std::fprintf(stderr, "usage: battswarm merge [-o OUT] DIR...\n");
+    std::fprintf(stderr, "battswarm merge: no shard folders given (usage: battswarm merge [-o OUT] DIR...)\n");
     return 2;
   }
   if (out.empty()) {

@@ -35,17 +35,43 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kRenderKeys = {"video", "camera", "follow_robot", "width", "height", "fps",
-                                              "stride_s", "frames_at_s", "battery_bars", "msaa", "dir"};
-// render's own keys (parse_control), for the did-you-mean list
-const std::vector<std::string> kControlKeys = {"from", "to", "speed", "crf", "trail_s", "strip"};
+// render's own keys (parse_control), each with the value it takes and a doc line for its help
+struct ControlKey {
+  const char* key;
+  const char* value;
+  const char* doc;
+};
+const ControlKey kControl[] = {
+    {"from", "S", "start of the window, simulated s (default: the recording's start)"},
+    {"to", "S", "end of the window, simulated s (default: the recording's end)"},
+    {"speed", "X", "simulated seconds per video second (default: render.stride_s x render.fps)"},
+    {"crf", "N", "H.264 quality, 0 (lossless) to 51 (default: the encoder's)"},
+    {"strip", "BOOL", "the chart strip under the panels (default: on for a video)"},
+    {"trail_s", "S", "length of the robots' trails, s (default 5)"},
+};
+// the render.* keys, which render takes bare as shorthand (camera=top)
+const std::vector<std::string>& render_shorthand() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out;
+    for (const ConfigKey& k : config_keys())
+      if (k.path.rfind("render.", 0) == 0 && !k.is_section && k.path.find('.', 7) == std::string::npos)
+        out.push_back(k.path.substr(7));
+    return out;
+  }();
+  return keys;
+}
+std::vector<std::string> control_keys() {
+  std::vector<std::string> out;
+  for (const ControlKey& c : kControl) out.push_back(c.key);
+  return out;
+}
 
 // "camera=top" -> "render.camera=top" for every key of the render section.
 std::string expand_shorthand(const std::string& arg) {
   const size_t eq = arg.find('=');
   if (eq == std::string::npos) return arg;
   const std::string key = arg.substr(0, eq);
-  for (const std::string& k : kRenderKeys)
+  for (const std::string& k : render_shorthand())
     if (key == k) return "render." + arg;
   return arg;
 }
@@ -68,10 +94,8 @@ void poll_stop() {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: battswarm render RUN_DIR [RUN_DIR ...(up to 4)] [-o FILE.mp4] [--force]\n"
-               "       battswarm render BATCH_DIR --where KEY=VALUE,... [--by KEY] -o FILE.mp4 [--force]\n"
-               "         [from=S] [to=S] [speed=X] [crf=N] [strip=true|false] [trail_s=S]\n"
-               "         [camera=top|overview|follow] [key=value ...]\n");
+               "battswarm render: no run folder given (usage: battswarm render RUN_DIR... | BATCH_DIR --where K=V,... "
+               "--by KEY [-o FILE.mp4] [--force] [key=value ...]; battswarm render --help)\n");
   return 2;
 }
 
@@ -87,6 +111,8 @@ struct RenderControl {
 bool parse_control(const std::string& arg, RenderControl& c) {
   const size_t eq = arg.find('=');
   const std::string key = arg.substr(0, eq), val = arg.substr(eq + 1);
+  const std::vector<std::string> keys = control_keys();
+  if (std::find(keys.begin(), keys.end(), key) == keys.end()) return false;  // the table says which keys exist
   const auto number = [&](double lo, double hi, const char* expected) {
     char* end = nullptr;
     const double v = std::strtod(val.c_str(), &end);
@@ -108,7 +134,7 @@ bool parse_control(const std::string& arg, RenderControl& c) {
     if (val != "true" && val != "false") throw RenderRefused("strip: not true or false (got '" + val + "')");
     c.strip = val == "true";
   } else {
-    return false;
+    throw std::logic_error("parse_control: " + key + " is in kControl but not parsed");
   }
   return true;
 }
@@ -212,15 +238,16 @@ int cmd_render(const Args& args) {
         (a == "--by" ? by : where) = args[++i];
         (a == "--by" ? by_given : where_given) = true;
       } else if (!a.empty() && a[0] == '-') {
-        std::fprintf(stderr, "battswarm render: unknown option '%s'%s\n", a.c_str(), option_hint("render", a).c_str());
-        return usage();
-      } else if (a.find('=') == std::string::npos) {
+        std::fprintf(stderr, "battswarm render: unknown option '%s' (see battswarm render --help)%s\n", a.c_str(),
+                     option_hint("render", a).c_str());
+        return 2;
+      } else if (a.find('=') == std::string::npos || fs::is_directory(a)) {
+        // a folder is a run folder even with '=' in its name, as a batch's runs/<id> has
         run_dirs.push_back(a);
       } else if (!parse_control(a, ctl)) {
         // the trajectory was recorded under the run's own config: only how it is drawn may change
         if (const std::string o = expand_shorthand(a); o.rfind("render.", 0) != 0) {
-          std::vector<std::string> near = kControlKeys;
-          for (const std::string& k : kRenderKeys) near.push_back(k);
+          const std::vector<std::string> near = render_bare_keys();
           throw RenderRefused(message_text(a.substr(0, a.find('=')), 200) +
                               ": only render keys may change at render time (the run was recorded with its own " +
                               "config; expected render.KEY or one of " + [&] {
@@ -471,6 +498,29 @@ int cmd_render(const Args& args) {
     return 1;
   }
   return 0;
+}
+
+std::vector<std::string> render_bare_keys() {
+  std::vector<std::string> out = control_keys();
+  for (const std::string& k : render_shorthand()) out.push_back(k);
+  return out;
+}
+
+std::string render_keys_help() {
+  std::string out = "render's own keys:\n";
+  for (const ControlKey& c : kControl) {
+    char line[200];
+    std::snprintf(line, sizeof line, "  %-14s %s\n", (std::string(c.key) + "=" + c.value).c_str(), c.doc);
+    out += line;
+  }
+  out += "render.* keys, also bare as shorthand (camera=top is render.camera=top; docs/config.md):\n ";
+  size_t width = 1;
+  for (const std::string& k : render_shorthand()) {
+    if (width + k.size() + 2 > 96) out += "\n ", width = 1;
+    out += " " + k + "=";
+    width += k.size() + 2;
+  }
+  return out + "\n";
 }
 
 }  // namespace battswarm

@@ -193,7 +193,7 @@ int cmd_run(const Args& args) {
     }
   }
   if (config_path.empty()) {
-    std::fprintf(stderr, "usage: battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]\n");
+    std::fprintf(stderr, "battswarm run: no config file given (usage: battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...])\n");
     return 2;
   }
   // from the start, so that a signal while the config loads or the world is built ends the run

@@ -221,7 +221,8 @@ int run_inside_allocation(const BatchSpec& spec, const std::string& batch_path, 
 }
 
 constexpr char kUsage[] =
-    "usage: battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T] [cluster options] (battswarm slurm --help)\n";
+    "battswarm slurm: no batch file given (usage: battswarm slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T] "
+    "[cluster options]; battswarm slurm --help)\n";
 
 }  // namespace
 
@@ -287,8 +288,8 @@ int cmd_slurm(const Args& args) {
   for (size_t at : flag_at) read_slurm_flag(args, at, opts);  // checked above: cannot throw
   if (opts.inside_allocation) return run_inside_allocation(spec, batch_path, batch_text, out, opts);
   if (!opts.array) {
-    std::fprintf(stderr, "battswarm slurm: expected --array N (or slurm.array in %s)\n%s", one_line(batch_path).c_str(),
-                 kUsage);
+    std::fprintf(stderr, "battswarm slurm: expected --array N (or slurm.array in %s; battswarm slurm --help)\n",
+                 one_line(batch_path).c_str());
     return 2;
   }
   const int array = *opts.array;

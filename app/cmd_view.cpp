@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 
 int usage() {
   std::fprintf(stderr,
-               "usage: battswarm view RUN_DIR | BATCH_DIR --where KEY=VALUE,... [-o FILE] [--stride S] [--window A:B] "
-               "[--robots LIST] [--max-mb N]\n");
+               "battswarm view: no run folder given (usage: battswarm view RUN_DIR | BATCH_DIR --where KEY=VALUE,... "
+               "[-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N])\n");
   return 2;
 }
 

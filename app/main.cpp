@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstring>
 #include <exception>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,14 @@ struct Verb {
   int (*fn)(const battswarm::Args&);
   const char* usage;  // one line, for the list of verbs
   const char* help;   // what it does, its arguments and flags
+  // its exit codes, "CODE meaning" one a line, printed by every help in one form (exit_text)
+  const char* exits;
+  std::string (*more_help)() = nullptr;  // help generated from the verb's own tables
 };
+
+// Every verb exits 1 when its standard output cannot be written (check_stdout).
+#define STDOUT_FAILED "standard output could not be written (a full disk, /dev/full)"
+#define STOPPED(what) "130 stopped by SIGINT (Ctrl-C)" what "\n143 stopped by SIGTERM" what "\n129 stopped by SIGHUP" what
 
 const Verb kVerbs[] = {
     {"run", battswarm::cmd_run, "run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]   one simulation",
@@ -39,19 +47,21 @@ const Verb kVerbs[] = {
      "  --force        replace DIR if it holds an earlier run (the new run takes its place once\n"
      "                 complete; the old files are deleted then, none of them is kept)\n"
      "  -q, --quiet    no progress line and no closing summary\n"
-     "Exit: 0 done, 1 the run or its output failed (a physics monitor, a full disk), 2 bad input,\n"
-     "130/143/129 stopped by SIGINT/SIGTERM/SIGHUP (nothing kept); a closed output pipe stops nothing."},
+     "A closed output pipe stops nothing.",
+     "0 done\n1 the run or its output failed (a physics monitor, a full disk)\n2 bad input\n" STOPPED(" (nothing kept)")},
     {"check", battswarm::cmd_check, "check CONFIG.yaml [key=value ...]        validate only",
      "Validates a run or batch config (and overrides) without running anything.\n"
-     "  key=value      overrides (run configs only)\n"
-     "Exit: 0 valid, 2 bad input, with FILE:LINE:COL: key: what is wrong."},
-    {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...] | show --keys   print the resolved config",
+     "  key=value      overrides (run configs only)",
+     "0 valid\n1 " STDOUT_FAILED "\n2 bad input, with FILE:LINE:COL: key: what is wrong"},
+    {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...] | show --keys [CONFIG.yaml] | show --schema   print the resolved config",
      "Prints the fully resolved config (defaults, base files and overrides applied) as YAML; for a\n"
      "batch file, its manifest (one line per run: run_id, the swept values, seed).\n"
      "  key=value      overrides\n"
      "  --keys         every key with its type, default and range, as a Markdown table; with\n"
      "                 CONFIG.yaml, also its plugin method's method.params.* (docs/extending.md)\n"
-     "Exit: 0 shown, 2 bad input, with FILE:LINE:COL: key: what is wrong."},
+     "  --schema       a JSON Schema of run configs, batch files and analysis declarations, for\n"
+     "                 editors (yaml-language-server: docs/config.md)",
+     "0 shown\n1 " STDOUT_FAILED "\n2 bad input, with FILE:LINE:COL: key: what is wrong"},
     {"batch", battswarm::cmd_batch,
      "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]   a sweep of runs",
      "Every run of a batch (sweeps, zips, seeds), each in its own worker process. Finished runs\n"
@@ -64,14 +74,16 @@ const Verb kVerbs[] = {
      "  --reuse DIR...  copy, instead of simulating, runs whose resolved config and build equal a\n"
      "                  finished run's in those batch folders (docs/config.md)\n"
      "Ctrl-C or SIGTERM stops the workers, removes their temporary files and prints what was done\n"
-     "and the command that resumes; a second Ctrl-C stops at once.\n"
-     "Exit: 0 all ok, 1 some runs failed (runs/<id>.failed) or the batch could not go on, 2 bad\n"
-     "input, 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP; a closed output pipe stops nothing."},
+     "and the command that resumes; a second Ctrl-C stops at once. A closed output pipe stops nothing.",
+     "0 all ok\n1 some runs failed (runs/<id>.failed) or the batch could not go on (a full disk, a busy folder)\n"
+     "2 bad input\n" STOPPED(" (finished runs kept; the command that resumes is printed)")},
     {"merge", battswarm::cmd_merge, "merge [-o OUT] DIR...                    combine shard folders",
      "Combines the shard folders of one batch into one batch folder, with the runs.csv an unsharded\n"
      "batch would have written.\n"
      "  DIR...          shard folders (e.g. out/fig1/shard-*)\n"
-     "  -o, --out OUT   the merged folder (default: the folder that holds the shards)"},
+     "  -o, --out OUT   the merged folder (default: the folder that holds the shards)",
+     "0 merged, every run done\n1 runs not done (each unfinished shard listed with its resubmit line), or an "
+     "output failure\n2 bad input (folders that are no shards of one batch, of one build)"},
     {"slurm", battswarm::cmd_slurm, "slurm BATCH.yaml --array N [-o DIR] [-j C] [--time T]   write an sbatch array script",
      "Writes DIR/slurm.sbatch: a Slurm job array whose task K runs shard K/N into DIR/shard-K.\n"
      "  --array N         array tasks (shards)\n"
@@ -93,15 +105,19 @@ const Verb kVerbs[] = {
      "  --inside-allocation  run now, inside salloc or an sbatch job: one srun step per task of the\n"
      "                    allocation (SLURM_NTASKS), each a shard, then the merge into DIR\n"
      "Prints the submit line (the array, then merge.sbatch with --dependency=afterany), and the one\n"
-     "that resubmits a failed task K (docs/cluster.md).\n"
-     "Exit: 0 written, 1 environment (a busy or unwritable folder, a full disk), 2 bad input or a\n"
-     "request the cluster cannot take (an array above MaxArraySize, -j above every node's CPUs)."},
+     "that resubmits a failed task K (docs/cluster.md).",
+     "0 written (with --inside-allocation: every step done and merged)\n1 environment (a busy or unwritable "
+     "folder, a full disk), or with --inside-allocation a step that failed\n"
+     "2 bad input, or a request the cluster cannot take (an array above MaxArraySize, -j above every "
+     "node's CPUs)"},
     {"plot", battswarm::cmd_plot, "plot DIR [--figure NAME|all] [--format png,svg,pdf]   figures",
      "Figures of a batch folder (fig1 fig2 eta collected; sensitivity when the batch sweeps one key\n"
      "besides method and size; fig1_fidelity when it sweeps swarm.fidelity) or a run folder\n"
      "(resources energy thresholds states), drawn from the recorded CSVs.\n"
      "  --figure NAME     one figure, or all (default)\n"
-     "  --format LIST     png,svg,pdf (default: all three)"},
+     "  --format LIST     png,svg,pdf (default: all three)",
+     "0 drawn\n1 an output failure (a full disk, a busy folder)\n2 bad input (a folder without the "
+     "CSVs, a bad CSV, an unknown figure or format)"},
     {"report", battswarm::cmd_report, "report DIR... [--analysis FILE] [-o FILE]   Markdown report",
      "Writes DIR/report.md: a batch's declared analyses first (its batch.yaml's analysis: section,\n"
      "or --analysis FILE), each verdict with its test, CI and seed-bootstrap stability; without a\n"
@@ -110,21 +126,23 @@ const Verb kVerbs[] = {
      "study report.\n"
      "  --analysis FILE  the analyses to judge, instead of the batch's own (e.g. configs/analyses/\n"
      "                   paper_claims.yaml, or a question asked after the batch ran)\n"
-     "  -o FILE          where the report goes (default DIR/report.md, or study.md in the folders'\n"
-     "                   parent); it replaces only a report battswarm wrote\n"
-     "Exit: 0 written, 1 an output failure (a full disk, a busy folder), 2 bad input (a folder that\n"
-     "is no batch or run, a bad runs.csv or declaration, with FILE:LINE:COL)."},
+     "  -o FILE          the file to write instead of DIR/report.md; for a study, instead of\n"
+     "                   study.md in the folders' parent (each batch's report.md still goes into\n"
+     "                   its folder). It replaces only a file whose first line is a battswarm\n"
+     "                   report's title; any other file is refused (exit 2), left as it was",
+     "0 written\n1 an output failure (a full disk, a busy folder)\n2 bad input (a folder that is no "
+     "batch or run, a bad runs.csv or declaration, with FILE:LINE:COL; an -o FILE that is no report)"},
     {"render", battswarm::cmd_render, "render RUN_DIR... | BATCH_DIR --where K=V,... --by KEY [-o FILE.mp4] [--force] [key=value ...]   re-render 1-4 runs side by side",
      "Renders recorded runs (their trajectory.bin) again, without simulating: 1-4 panels on one\n"
      "clock with a chart strip under them (docs/render.md). Writes RUN_DIR/render_<camera>.mp4, or\n"
      "-o FILE.mp4; never replaces a video unless --force; files move into place only when whole.\n"
-     "  from=S to=S speed=X           time window; simulated seconds per video second\n"
-     "  crf=N strip=BOOL trail_s=S    H.264 quality (0-51); the chart strip; trail length\n"
-     "  camera=top|overview|follow   the camera\n"
-     "  key=value                    render.* overrides (render.dir, render.width, ...)\n"
-     "Exit: 0 done, 1 an output failure (a full disk, an unwritable render folder), 2 bad input (a\n"
-     "trajectory cut short or damaged, or not the config's), 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP\n"
-     "(nothing replaced, no temporary file left)."},
+     "  -o FILE.mp4      the video (needed for 2-4 panels)\n"
+     "  --force          replace an existing video\n"
+     "  --where K=V,...  in a batch folder, the finished runs with these manifest values\n"
+     "  --by KEY         one panel per value of KEY among them",
+     "0 done\n1 an output failure (a full disk, an unwritable render folder)\n2 bad input (a trajectory "
+     "cut short or damaged, or not the config's)\n" STOPPED(" (nothing replaced, no temporary file left)"),
+     battswarm::render_keys_help},
     {"view", battswarm::cmd_view, "view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST]   browser replay",
      "Writes one self-contained HTML page (default RUN_DIR/view.html) that replays a recorded run\n"
      "(its trajectory.bin, timeseries.csv, rounds.csv) in a browser, offline: 3D arena, timeline,\n"
@@ -134,9 +152,17 @@ const Verb kVerbs[] = {
      "  --stride S        seconds between the page's samples (default: every recorded sample)\n"
      "  --window A:B      only the samples from A to B seconds\n"
      "  --robots LIST     only these robots, e.g. 0-15,40\n"
-     "  --max-mb N        the page's size limit (default 20): over it, a coarser stride, said on stderr\n"
-     "Exit: 0 done, 1 an output failure or a build without three.js, 2 bad input (a trajectory cut\n"
-     "short or damaged, a bad CSV, a bad option)."},
+     "  --max-mb N        the page's size limit (default 20): over it, a coarser stride, said on stderr",
+     "0 done\n1 an output failure or a build without three.js\n2 bad input (a trajectory cut short or "
+     "damaged, a bad CSV, a bad option)"},
+    {"completion", battswarm::cmd_completion, "completion bash                          the shell completion script",
+     "Prints a bash completion script for battswarm: verbs, each verb's flags, config keys after a\n"
+     "config file (swarm.s<TAB> gives swarm.size=, swarm.scatter_min=, ...) and their names\n"
+     "(method=<TAB>). Install it for your user (bash-completion loads it in new shells):\n"
+     "  mkdir -p ~/.local/share/bash-completion/completions\n"
+     "  battswarm completion bash > ~/.local/share/bash-completion/completions/battswarm\n"
+     "or for this shell only: source <(battswarm completion bash)",
+     "0 printed\n1 " STDOUT_FAILED "\n2 bad input (a shell other than bash)"},
 };
 
 void usage(FILE* out) {
@@ -163,8 +189,27 @@ const Verb* find_verb(const std::string& name) {
   return nullptr;
 }
 
+// "Exit codes:" and one "  CODE meaning" line per code, the meaning wrapped at 100 columns under itself.
+std::string exit_text(const Verb& v) {
+  std::string out = "Exit codes:\n";
+  std::stringstream lines(v.exits);
+  for (std::string line; std::getline(lines, line);) {
+    const size_t sp = line.find(' ');
+    std::string row = "  " + line.substr(0, sp) + std::string(sp < 5 ? 5 - sp : 1, ' ');
+    std::stringstream words(line.substr(sp + 1));
+    bool first = true;
+    for (std::string word; words >> word; first = false) {
+      if (!first && row.size() + 1 + word.size() > 100) out += row + "\n", row = std::string(7, ' '), first = true;
+      row += (first ? "" : " ") + word;
+    }
+    out += row + "\n";
+  }
+  return out;
+}
+
 int help(const Verb& v) {
-  std::printf("usage: battswarm %s\n%s\n", v.usage, v.help);
+  std::printf("usage: battswarm %s\n%s\n%s%s", v.usage, v.help, v.more_help ? v.more_help().c_str() : "",
+              exit_text(v).c_str());
   return 0;
 }
 
@@ -173,7 +218,10 @@ bool is_help(const char* a) { return !std::strcmp(a, "--help") || !std::strcmp(a
 // A verb's usage line and help text, for option_hint.
 std::string help_text_of(const std::string& verb) {
   const Verb* v = find_verb(verb);
-  return v ? std::string(v->usage) + "\n" + v->help : "";
+  if (!v) return "";
+  std::string text = std::string(v->usage) + "\n" + v->help;
+  if (v->more_help) text.append("\n").append(v->more_help());
+  return text;
 }
 
 }  // namespace
@@ -201,7 +249,8 @@ int dispatch(int argc, char** argv, std::string& verb) {
   }
   const Verb* v = find_verb(argv[1]);
   if (!v) {
-    std::fprintf(stderr, "battswarm: unknown verb '%s' (expected one of %s; battswarm --help)%s\n",
+    // the word given stands where a verb's name would: "battswarm fly: unknown verb ..."
+    std::fprintf(stderr, "battswarm %s: unknown verb (expected one of %s; battswarm --help)%s\n",
                  battswarm::message_text(argv[1]).c_str(), verb_names().c_str(),
                  battswarm::did_you_mean(argv[1], verb_list()).c_str());
     return 2;
@@ -273,6 +322,7 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   battswarm::set_program_path(argv[0]);
   battswarm::set_help_text_source(help_text_of);
+  battswarm::set_verb_list_source(verb_list);
   filter_stderr();
   // readers waiting on a pipe or FIFO end when a stop signal arrives (sim/input_stop.h)
   battswarm::input_stop_check = battswarm::stop_signal;
