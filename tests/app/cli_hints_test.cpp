@@ -30,7 +30,7 @@ TEST(CliHints, EachMisspellingGetsTheNearestName) {
   write_file(dir / "run.yaml", "swarm: {size: 2}\n");
   const std::string demo = std::string(BATTSWARM_SOURCE_DIR) + "/configs/demo.yaml";
   const std::vector<Hint> hints = {
-      {{"rnu", "x.yaml"}, "battswarm: unknown verb 'rnu' (expected one of run, check,"},
+      {{"rnu", "x.yaml"}, "battswarm rnu: unknown verb (expected one of run, check,"},
       {{"rnu", "x.yaml"}, "; did you mean run?"},
       {{"help", "reprot"}, "; did you mean report?"},
       {{"run", demo, "--qiuet"}, "battswarm run: unknown option '--qiuet' (see battswarm run --help); did you mean --quiet?"},

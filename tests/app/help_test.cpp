@@ -11,7 +11,7 @@ namespace {
 
 using namespace battswarm::testing;
 
-const char* const kVerbs[] = {"run", "check", "show", "batch", "merge", "slurm", "plot", "report", "render", "view"};
+const char* const kVerbs[] = {"run", "check", "show", "batch", "merge", "slurm", "plot", "report", "render", "view", "completion"};
 
 TEST(Help, EveryVerbAnswersHelpWithItsUsageAndFlags) {
   std::map<std::string, std::string> help;
@@ -29,7 +29,7 @@ TEST(Help, EveryVerbAnswersHelpWithItsUsageAndFlags) {
   // each flag a verb parses is in its help
   const std::pair<const char*, std::vector<const char*>> flags[] = {
       {"run", {"-o, --out DIR", "--force", "-q, --quiet"}},
-      {"batch", {"-j, --jobs N", "-o, --out DIR", "--resume", "--shard K/N", "--reuse DIR...", "130/143"}},
+      {"batch", {"-j, --jobs N", "-o, --out DIR", "--resume", "--shard K/N", "--reuse DIR...", "130  stopped by SIGINT"}},
       {"slurm", {"--array N", "-j, --cpus C", "--time T"}},
       {"report", {"-o FILE"}},
       {"plot", {"--figure NAME", "--format LIST"}},
@@ -45,7 +45,7 @@ TEST(Help, EveryVerbAnswersHelpWithItsUsageAndFlags) {
   const Result verb = run_battswarm({"fly"});
   EXPECT_EQ(verb.exit_code, 2);
   EXPECT_EQ(std::count(verb.output.begin(), verb.output.end(), '\n'), 1) << verb.output;
-  EXPECT_NE(verb.output.find("battswarm: unknown verb 'fly' (expected one of run, "), std::string::npos) << verb.output;
+  EXPECT_NE(verb.output.find("battswarm fly: unknown verb (expected one of run, "), std::string::npos) << verb.output;
   const Result all = run_battswarm({"--help"});
   EXPECT_EQ(all.exit_code, 0);
   for (const char* verb : kVerbs) EXPECT_NE(all.output.find(std::string("  battswarm ") + verb + " "), std::string::npos);
@@ -69,7 +69,7 @@ TEST(Help, VersionNamesTheCommitAndTheLibrariesAsProvenanceDoes) {
   EXPECT_NE(v.output.find("battswarm " + json_value("battswarm_version") + "\n"), std::string::npos) << v.output;
   EXPECT_NE(v.output.find("git commit " + json_value("git_commit")), std::string::npos) << v.output;
   for (const char* lib : {"ode", "opencv4", "mesa", "yaml-cpp", "cairo", "eigen3", "osmesa"})
-    EXPECT_NE(v.output.find(std::string("\n") + lib + " " + json_value(lib) + "\n"), std::string::npos) << lib;
+    EXPECT_NE(v.output.find(std::string("\n  ") + lib + " " + json_value(lib) + "\n"), std::string::npos) << lib;
 }
 
 }  // namespace
