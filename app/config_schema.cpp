@@ -332,11 +332,6 @@ J has_any(const std::vector<std::string>& keys) {
 
 }  // namespace
 
-std::string key_doc(const std::string& path) {
-  const auto it = key_docs().find(path);
-  return it == key_docs().end() ? "" : it->second;
-}
-
 std::string config_schema_json() {
   J run = section_schema("", "a run config: every key optional, with the default shown (docs/config.md)");
   J root;

@@ -12,7 +12,4 @@ namespace battswarm {
 // The schema as JSON text, ending in a newline; the same bytes for every build of one source.
 std::string config_schema_json();
 
-// The doc line docs/config.md gives a run config key ("m, cube edge"), "" when it gives none.
-std::string key_doc(const std::string& path);
-
 }  // namespace battswarm

@@ -132,7 +132,8 @@ std::string version_text() {
   t += "runtime libraries (recorded in every run's provenance.json):\n";
   for (const auto& [name, version] : kLibraries) t += std::string("  ") + name + " " + version + "\n";
   // not in kLibraries: the viewer's page changes no run output, so batches need not match on it
-  t += std::string("  three.js ") + (*BATTSWARM_THREE_VERSION ? BATTSWARM_THREE_VERSION " (battswarm view only)" : "none (built without npm: battswarm view unavailable)") + "\n";
+  t += "viewer library (inlined into battswarm view's pages; in no provenance.json):\n";
+  t += std::string("  three.js ") + (*BATTSWARM_THREE_VERSION ? BATTSWARM_THREE_VERSION : "none (built without npm: battswarm view unavailable)") + "\n";
   t += "test-only libraries (the test and benchmark suites; not linked into battswarm):\n";
   for (const auto& [name, version] : kTestLibraries) t += std::string("  ") + name + " " + (*version ? version : "not found") + "\n";
   return t;

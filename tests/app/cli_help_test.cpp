@@ -365,12 +365,15 @@ TEST(Help, ShowUsageNamesKeysAndSchemaAndReportExplainsO) {
 TEST(Version, SeparatesRuntimeFromTestOnlyLibrariesAndSaysIfDirty) {
   const std::string v = run_battswarm({"--version"}).output;
   const size_t runtime = v.find("\nruntime libraries (recorded in every run's provenance.json):\n");
+  const size_t viewer = v.find("\nviewer library (inlined into battswarm view's pages; in no provenance.json):\n  three.js ");
+  EXPECT_NE(viewer, std::string::npos) << v;
   const size_t test_only = v.find("\ntest-only libraries (the test and benchmark suites; not linked into battswarm):\n");
   ASSERT_NE(runtime, std::string::npos) << v;
   ASSERT_NE(test_only, std::string::npos) << v;
   ASSERT_LT(runtime, test_only);
-  const std::string rt = v.substr(runtime, test_only - runtime), to = v.substr(test_only);
-  for (const char* lib : {"ode", "osmesa", "opencv4", "eigen3", "yaml-cpp", "cairo", "mesa", "three.js"})
+  ASSERT_LT(viewer, test_only);
+  const std::string rt = v.substr(runtime, viewer - runtime), to = v.substr(test_only);
+  for (const char* lib : {"ode", "osmesa", "opencv4", "eigen3", "yaml-cpp", "cairo", "mesa"})
     EXPECT_NE(rt.find(std::string("\n  ") + lib + " "), std::string::npos) << lib << " in\n" << rt;
   for (const char* lib : {"gtest", "benchmark"}) {
     EXPECT_NE(to.find(std::string("\n  ") + lib + " "), std::string::npos) << lib;

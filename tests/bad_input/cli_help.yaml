@@ -54,4 +54,4 @@ cases:
     message: "battswarm rnu: unknown verb (expected one of run, check, show, batch, merge, slurm, plot, report, render, view, completion; battswarm --help); did you mean run?"
   - name: unknown_verb_to_help
     run: [help, completoin]
-    regex: "^battswarm help: unknown verb 'completoin' \\(expected one of .*completion\\); did you mean completion\\?$"
+    regex: "^battswarm help: unknown verb 'completoin' \\(expected one of .*completion\\); did you mean completion\\?\n"

@@ -50,8 +50,7 @@ cases:
     unchanged: [r, s, talk.mp4]
   - name: unknown_option
     run: [render, r, --fast]
-    message: "battswarm render: unknown option '--fast'"
-    lines: 5  # and the usage
+    message: "battswarm render: unknown option '--fast' (see battswarm render --help)"
   - name: where_on_two_folders
     run: [render, r, s, --where, seed=0, -o, x.mp4]
     message: "battswarm render: --where and --by take one batch folder (got 2 folders)"

@@ -145,9 +145,9 @@ TEST(ViewVersion, VersionNamesThreeJs) {
   const Result v = run_battswarm({"--version"});
   ASSERT_EQ(v.exit_code, 0);
   if (viewer::available())
-    EXPECT_NE(v.output.find(std::string("\nthree.js ") + viewer::three_version() + " (battswarm view)\n"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find(std::string("\n  three.js ") + viewer::three_version() + "\n"), std::string::npos) << v.output;
   else
-    EXPECT_NE(v.output.find("\nthree.js none (built without npm: battswarm view unavailable)\n"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("\n  three.js none (built without npm: battswarm view unavailable)\n"), std::string::npos) << v.output;
 }
 
 }  // namespace
