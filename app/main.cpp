@@ -114,8 +114,13 @@ const Verb kVerbs[] = {
      "Figures of a batch folder (fig1 fig2 eta collected; sensitivity when the batch sweeps one key\n"
      "besides method and size; fig1_fidelity when it sweeps swarm.fidelity) or a run folder\n"
      "(resources energy thresholds states), drawn from the recorded CSVs.\n"
-     "  --figure NAME     one figure, or all (default)\n"
-     "  --format LIST     png,svg,pdf (default: all three)",
+     "  --figure NAME     one figure, or all (default); gain: one method's gain over another\n"
+     "  --format LIST     png,svg,pdf (default: all three)\n"
+     "  -o, --out OUTDIR  the figures' folder (default DIR/figures)\n"
+     "Any measure against any swept key (docs/analysis.md):\n"
+     "  --x KEY --y MEASURE   one line per value of --by KEY, one panel per value of --facet KEY\n"
+     "  --by KEY  --facet KEY  --logx  --logy\n"
+     "  --of METHOD --over METHOD   with --figure gain: the gain of one method over another, along --x",
      "0 drawn\n1 an output failure (a full disk, a busy folder)\n2 bad input (a folder without the "
      "CSVs, a bad CSV, an unknown figure or format)"},
     {"report", battswarm::cmd_report, "report DIR... [--analysis FILE] [-o FILE]   Markdown report",

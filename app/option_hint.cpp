@@ -20,10 +20,17 @@ std::vector<std::string> verb_list() { return g_verbs ? g_verbs() : std::vector<
 std::vector<std::string> help_options(const std::string& verb) {
   if (!g_help_of) return {};
   const std::string text = g_help_of(verb);
-  // every "-x" or "--name" word of the verb's usage line and help text
+  // every "-x" or "--name" word of the verb's usage line, and of the help lines that begin with
+  // an option (the flag lines): prose such as "(--cpus-per-task)" or "mkdir -p" names no flag
   std::vector<std::string> options;
+  bool flag_line = true;  // the usage line
   for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '-' || (i > 0 && !std::strchr(" [(|,\n", text[i - 1]))) continue;
+    if (text[i] == '\n') {
+      const size_t first = text.find_first_not_of(' ', i + 1);
+      flag_line = first != std::string::npos && text[first] == '-';
+      continue;
+    }
+    if (!flag_line || text[i] != '-' || (i > 0 && !std::strchr(" [|,", text[i - 1]))) continue;
     size_t j = i + 1 + (i + 1 < text.size() && text[i + 1] == '-');
     const size_t start = j;
     while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '-')) ++j;
@@ -31,7 +38,7 @@ std::vector<std::string> help_options(const std::string& verb) {
       const std::string o = text.substr(i, j - i);
       if (std::find(options.begin(), options.end(), o) == options.end()) options.push_back(o);
     }
-    i = j;
+    i = j - 1;
   }
   return options;
 }

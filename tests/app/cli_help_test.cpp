@@ -148,6 +148,20 @@ TEST(Completion, BashCompletesVerbsFlagsKeysAndNames) {
   EXPECT_EQ(complete("battswarm batch BATCH.yaml --re"), (V{"--resume", "--reuse"}));
   EXPECT_EQ(complete("battswarm show --s"), V{"--schema"});
   EXPECT_EQ(complete("battswarm slurm b.yaml --part"), V{"--partition"});
+  EXPECT_EQ(complete("battswarm slurm b.yaml --cpu"), V{"--cpus"});  // not the prose's (--cpus-per-task)
+  EXPECT_EQ(complete("battswarm plot out/b --lo"), (V{"--logx", "--logy"}));
+  // every flag completed is one its verb takes: none is refused as unknown (slurm says "unknown
+  // option or missing value" for both, so it gets a value)
+  for (const char* verb : {"run", "check", "show", "batch", "merge", "plot", "report", "render", "view"})
+    for (const std::string& flag : complete(std::string("battswarm ") + verb + " -")) {
+      const Result r = run_battswarm({verb, flag}, tmp.path());
+      EXPECT_EQ(r.output.find("unknown option"), std::string::npos) << verb << " " << flag << ": " << r.output;
+    }
+  for (const std::string& flag : complete("battswarm slurm b.yaml --")) {
+    if (flag == "--help") continue;
+    const Result r = run_battswarm({"slurm", "nope.yaml", flag, "1"}, tmp.path());
+    EXPECT_EQ(r.output.find("unknown option"), std::string::npos) << "slurm " << flag << ": " << r.output;
+  }
   // config keys once a config file is on the line, each with its "="
   // an x/y mapping's x and y are keys of their own (swarm.scatter_min.x=2)
   EXPECT_EQ(complete("battswarm run paper.yaml swarm.s"),
