@@ -6,3 +6,6 @@ target_link_libraries(battswarm_app PUBLIC battswarm_sim battswarm_render battsw
 add_executable(battswarm main.cpp)
 target_link_libraries(battswarm PRIVATE battswarm_app)
 install(TARGETS battswarm RUNTIME DESTINATION bin)  # with include/battswarm/plugin.h (top level)
+# a build tree's binary finds `base:` files in the source's configs/ (an installed one in share/battswarm/configs)
+target_compile_definitions(battswarm_app PRIVATE BATTSWARM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION share/battswarm/configs)

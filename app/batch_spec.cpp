@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <set>
+
+#include <unistd.h>
 
 #include "analysis/csv.h"
 #include "analysis/declared.h"
@@ -15,6 +18,7 @@
 #include "sim/nearest_name.h"
 #include "render/outputs.h"
 #include "sim/config_yaml.h"
+#include "sim/sha256.h"
 
 namespace battswarm {
 namespace {
@@ -90,7 +94,8 @@ bool overlapping(const std::string& a, const std::string& b) {
          (longer.size() == shorter.size() || longer[shorter.size()] == '.');
 }
 
-const std::vector<std::string> kBatchKeys = {"name", "base", "run", "sweep", "seeds", "videos", "slurm", "analysis"};
+const std::vector<std::string> kBatchKeys = {"name",   "base",  "run",   "overrides", "sweep",
+                                             "seeds",  "videos", "slurm", "analysis"};
 
 std::string join_list(const std::vector<std::string>& v) {
   std::string out;
@@ -267,6 +272,184 @@ void check_analysis(const YamlDoc& doc, const YAML::Node& node, const BatchSpec&
   }
 }
 
+
+// `base: NAME` found through the search path (config_search_path); a missing one names every
+// place looked in, in one line.
+std::string find_base(const YamlDoc& doc, const YAML::Node& n) {
+  const std::string name = n.Scalar();
+  std::error_code ec;
+  if (fs::path(name).is_absolute()) {
+    if (fs::is_regular_file(name, ec)) return name;
+    config_fail(doc.pos(n), "base", "no such run config file (got \"" + path_text(name) + "\")");
+  }
+  std::string looked;
+  for (const std::string& dir : config_search_path(doc.source())) {
+    const fs::path p = fs::path(dir) / name;
+    if (fs::is_regular_file(p, ec)) return p.string();
+    looked += (looked.empty() ? "" : ", ") + path_text(p.string());
+  }
+  config_fail(doc.pos(n), "base", "no such run config file (got \"" + path_text(name) + "\", looked in " + looked +
+                                      "; BATTSWARM_CONFIG_PATH adds folders)");
+}
+
+// One `overrides:` entry of the file ("key=value"), applied with its place in the file.
+void apply_file_override(ConfigBuilder& b, const YamlDoc& doc, const YAML::Node& n, size_t i) {
+  const std::string where = "overrides[" + std::to_string(i) + "]";
+  const std::string text = n.IsScalar() ? n.Scalar() : "";
+  const size_t eq = text.find('=');
+  if (!n.IsScalar() || eq == std::string::npos || eq == 0)
+    config_fail(doc.pos(n), where, "expected a key.path=value override (got " + describe_node(doc, n) + ")");
+  const SourcePos at = doc.pos(n);
+  const std::string key = text.substr(0, eq);
+  const YamlDoc value = YamlDoc::from_text(text.substr(eq + 1), doc.source(), at.line, at.col + int(eq), key);
+  b.set(key, value, value.root(), at);
+}
+
+// The key of an override "key=value" ("" when it has none).
+std::string override_key(const std::string& o) {
+  const size_t eq = o.find('=');
+  return eq == std::string::npos ? "" : o.substr(0, eq);
+}
+
+// A YAML double-quoted scalar of any text, for the recorded `overrides:` list.
+std::string yaml_quoted(const std::string& s) {
+  YAML::Emitter e;
+  e << YAML::DoubleQuoted << s;
+  return e.c_str();
+}
+
+// The folder the running binary lies in ("" when /proc/self/exe cannot be read).
+fs::path exe_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+}  // namespace
+
+std::vector<std::string> config_search_path(const std::string& batch_path) {
+  std::vector<std::string> dirs;
+  const fs::path folder = fs::path(batch_path).parent_path();
+  dirs.push_back(folder.empty() ? "." : folder.string());
+  // installed: PREFIX/bin/battswarm beside PREFIX/share/battswarm/configs; a build tree's binary
+  // uses the configs/ of the source it was built from
+  std::error_code ec;
+  const fs::path installed = exe_dir().parent_path() / "share" / "battswarm" / "configs";
+  if (!exe_dir().empty() && fs::is_directory(installed, ec)) dirs.push_back(installed.string());
+#ifdef BATTSWARM_CONFIGS_DIR
+  else dirs.push_back(BATTSWARM_CONFIGS_DIR);
+#endif
+  if (const char* env = std::getenv("BATTSWARM_CONFIG_PATH")) {
+    const std::string s = env;
+    for (size_t at = 0; at <= s.size();) {
+      const size_t colon = std::min(s.find(':', at), s.size());
+      if (colon > at) dirs.push_back(s.substr(at, colon - at));  // an empty entry adds nothing
+      at = colon + 1;
+    }
+  }
+  return dirs;
+}
+
+std::vector<std::string> split_sweep_values(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  int depth = 0;
+  char quote = 0;
+  for (char c : text) {
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    } else if (c == ',' && depth == 0) {
+      out.push_back(cur);
+      cur.clear();
+      continue;
+    }
+    cur += c;
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string multirun_batch_text(const std::string& config_path, const std::vector<std::string>& overrides,
+                                uint64_t seeds) {
+  // each value checked as a plain override of the config first, so that a bad one is named as
+  // the user typed it, never at a place in a generated file
+  const YamlDoc base_doc = YamlDoc::from_file(config_path);
+  refuse_batch_for_run(base_doc);
+  std::vector<std::string> fixed;
+  std::vector<std::pair<std::string, std::vector<std::string>>> swept;
+  for (size_t i = 0; i < overrides.size(); ++i) {
+    const std::string& o = overrides[i];
+    const std::string key = override_key(o);
+    if (key.empty())
+      config_fail({"<override>", int(i) + 1, 1}, "", "expected key.path=value (got \"" + message_text(o) + "\")");
+    const std::vector<std::string> values = split_sweep_values(o.substr(key.size() + 1));
+    if (values.size() == 1) {
+      fixed.push_back(o);
+      continue;
+    }
+    if (key == "seed")
+      config_fail({"<override>", int(i) + 1, 1}, "seed", "seeds are swept by seeds=N or --seeds N (got \"" +
+                                                               message_text(o) + "\")");
+    size_t col = key.size() + 1;  // where each value starts in the override's text (0-based)
+    for (const std::string& v : values) {
+      if (v.empty())
+        config_fail({"<override>", int(i) + 1, int(col) + 1}, key,
+                    "an empty value in the sweep (got \"" + message_text(o) + "\")");
+      ConfigBuilder probe;
+      probe.apply(base_doc);
+      const YamlDoc value = YamlDoc::from_text(v, "<override>", int(i) + 1, int(col), key);
+      probe.set(key, value, value.root(), {"<override>", int(i) + 1, 1});
+      col += v.size() + 1;
+    }
+    for (const auto& [k, vs] : swept)
+      if (k == key) config_fail({"<override>", int(i) + 1, 1}, key, "key swept twice (expected each key once)");
+    swept.push_back({key, values});
+  }
+  if (swept.empty())
+    config_fail({"<override>", 1, 1}, "", "-m needs at least one swept override key=a,b (got " +
+                                              (overrides.empty() ? std::string("none") : "only fixed ones") + ")");
+  std::error_code ec;
+  const fs::path abs = fs::absolute(config_path, ec).lexically_normal();
+  std::string t = "# battswarm run -m: a batch without a file, generated from the command line\n";
+  std::string name = fs::path(config_path).stem().string().substr(0, 80);
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && !std::strchr("_.+-", ch)) ch = '_';
+  t += "name: " + (name.empty() ? std::string("config") : name) + "-multirun\n";
+  t += "base: " + yaml_quoted(abs.string()) + "\n";
+  // with seeds=N, a seed= override only says where the seeds start (below), so it is not recorded twice
+  std::vector<std::string> recorded;
+  for (const std::string& o : fixed)
+    if (seeds == 0 || override_key(o) != "seed") recorded.push_back(o);
+  if (!recorded.empty()) {
+    t += "overrides:\n";
+    for (const std::string& o : recorded) t += "  - " + yaml_quoted(o) + "\n";
+  }
+  t += "sweep:\n";
+  for (const auto& [key, values] : swept) {
+    t += "  " + key + ":\n";
+    for (const std::string& v : values) t += "    - " + v + "\n";
+  }
+  // seeds=N: N seeds from the config's own (after the fixed overrides), as `seeds: N` counts from 0
+  if (seeds > 0) {
+    const uint64_t first = load_run_config(base_doc, fixed).seed;
+    if (first == 0) {
+      t += "seeds: " + std::to_string(seeds) + "\n";
+    } else {
+      t += "seeds: [";
+      for (uint64_t k = 0; k < seeds; ++k) t += (k ? ", " : "") + std::to_string(first + k);
+      t += "]\n";
+    }
+  }
+  return t;
+}
+
+namespace {
 }  // namespace
 
 BatchStopped::BatchStopped(int sig)
@@ -324,7 +507,9 @@ BatchSpec load_batch(const std::string& path, size_t max_runs) {
   return load_batch(YamlDoc::from_file(path), max_runs);
 }
 
-BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
+BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) { return load_batch(doc, {}, max_runs); }
+
+BatchSpec load_batch(const YamlDoc& doc, const std::vector<std::string>& overrides, size_t max_runs) {
   const std::string& path = doc.source();
   refuse_run_for_batch(doc);
   if (!doc.root().IsMap())
@@ -360,6 +545,11 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
   }
 
   if (top.count("slurm")) spec.slurm = read_slurm_section(doc, top["slurm"].value);
+  // checked first: a folder's batch.yaml may name a base that is not on the search path from there
+  if (top.count("overrides") && !overrides.empty())
+    config_fail(doc.pos(top["overrides"].key_node), "overrides",
+                "the file already lists overrides (a batch folder's recorded batch.yaml?), so overrides on the "
+                "command line would make a second list (expected them in this list, or the original batch file)");
 
   // the base config: a file relative to the batch file, then the inline run config on top
   ConfigBuilder base;
@@ -368,19 +558,40 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
     const YAML::Node& n = top["base"].value;
     if (!n.IsScalar() || n.Scalar().empty())
       config_fail(doc.pos(n), "base", "expected a run config file name (got " + describe_node(doc, n) + ")");
-    const fs::path base_path = fs::path(path).parent_path() / n.Scalar();
+    const std::string base_path = find_base(doc, n);
+    const YamlDoc base_doc = YamlDoc::from_file(base_path);
+    base.apply(base_doc);
+    base.first_source = base_path;
     std::error_code ec;
-    if (!fs::is_regular_file(base_path, ec))
-      config_fail(doc.pos(n), "base", "no such run config file (got \"" + path_text(n.Scalar()) +
-                                          "\", expected a file next to the batch: " + base_path.string() + ")");
-    base.apply(YamlDoc::from_file(base_path.string()));
-    base.first_source = base_path.string();
+    const fs::path resolved = fs::weakly_canonical(fs::absolute(base_path, ec), ec);
+    spec.base_file = ec ? base_path : resolved.string();
+    spec.base_sha256 = sha256_hex(base_doc.text());  // the bytes loaded, read once
   }
   if (top.count("run")) {
     const YAML::Node& n = top["run"].value;
     if (!n.IsMap())
       config_fail(doc.pos(n), "run", "expected a mapping of run config keys (got " + describe_node(doc, n) + ")");
     base.apply_mapping(doc, n, "");
+  }
+  // overrides on the base, as on a run: the file's `overrides:` (a recorded batch's), then the
+  // command line's
+  if (top.count("overrides")) {
+    const YAML::Node& n = top["overrides"].value;
+    if (!n.IsSequence())
+      config_fail(doc.pos(n), "overrides", "expected a list of key.path=value texts (got " + describe_node(doc, n) + ")");
+    for (size_t i = 0; i < n.size(); ++i) {
+      poll_stop();
+      apply_file_override(base, doc, n[i], i);
+      spec.overrides.push_back(n[i].Scalar());
+    }
+  }
+  std::vector<SourcePos> override_pos;  // each of spec.overrides, for the sweep's check below
+  if (top.count("overrides"))
+    for (size_t i = 0; i < top["overrides"].value.size(); ++i) override_pos.push_back(doc.pos(top["overrides"].value[i]));
+  for (size_t i = 0; i < overrides.size(); ++i) {
+    base.apply_override(overrides[i], int(i) + 1);
+    spec.overrides.push_back(overrides[i]);
+    override_pos.push_back({"<override>", int(i) + 1, 1});
   }
 
   std::map<std::string, double> base_parts;  // the base's lists and strings by key, for messages
@@ -429,6 +640,19 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
       spec.swept_keys.push_back(key);
     }
 
+  // an override sets the base, which the sweep then replaces in every run: refused, not ignored
+  for (size_t i = 0; i < spec.overrides.size(); ++i) {
+    const std::string key = override_key(spec.overrides[i]);
+    for (const std::string& k : spec.swept_keys)
+      if (overlapping(k, key))
+        config_fail(override_pos[i], key,
+                    "the batch sweeps " + k + ", so an override of the base would be replaced in every run "
+                    "(expected a key the sweep does not set)");
+    if (key == "seed" && top.count("seeds"))
+      config_fail(override_pos[i], key,
+                  "the batch sets its seeds with seeds:, so seed= would be replaced in every run (expected "
+                  "another key)");
+  }
   std::vector<uint64_t> seeds = {base.config.seed};
   SourcePos seeds_pos = base.where("seed");
   if (top.count("seeds")) {
@@ -543,6 +767,18 @@ BatchSpec load_batch(const YamlDoc& doc, size_t max_runs) {
   for (const Selector& sel : videos)
     if (!sel.used) config_fail(sel.pos, "videos", "selector matches no run of the batch (expected swept values)");
   if (top.count("analysis")) check_analysis(doc, top["analysis"].value, spec);
+  if (!overrides.empty()) {
+    // the batch as run: loading this text again gives the same runs (a flow-style root mapping
+    // cannot take a block key after it, and is refused rather than recorded wrong)
+    if (doc.root().Style() == YAML::EmitterStyle::Flow)
+      config_fail(doc.pos(doc.root()), "",
+                  "overrides need a batch file in block style, to be recorded in it (got a {...} mapping)");
+    std::string t = spec.text;
+    if (!t.empty() && t.back() != '\n') t += '\n';
+    t += "# given on the command line (battswarm batch FILE key=value ...)\noverrides:\n";
+    for (const std::string& o : overrides) t += "  - " + yaml_quoted(o) + "\n";
+    spec.text = t;
+  }
   return spec;
 }
 

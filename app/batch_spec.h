@@ -24,7 +24,11 @@ struct BatchRun {
 
 struct BatchSpec {
   std::string path;                     // the batch file as given
-  std::string text;                     // its bytes as read (once: a FIFO gives them only once)
+  std::string text;                     // the batch as run: its bytes as read (once: a FIFO gives
+                                        // them only once), with command-line overrides appended
+                                        // as an `overrides:` list (recorded as the folder's batch.yaml)
+  std::vector<std::string> overrides;   // every override applied to the base, the file's then the command line's
+  std::string base_file, base_sha256;   // the `base:` file found (absolute) and its bytes' hash; "" without base
   std::string name;                     // `name:` or the file stem
   std::vector<std::string> swept_keys;  // in sweep order, zip groups in place
   std::vector<BatchRun> runs;           // manifest order
@@ -54,6 +58,22 @@ struct BatchStopped : std::runtime_error {
 BatchSpec load_batch(const std::string& path, size_t max_runs = kMaxBatchRuns);
 // The same from a file already read and parsed (YamlDoc::from_file).
 BatchSpec load_batch(const YamlDoc& doc, size_t max_runs = kMaxBatchRuns);
+// With command-line overrides ("stop.time_limit_s=100"), applied to the base after the file's
+// `run:` and `overrides:`; a key the sweep (or `seeds:`) sets is refused. They join spec.text.
+BatchSpec load_batch(const YamlDoc& doc, const std::vector<std::string>& overrides, size_t max_runs = kMaxBatchRuns);
+
+// Where `base: NAME` is looked for, in order: the batch file's folder, the install's configs/
+// (share/battswarm/configs beside the binary's bin/, else the source tree's configs/), then each
+// folder of BATTSWARM_CONFIG_PATH (colon-separated). An absolute NAME is used as it is.
+std::vector<std::string> config_search_path(const std::string& batch_path);
+
+// A batch with no file (`battswarm run CONFIG -m key=a,b ...`): the batch text that sweeps each
+// `key=a,b` (split at top-level commas) over the config as base, with plain `key=v` as overrides
+// and `seeds` (0 = the config's own seed) seeds. Throws ConfigError for a bad override.
+std::string multirun_batch_text(const std::string& config_path, const std::vector<std::string>& overrides,
+                                uint64_t seeds);
+// "4,16" -> {"4", "16"}; commas inside [], {} or quotes do not split.
+std::vector<std::string> split_sweep_values(const std::string& text);
 
 // True when a parsed YAML file is a batch (has a top-level base, run, sweep or seeds key).
 bool is_batch_file(const std::string& path);

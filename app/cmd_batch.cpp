@@ -30,6 +30,7 @@
 #include "app/stop_signals.h"
 #include "app/worker_wait.h"
 #include "sim/config_yaml.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 namespace {
@@ -43,6 +44,9 @@ struct BatchOptions {
   bool resume = false;
   Shard shard;
   std::vector<fs::path> reuse;  // batch folders whose finished runs may be copied (batch_reuse.h)
+  std::vector<std::string> overrides;  // key=value on the base, as on a run
+  std::string text;                    // a batch with no file (run -m): its generated text
+  std::string verb = "batch";          // the verb that resumes it
 };
 
 // Bad input on the command line: a one-line error and exit code 2.
@@ -86,11 +90,12 @@ BatchOptions parse_options(const Args& args) {
         throw UsageError(e.what());
       }
     } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'" + option_hint("batch", a));
+    else if (a.find('=') != std::string::npos) o.overrides.push_back(a);
     else if (o.batch_path.empty()) o.batch_path = a;
     else throw UsageError("unexpected argument '" + a + "' (one batch file only)");
   }
   if (o.batch_path.empty())
-    throw UsageError("expected a batch file: batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]");
+    throw UsageError("expected a batch file: batch BATCH.yaml [key=value ...] [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]");
   if (o.jobs == 0) o.jobs = std::max(1u, std::thread::hardware_concurrency());
   if (o.out.empty()) o.out = fs::path("out") / fs::path(o.batch_path).stem();
   return o;
@@ -370,9 +375,10 @@ class Runner {
   int ok_ = 0, failed_ = 0;
 };
 
-// The command that continues this batch: the same one, with --resume.
+// The command that continues this batch: the same one (batch, or run -m), with --resume.
+std::string resume_verb = "batch";
 std::string resume_command(const Args& args) {
-  std::vector<std::string> words = {program_path(), "batch"};
+  std::vector<std::string> words = {program_path(), resume_verb};
   words.insert(words.end(), args.begin(), args.end());
   if (std::find(args.begin(), args.end(), "--resume") == args.end()) words.push_back("--resume");
   return shell_command(words);
@@ -386,10 +392,10 @@ void report_stop(const std::string& why, const BatchSpec& spec, size_t mine, siz
   for (const std::string& id : runner.stopped()) stopped += (stopped.empty() ? "" : ", ") + id;
   if (!stopped.empty()) stopped = ": " + stopped;
   std::fprintf(stderr,
-               "batch %s: %s. Done: %zu of %zu runs (%d ok and %d failed now, %zu ok before). "
+               "batch %s: %s. Done: %zu of %s (%d ok and %d failed now, %zu ok before). "
                "Not done: %zu (%zu stopped mid-run%s; %zu not started). Temporary files removed.\n"
                "resume with: %s\n",
-               spec.name.c_str(), why.c_str(), done, mine, runner.ok(), runner.failed(), already, mine - done,
+               spec.name.c_str(), why.c_str(), done, count_text(long(mine), "run").c_str(), runner.ok(), runner.failed(), already, mine - done,
                runner.stopped().size(), stopped.c_str(), not_started, resume_command(args).c_str());
 }
 
@@ -412,8 +418,11 @@ std::vector<const BatchRun*> prepare_folder(const BatchOptions& o, const BatchSp
 
   // checks only: the build, the batch, its resolved configs, and every result the folder holds
   ensure_version_record(o.out);  // checks a batch folder's; an empty folder's is written here, first
+  const std::string as_run = !o.text.empty()       ? "the batch this run -m command makes"
+                             : o.overrides.empty() ? o.batch_path
+                                                   : o.batch_path + " with these overrides";
   check_same(o.out / "batch.yaml", given,
-             "the folder holds a different batch (batch.yaml differs from " + o.batch_path + "; use another -o folder)");
+             "the folder holds a different batch (batch.yaml differs from " + as_run + "; use another -o folder)");
   check_same(o.out / "manifest.csv", manifest, "the folder holds a different batch's manifest (use another -o folder)");
   check_same(o.out / kResolvedFile, resolved,
              "the folder's runs were made from other resolved configs (a base file, or a default, changed since the "
@@ -484,9 +493,11 @@ int run_batch(const BatchOptions& o, const Args& args) {
   // SIGINT, SIGTERM: stop the workers, keep what finished, remove the rest, say how to resume
   // (from here on, so that a signal while the folder is prepared ends as cleanly)
   install_stop_handlers();
+  resume_verb = o.verb;
   BatchSpec spec;
   try {
-    spec = load_batch(o.batch_path);
+    spec = o.text.empty() ? load_batch(YamlDoc::from_file(o.batch_path), o.overrides)
+                          : load_batch(YamlDoc::from_text(o.text, "<run -m>"));
   } catch (const std::exception& e) {
     // a stop while the batch was loaded (loading polls the stop signals): nothing was written
     if (stop_signal()) return stopped_before_writing(fs::path(o.batch_path).stem().string(), "it was loaded", args);
@@ -511,9 +522,11 @@ int run_batch(const BatchOptions& o, const Args& args) {
 
   Provenance prov;
   prov.kind = "batch";
-  prov.command = {"battswarm", "batch"};
+  prov.command = {"battswarm", o.verb};
   prov.command.insert(prov.command.end(), args.begin(), args.end());
   prov.started_at = utc_now();
+  prov.base_path = spec.base_file;
+  prov.base_sha256 = spec.base_sha256;
   const std::string manifest = manifest_csv(spec);
   // a batch goes on in its own folder only, known by its version.yaml: never into a run's, a
   // project's, or anything else that merely holds a configs/ or runs/
@@ -559,12 +572,12 @@ int run_batch(const BatchOptions& o, const Args& args) {
   }
 
   const size_t already = mine.size() - todo.size();
-  std::fprintf(stderr, "batch %s: %zu runs%s, %zu already done, running %zu with %d workers -> %s\n",
-               spec.name.c_str(), spec.runs.size(),
+  std::fprintf(stderr, "batch %s: %s%s, %zu already done, running %zu with %s -> %s\n",
+               spec.name.c_str(), count_text(long(spec.runs.size()), "run").c_str(),
                o.shard.n > 1 ? (", shard " + std::to_string(o.shard.k) + "/" + std::to_string(o.shard.n) +
                                 " has " + std::to_string(mine.size())).c_str()
                              : "",
-               already, todo.size(), o.jobs, o.out.c_str());
+               already, todo.size(), count_text(o.jobs, "worker").c_str(), o.out.c_str());
   // BATTSWARM_WORKER wraps each worker (a profiler, nice, a fault-injecting test script);
   // it is called with the same arguments as this binary's `run`.
   const char* worker = std::getenv("BATTSWARM_WORKER");
@@ -576,7 +589,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
   }
   size_t next = 0;
   try {
-    runner.log_line("batch start: " + std::to_string(todo.size()) + " runs to do");
+    runner.log_line("batch start: " + count_text(long(todo.size()), "run") + " to do");
     std::optional<Progress> progress;
     progress.emplace("batch " + spec.name, static_cast<double>(todo.size()), "runs");
     bool stopping = false, killed = false;
@@ -590,8 +603,8 @@ int run_batch(const BatchOptions& o, const Args& args) {
         runner.stop_workers(false);
         progress.reset();  // ends a live progress line
         if (runner.active() > 0)
-          std::fprintf(stderr, "batch %s: %s: stopping %zu workers (again to stop at once)\n", spec.name.c_str(),
-                       signal_name(stop_signal()), runner.active());
+          std::fprintf(stderr, "batch %s: %s: stopping %s (again to stop at once)\n", spec.name.c_str(),
+                       signal_name(stop_signal()), count_text(long(runner.active()), "worker").c_str());
       }
       // a second signal, or workers that do not stop within 10 s: kill them
       if (stopping && !killed &&
@@ -653,6 +666,20 @@ int run_batch(const BatchOptions& o, const Args& args) {
 }
 
 }  // namespace
+
+int run_multirun(const Args& args, const Args& batch_options, const std::string& text, const std::string& out) {
+  BatchOptions o;
+  try {
+    o = parse_options(batch_options);  // "<run -m>" then -j, --resume, --shard, --reuse
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "battswarm run: %s\n", e.what());
+    return 2;
+  }
+  o.text = text;
+  o.verb = "run";
+  if (!out.empty()) o.out = out;
+  return run_batch(o, args);
+}
 
 int cmd_batch(const Args& args) {
   BatchOptions o;

@@ -6,13 +6,14 @@
 #include "app/batch_spec.h"
 #include "app/commands.h"
 #include "sim/config_yaml.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 namespace {
 
 struct ConfigArgs {
   std::string path;
-  std::vector<std::string> overrides;
+  std::vector<std::string> overrides;  // on a run config, or on a batch's base
   bool keys = false;
 };
 
@@ -66,13 +67,8 @@ int cmd_check(const Args& args) {
   try {
     const YamlDoc doc = YamlDoc::from_file(a.path);
     if (is_batch(doc)) {
-      if (!a.overrides.empty()) {
-        std::fprintf(stderr, "battswarm check: overrides apply to run configs, not to a batch (%s)\n",
-                     path_text(a.path).c_str());
-        return 2;
-      }
-      const BatchSpec spec = load_batch(doc);
-      std::printf("ok: %s (batch of %zu runs)\n", a.path.c_str(), spec.runs.size());
+      const BatchSpec spec = load_batch(doc, a.overrides);  // overrides on its base, as batch takes them
+      std::printf("ok: %s (batch of %s)\n", a.path.c_str(), count_text(long(spec.runs.size()), "run").c_str());
       return 0;
     }
     load_run_config(doc, a.overrides);
@@ -94,13 +90,8 @@ int cmd_show(const Args& args) {
   try {
     const YamlDoc doc = YamlDoc::from_file(a.path);
     if (is_batch(doc)) {
-      // a batch shows its manifest: one line per run
-      if (!a.overrides.empty()) {
-        std::fprintf(stderr, "battswarm show: overrides apply to run configs, not to a batch (%s)\n",
-                     path_text(a.path).c_str());
-        return 2;
-      }
-      std::fputs(manifest_csv(load_batch(doc)).c_str(), stdout);
+      // a batch shows its manifest: one line per run (overrides apply to its base)
+      std::fputs(manifest_csv(load_batch(doc, a.overrides)).c_str(), stdout);
       return 0;
     }
     const RunConfig config = load_run_config(doc, a.overrides);

@@ -20,6 +20,8 @@
 #include "app/run_simulation.h"
 #include "app/stop_signals.h"
 #include "sim/config_yaml.h"
+#include "sim/sha256.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 namespace {
@@ -161,15 +163,67 @@ void commit(const fs::path& tmp, const fs::path& dir, bool force) {
   fs::remove_all(tmp, ec);  // now the earlier run
 }
 
+
+// `run CONFIG -m key=a,b ...`: a batch without a file, run like `battswarm batch` into a folder
+// named after the config and the generated batch (the same command resumes it).
+int multirun_main(const Args& args, const std::string& config_path, const std::vector<std::string>& overrides,
+                  const std::string& seeds_text, const Args& batch_options, const std::string& out, bool one_run_flag) {
+  if (one_run_flag) {
+    std::fprintf(stderr, "battswarm run: --force and --quiet are for one run, not with -m (a multirun resumes "
+                         "its folder, as battswarm batch does)\n");
+    return 2;
+  }
+  uint64_t seeds = 0;
+  if (!seeds_text.empty()) {
+    const bool digits = seeds_text.size() <= 6 && seeds_text.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits || std::stoull(seeds_text) < 1 || std::stoull(seeds_text) > kMaxBatchRuns) {
+      std::fprintf(stderr, "battswarm run: --seeds: expected a count of seeds from 1 to %zu (got \"%s\")\n",
+                   kMaxBatchRuns, message_text(seeds_text).c_str());
+      return 2;
+    }
+    seeds = std::stoull(seeds_text);
+  }
+  std::string text;
+  try {
+    text = multirun_batch_text(config_path, overrides, seeds);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  std::string dir = out;
+  if (dir.empty())
+    dir = (fs::path("out") / (fs::path(config_path).stem().string() + "-multirun-" + sha256_hex(text).substr(0, 8)))
+              .string();
+  return run_multirun(args, batch_options, text, dir);
+}
+
 }  // namespace
 
 int cmd_run(const Args& args) {
   std::string config_path, out;
-  bool quiet = false, force = false;
+  bool quiet = false, force = false, multirun = false;
   std::vector<std::string> overrides;
+  std::string seeds;                    // -m: --seeds N or seeds=N
+  Args batch_options = {"<run -m>"};    // -m: the batch flags, handed to the batch runner
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "-o" || a == "--out") {
+    if (a == "-m" || a == "--multirun") {
+      multirun = true;
+    } else if (a == "--seeds" || a.starts_with("seeds=")) {
+      if (a == "--seeds" && i + 1 >= args.size()) {
+        std::fprintf(stderr, "battswarm run: --seeds needs a count\n");
+        return 2;
+      }
+      seeds = a == "--seeds" ? args[++i] : a.substr(6);
+    } else if (a == "-j" || a == "--jobs" || a == "--shard" || a == "--reuse" || a == "--resume" ||
+               (a.starts_with("-j") && a.size() > 2)) {
+      // the batch flags, for -m (checked there); --reuse takes the folders after it
+      batch_options.push_back(a);
+      if ((a == "-j" || a == "--jobs" || a == "--shard") && i + 1 < args.size()) batch_options.push_back(args[++i]);
+      if (a == "--reuse")
+        while (i + 1 < args.size() && !args[i + 1].starts_with("-") && args[i + 1].find('=') == std::string::npos)
+          batch_options.push_back(args[++i]);
+    } else if (a == "-o" || a == "--out") {
       if (i + 1 >= args.size() || args[i + 1].empty()) {  // an empty name would mean the default folder
         std::fprintf(stderr, "battswarm run: -o needs a folder\n");
         return 2;
@@ -196,6 +250,12 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "usage: battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]\n");
     return 2;
   }
+  if (!multirun && (batch_options.size() > 1 || !seeds.empty())) {
+    std::fprintf(stderr, "battswarm run: %s is for a multirun (-m); one run takes -o, --force, --quiet\n",
+                 !seeds.empty() ? "--seeds" : batch_options[1].c_str());
+    return 2;
+  }
+  if (multirun) return multirun_main(args, config_path, overrides, seeds, batch_options, out, quiet || force);
   // from the start, so that a signal while the config loads or the world is built ends the run
   // as one mid-run does (its temporary folder removed, exit 128 + signal)
   install_stop_handlers();
@@ -246,9 +306,9 @@ int cmd_run(const Args& args) {
     if (const int sig = stop_signal()) throw RunInterrupted(sig);  // the last moment DIR is still as it was
     commit(tmp, dir, force);
     if (!quiet)
-      std::printf("%s: %s, %d robots, seed %llu: %s after %.1f s, %d resources, eta' %.4g -> %s\n",
-                  config_path.c_str(), s.method.c_str(), s.swarm_size, (unsigned long long)s.seed,
-                  s.stop_reason.c_str(), s.sim_seconds, s.resources_collected, s.eta_prime,
+      std::printf("%s: %s, %s, seed %llu: %s after %.1f s, %s, eta' %.4g -> %s\n",
+                  config_path.c_str(), s.method.c_str(), count_text(s.swarm_size, "robot").c_str(), (unsigned long long)s.seed,
+                  s.stop_reason.c_str(), s.sim_seconds, count_text(s.resources_collected, "resource").c_str(), s.eta_prime,
                   dir.c_str());
   } catch (const RunInterrupted& e) {
     discard();

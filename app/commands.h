@@ -20,6 +20,11 @@ int cmd_report(const Args& args);  // report DIR | report DIR... [-o FILE] (a st
 int cmd_render(const Args& args);  // render RUN_DIR [camera=...] [key=value ...]
 int cmd_view(const Args& args);    // view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]
 
+// `run CONFIG -m ...`: the batch `text` (multirun_batch_text) run into `out` as `batch` runs a file;
+// batch_options holds a name and the batch flags (-j, --resume, --shard, --reuse), args the whole
+// command line (printed back as the resume command).
+int run_multirun(const Args& args, const Args& batch_options, const std::string& text, const std::string& out);
+
 // "; did you mean --resume?" for an option `option` that verb `verb` does not take, from the
 // options its help lists (battswarm help VERB); "" when none is near, or no help is registered.
 std::string option_hint(const std::string& verb, const std::string& option);

@@ -39,11 +39,16 @@ const Verb kVerbs[] = {
      "  --force        replace DIR if it holds an earlier run (the new run takes its place once\n"
      "                 complete; the old files are deleted then, none of them is kept)\n"
      "  -q, --quiet    no progress line and no closing summary\n"
+     "  -m, --multirun  a batch without a file: each key=a,b sweeps its values (the cartesian product\n"
+     "                 of all of them), plain key=value stays fixed; seeds=N or --seeds N runs N seeds\n"
+     "                 from the config's seed (default: its seed only). Writes a batch folder as batch\n"
+     "                 does (-o, -j N, --resume, --shard K/N, --reuse DIR...; default out/<config>-\n"
+     "                 multirun-<hash>), whose batch.yaml records the generated batch (docs/config.md)\n"
      "Exit: 0 done, 1 the run or its output failed (a physics monitor, a full disk), 2 bad input,\n"
      "130/143/129 stopped by SIGINT/SIGTERM/SIGHUP (nothing kept); a closed output pipe stops nothing."},
     {"check", battswarm::cmd_check, "check CONFIG.yaml [key=value ...]        validate only",
      "Validates a run or batch config (and overrides) without running anything.\n"
-     "  key=value      overrides (run configs only)\n"
+     "  key=value      overrides (of a batch: on its base)\n"
      "Exit: 0 valid, 2 bad input, with FILE:LINE:COL: key: what is wrong."},
     {"show", battswarm::cmd_show, "show CONFIG.yaml [key=value ...] | show --keys   print the resolved config",
      "Prints the fully resolved config (defaults, base files and overrides applied) as YAML; for a\n"
@@ -53,10 +58,12 @@ const Verb kVerbs[] = {
      "                 CONFIG.yaml, also its plugin method's method.params.* (docs/extending.md)\n"
      "Exit: 0 shown, 2 bad input, with FILE:LINE:COL: key: what is wrong."},
     {"batch", battswarm::cmd_batch,
-     "batch BATCH.yaml [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]   a sweep of runs",
+     "batch BATCH.yaml [key=value ...] [-j N] [-o DIR] [--resume] [--shard K/N] [--reuse DIR...]   a sweep of runs",
      "Every run of a batch (sweeps, zips, seeds), each in its own worker process. Finished runs\n"
      "are kept: running the same command again (or with --resume) does only what is missing or\n"
      "failed, and gives byte-identical results for any -j.\n"
+     "  key=value       overrides on the batch's base, recorded in the folder's batch.yaml (a resume\n"
+     "                  with other overrides is refused as a changed batch is)\n"
      "  -j, --jobs N    worker processes (default: the number of cores)\n"
      "  -o, --out DIR   the batch folder (default: out/<name of BATCH.yaml without .yaml>)\n"
      "  --resume        continue a stopped batch (the same as running it again)\n"

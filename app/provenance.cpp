@@ -64,6 +64,8 @@ std::string provenance_json(const Provenance& p) {
   for (const Provenance::Plugin& pl : p.plugins)
     j += "  \"plugin\": {\"method\": \"" + json_escape(pl.method) + "\", \"path\": \"" + json_escape(pl.path) +
          "\", \"sha256\": \"" + pl.sha256 + "\", \"version\": \"" + json_escape(pl.version) + "\"},\n";
+  if (!p.base_path.empty())
+    j += "  \"base\": {\"path\": \"" + json_escape(p.base_path) + "\", \"sha256\": \"" + p.base_sha256 + "\"},\n";
   j += "  \"host\": \"" + json_escape(host_name()) + "\",\n";
   // inside a Slurm job: which job and array task made it (a requeued task counts its restarts)
   if (const char* job = std::getenv("SLURM_JOB_ID"); job && *job) {

@@ -21,6 +21,8 @@ struct Provenance {
     std::string method, path, sha256, version;
   };
   std::vector<Plugin> plugins;
+  // a batch's `base:` file as found on the search path, and its bytes' hash ("base": {...})
+  std::string base_path, base_sha256;
 };
 
 std::string utc_now();  // "2026-12-14T04:05:06Z"

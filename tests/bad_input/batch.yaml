@@ -102,9 +102,9 @@ cases:
   - name: unknown_option
     run: [batch, tiny.yaml, -o, out, --frobnicate]
     message: "battswarm batch: unknown option '--frobnicate'"
-  - name: overrides_on_a_batch
+  - name: overrides_on_a_batch  # apply to its base, but not to what seeds: sets
     run: [check, tiny.yaml, seed=1]
-    message: "overrides apply to run configs, not to a batch"
+    message: "<override>:1:1: seed: the batch sets its seeds with seeds:"
   - name: slurm_bad_array
     run: [slurm, tiny.yaml, --array, zero]
     message: "--array: expected an integer >= 1 (got \"zero\")"
