@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -41,6 +42,20 @@ std::string equal_work_count(const BatchData& batch) {
 std::string completion_mean(const Group& g) {
   const Stats& c = g.stats.at("completion");
   return c.n > 0 ? f4(c.mean) : std::string("not recorded");
+}
+
+// A recorded number for a reader: 4 significant digits (1.775, not 1.7752498423635406), whole
+// numbers and values from 10^4 up without an exponent (20000, never 2e+04); a cell that is no
+// number, or a whole number (a seed, a count), as written.
+std::string readable(const std::string& cell) {
+  if (cell.find_first_of(".eE") == std::string::npos) return cell;
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (end != cell.c_str() + cell.size() || !std::isfinite(v)) return cell;
+  char buf[64];
+  if (std::fabs(v) >= 1e4 && std::fabs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+  else std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
 }
 
 void point_columns(std::ostringstream& md, const BatchData& batch, const Group& g) {
@@ -370,14 +385,14 @@ std::string run_report(const std::string& dir) {
   std::ostringstream md;
   md << "# battswarm report: " << dir << " (one run)\n\n| key | value |\n| --- | --- |\n";
   for (const auto& c : summary_columns())
-    md << "| " << c << " | " << (t.has(c) ? (t.str(0, t.col(c)).empty() ? "–" : t.str(0, t.col(c))) : "not recorded")
-       << " |\n";
+    md << "| " << c << " | "
+       << (t.has(c) ? (t.str(0, t.col(c)).empty() ? "–" : readable(t.str(0, t.col(c)))) : "not recorded") << " |\n";
   const double r = t.num(0, t.col("resources_collected"));
   const bool has_existed = t.has("resources_existed");
   const double existed = has_existed ? t.num(0, t.col("resources_existed")) : 0.0;
   const std::string share = existed > 0 ? f4(r / existed) : std::string("not recorded");
   md << "| r / resources existed | " << share << " |\n\n";
-  md << "η′ = " << t.str(0, t.col("eta_prime")) << " resources / battery with r = " << f4(r);
+  md << "η′ = " << readable(t.str(0, t.col("eta_prime"))) << " resources / battery with r = " << f4(r);
   if (has_existed) md << " of " << f4(existed) << " that existed (" << share << ")";
   md << ".\n\n";
   md << "The paper's claims compare methods over swarm sizes and seeds: they need a batch folder "

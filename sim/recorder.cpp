@@ -1,6 +1,7 @@
 #include "sim/recorder.h"
 
 #include <array>
+#include <vector>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +12,17 @@
 #include "sim/method.h"
 
 namespace battswarm {
+
+using formats::number;
+using formats::time_number;
+
+namespace {
+// One more cell of a CSV row (appended in place: `"," + text` trips GCC 12's -Wrestrict).
+void cell(std::string& row, const std::string& text) {
+  row += ',';
+  row += text;
+}
+}  // namespace
 
 CsvFile::CsvFile(const std::filesystem::path& path) : path_(path) {
   f_ = std::fopen(path.c_str(), "w");
@@ -89,10 +101,13 @@ void Recorder::timeseries_row(const World& w) {
   for (int i = 0; i < model_.robots; ++i)
     ++counts[size_t(w.lost[i] ? RobotState::Lost : w.ctrl[i].state)];
   const EnergyTotals t = energy_totals(w);
-  std::fprintf(timeseries_->get(), "%lld,%.6f,%d,%d,%d,%d,%d,%d,%d,%d,%.17g,%.17g,%.17g\n",
-               (long long)w.tick, double(w.tick) * model_.dt, counts[0], counts[1], counts[2],
-               counts[3], counts[4], counts[5], counts[6], w.collected, to_fraction(t.in),
-               to_fraction(t.used), to_fraction(t.left));
+  std::string row = std::to_string(w.tick);
+  cell(row, time_number(double(w.tick) * model_.dt));
+  for (int c : counts) cell(row, std::to_string(c));
+  cell(row, std::to_string(w.collected));
+  for (double x : {to_fraction(t.in), to_fraction(t.used), to_fraction(t.left)}) cell(row, number(x));
+  row += '\n';
+  std::fputs(row.c_str(), timeseries_->get());
   last_row_tick_ = w.tick;
 }
 
@@ -106,13 +121,19 @@ void Recorder::after_tick(const World& w) {
 }
 
 void Recorder::write_round(const RoundRecord& r) {
-  std::fprintf(rounds_->get(),
-               "%d,%d,%.6f,%.6f,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.6f", r.robot, r.round,
-               r.t_leave_s, r.t_return_s, r.f, r.v, r.dE, r.EL_before, r.C_before, r.EL_after,
-               r.C_after, r.EU_after, r.eee, r.nest_delay_s);
-  if (with_P_) std::fprintf(rounds_->get(), ",%.17g", r.P);
-  if (with_Ts_) std::fprintf(rounds_->get(), ",%.6f", r.Ts_s);
-  std::fputc('\n', rounds_->get());
+  std::string row = std::to_string(r.robot);
+  cell(row, std::to_string(r.round));
+  cell(row, time_number(r.t_leave_s));
+  cell(row, time_number(r.t_return_s));
+  cell(row, std::to_string(r.f));
+  cell(row, std::to_string(r.v));
+  for (double x : {r.dE, r.EL_before, r.C_before, r.EL_after, r.C_after, r.EU_after}) cell(row, number(x));
+  cell(row, std::to_string(r.eee));
+  cell(row, time_number(r.nest_delay_s));
+  if (with_P_) cell(row, number(r.P));
+  if (with_Ts_) cell(row, number(r.Ts_s));
+  row += '\n';
+  std::fputs(row.c_str(), rounds_->get());
 }
 
 RunSummary Recorder::finish(const World& w) {
@@ -129,11 +150,16 @@ RunSummary Recorder::finish(const World& w) {
     for (int i = 0; i < model_.robots; ++i) {
       const ControllerState& c = w.ctrl[i];
       const Pose2 p = w.physics->pose(i);  // where the last tick's physics left it
-      std::fprintf(robots.get(),
-                   "%d,%s,%.6f,%.6f,%.6f,%.17g,%.17g,%.17g,%.17g,%d,%d,%d,%.17g,%.17g,%.17g\n", i,
-                   state_name(w.lost[i] ? RobotState::Lost : c.state), p.x, p.y, p.yaw, to_fraction(w.battery[i]), c.EL, c.C, c.EU, c.eee ? 1 : 0,
-                   c.round, w.delivered[i], to_fraction(w.energy_in[i]),
-                   to_fraction(w.energy_used[i]), to_fraction(w.battery[i]));
+      std::string row = std::to_string(i);
+      cell(row, state_name(w.lost[i] ? RobotState::Lost : c.state));
+      for (double x : {p.x, p.y, p.yaw, to_fraction(w.battery[i]), c.EL, c.C, c.EU}) cell(row, number(x));
+      cell(row, std::to_string(c.eee ? 1 : 0));
+      cell(row, std::to_string(c.round));
+      cell(row, std::to_string(w.delivered[i]));
+      for (double x : {to_fraction(w.energy_in[i]), to_fraction(w.energy_used[i]), to_fraction(w.battery[i])})
+        cell(row, number(x));
+      row += '\n';
+      std::fputs(row.c_str(), robots.get());
     }
     robots.close();
   }
@@ -144,47 +170,58 @@ RunSummary Recorder::finish(const World& w) {
 
 namespace {
 
-// A summary value printed as `fmt`, or `missing` ("" in CSV, null in JSON) when unset.
-std::string optional_number(const std::optional<double>& v, const char* fmt, const char* missing) {
+// An optional summary value: its number(), or `missing` ("" in CSV, null in JSON) when unset.
+std::string optional_number(const std::optional<double>& v, bool time, const char* missing) {
   if (!v) return missing;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, *v);
-  return buf;
+  return time ? time_number(*v) : number(*v);
 }
 
 }  // namespace
 
 void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
+  // the values in summary_columns() order, as text: the CSV row and the JSON object share them
+  const std::vector<std::string> v = {s.method,
+                                      std::to_string(s.swarm_size),
+                                      std::to_string(s.seed),
+                                      std::to_string(s.ticks),
+                                      time_number(s.sim_seconds),
+                                      s.stop_reason,
+                                      std::to_string(s.resources_collected),
+                                      number(s.energy_used),
+                                      number(s.energy_left),
+                                      number(s.energy_in),
+                                      number(s.eta),
+                                      number(s.eta_prime),
+                                      std::to_string(s.robots_lost),
+                                      std::to_string(s.robots_retired),
+                                      std::to_string(s.rounds),
+                                      number(s.energy_start),
+                                      number(s.energy_charged),
+                                      optional_number(s.equal_work_seconds, true, ""),
+                                      optional_number(s.equal_work_energy_in, false, ""),
+                                      optional_number(s.eta_prime_equal_work, false, ""),
+                                      std::to_string(s.resources_existed)};
+  const std::vector<std::string>& cols = formats::summary_columns();
   {
     CsvFile f(dir / "summary.csv");
-    std::fprintf(f.get(), "%s\n", formats::header_row(formats::summary_columns()).c_str());
-    std::fprintf(f.get(), "%s,%d,%llu,%lld,%.6f,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%d,%.17g,%.17g,%s,%s,%s,%d\n",
-                 s.method.c_str(), s.swarm_size, (unsigned long long)s.seed, (long long)s.ticks,
-                 s.sim_seconds, s.stop_reason.c_str(), s.resources_collected, s.energy_used,
-                 s.energy_left, s.energy_in, s.eta, s.eta_prime, s.robots_lost, s.robots_retired,
-                 s.rounds, s.energy_start, s.energy_charged,
-                 optional_number(s.equal_work_seconds, "%.6f", "").c_str(),
-                 optional_number(s.equal_work_energy_in, "%.17g", "").c_str(),
-                 optional_number(s.eta_prime_equal_work, "%.17g", "").c_str(), s.resources_existed);
+    std::string row = v[0];
+    for (size_t i = 1; i < v.size(); ++i) cell(row, v[i]);
+    std::fprintf(f.get(), "%s\n%s\n", formats::header_row(cols).c_str(), row.c_str());
     f.close();
   }
   CsvFile f(dir / "summary.json");
-  std::fprintf(f.get(),
-               "{\n  \"method\": \"%s\",\n  \"swarm_size\": %d,\n  \"seed\": %llu,\n  \"ticks\": %lld,\n"
-               "  \"sim_seconds\": %.6f,\n  \"stop_reason\": \"%s\",\n  \"resources_collected\": %d,\n"
-               "  \"energy_used\": %.17g,\n  \"energy_left\": %.17g,\n  \"energy_in\": %.17g,\n"
-               "  \"eta\": %.17g,\n  \"eta_prime\": %.17g,\n  \"robots_lost\": %d,\n"
-               "  \"robots_retired\": %d,\n  \"rounds\": %d,\n  \"energy_start\": %.17g,\n"
-               "  \"energy_charged\": %.17g,\n  \"equal_work_seconds\": %s,\n"
-               "  \"equal_work_energy_in\": %s,\n  \"eta_prime_equal_work\": %s,\n"
-               "  \"resources_existed\": %d\n}\n",
-               s.method.c_str(), s.swarm_size, (unsigned long long)s.seed, (long long)s.ticks,
-               s.sim_seconds, s.stop_reason.c_str(), s.resources_collected, s.energy_used,
-               s.energy_left, s.energy_in, s.eta, s.eta_prime, s.robots_lost, s.robots_retired,
-               s.rounds, s.energy_start, s.energy_charged,
-               optional_number(s.equal_work_seconds, "%.6f", "null").c_str(),
-               optional_number(s.equal_work_energy_in, "%.17g", "null").c_str(),
-               optional_number(s.eta_prime_equal_work, "%.17g", "null").c_str(), s.resources_existed);
+  std::string j = "{\n";
+  for (size_t i = 0; i < cols.size(); ++i) {
+    const bool text = cols[i] == "method" || cols[i] == "stop_reason";
+    j += "  \"";
+    j += cols[i];
+    j += "\": ";
+    if (text) j += '"';
+    j += text || !v[i].empty() ? v[i] : std::string("null");
+    if (text) j += '"';
+    j += i + 1 < cols.size() ? ",\n" : "\n";
+  }
+  std::fputs((j + "}\n").c_str(), f.get());
   f.close();
 }
 

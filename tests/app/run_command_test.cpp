@@ -50,7 +50,7 @@ TEST_P(RunEveryMethod, WritesEveryFileWithItsSchema) {
   // one timeseries row per simulated second, from tick 0: 120 s -> 121 rows
   const std::string ts = read_file(out / "timeseries.csv");
   EXPECT_EQ(std::count(ts.begin(), ts.end(), '\n'), 1 + 121);
-  EXPECT_EQ(ts.substr(ts.find('\n') + 1, 11), "0,0.000000,");
+  EXPECT_EQ(ts.substr(ts.find('\n') + 1, 4), "0,0,");  // shortest round-trip numbers (docs/formats.md)
   // the config as run loads back and names the method
   EXPECT_NE(read_file(out / "config.yaml").find("method: "), std::string::npos);
   const Result check = run_battswarm({"check", (out / "config.yaml").string()});
