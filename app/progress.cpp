@@ -50,6 +50,14 @@ std::string Progress::format(const std::string& label, double done, double total
   return text;
 }
 
+std::string Progress::format_early(const std::string& label, double done, double total, const std::string& unit,
+                                  const std::string& why, double elapsed_s) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: stopped early at %.0f/%.0f %s (%s), took %s", label.c_str(), done, total,
+                unit.c_str(), why.c_str(), duration_text(elapsed_s).c_str());
+  return buf;
+}
+
 bool Progress::plain_due(double now_s, double last_s, double done, double last_done, double total) {
   if (now_s - last_s >= 10.0) return true;
   return total > 0 && std::floor(done * 10 / total) > std::floor(last_done * 10 / total);
@@ -81,6 +89,14 @@ void Progress::note(const std::string& line) {
 void Progress::finish(double done, int failed) {
   if (!tty_ && last_done_ == done && last_s_ > -1e8) return;  // the last plain line said it all
   const std::string line = format(label_, done, total_, unit_, failed, elapsed());
+  std::fprintf(out_, tty_ ? "\r%s\033[K\n" : "%s\n", line.c_str());
+  std::fflush(out_);
+  live_line_ = false;
+}
+
+void Progress::finish_early(double done, const std::string& why) {
+  // always printed: the last plain line said where the job was, not that it ended
+  const std::string line = format_early(label_, done, total_, unit_, why, elapsed());
   std::fprintf(out_, tty_ ? "\r%s\033[K\n" : "%s\n", line.c_str());
   std::fflush(out_);
   live_line_ = false;

@@ -101,7 +101,11 @@ RunSummary run_simulation(const RunConfig& config, const std::filesystem::path& 
   }
   // a physics fault fails the run loudly: the monitor's line names the tick, robot and value
   if (world.monitor.fault) throw std::runtime_error(world.monitor.fault->message);
-  if (progress) progress->finish(double(world.tick) * model.dt);
+  if (progress) {
+    // a stop before the time limit says so, at the time it stopped (a \r line would keep its ETA)
+    if (world.stop != StopReason::TimeLimit) progress->finish_early(double(world.tick) * model.dt, stop_reason_name(world.stop));
+    else progress->finish(double(world.tick) * model.dt);
+  }
   check_stop();
   if (trajectory) {
     // the run's last tick too, off the stride: a render can then show (and take stills up to) its end
