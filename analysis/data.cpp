@@ -128,11 +128,16 @@ BatchData load_batch(const std::string& dir) {
        cols != summary_column_readings().data() + summary_column_readings().size(); ++cols)
     for (size_t k = 2; h.size() >= 2 && h[0] == "run_id" && h[1] == "status" && k <= h.size(); ++k) {
       const std::vector<std::string> swept(h.begin() + 2, h.begin() + long(k));
-      std::vector<std::string> rest;
+      // a swept swarm.size stands for swarm_size too (older batches wrote both: `both`)
+      const bool size_swept = std::find(swept.begin(), swept.end(), "swarm.size") != swept.end();
+      std::vector<std::string> rest, both;
       for (const auto& c : *cols)
-        if (std::find(swept.begin(), swept.end(), c) == swept.end()) rest.push_back(c);
+        if (std::find(swept.begin(), swept.end(), c) == swept.end()) {
+          both.push_back(c);
+          if (!(c == "swarm_size" && size_swept)) rest.push_back(c);
+        }
       const std::vector<std::string> tail(h.begin() + long(k), h.end());
-      if (tail == rest || tail == *cols) {
+      if (tail == rest || tail == both || tail == *cols) {
         std::set<std::string> keys;
         for (const auto& key : swept)
           if (!is_seed_key(key)) keys.insert(key);
@@ -160,8 +165,10 @@ BatchData load_batch(const std::string& dir) {
   // each summary column's index: its own column, or the swept column that stands for it
   std::map<std::string, size_t> summary_index;
   for (size_t c = *first_summary; c < h.size(); ++c) summary_index[h[c]] = c;
-  for (size_t c = 2; c < *first_summary; ++c)
+  for (size_t c = 2; c < *first_summary; ++c) {
     if (std::find(sc.begin(), sc.end(), h[c]) != sc.end()) summary_index.emplace(h[c], c);
+    if (h[c] == "swarm.size") summary_index.emplace("swarm_size", c);
+  }
   std::vector<size_t> extra_cols;
   long method_col = -1, size_col = -1;
   for (size_t i = 0; i < b.swept_keys.size(); ++i) {

@@ -22,6 +22,7 @@
 #include "app/sha256.h"
 #include "sim/config_yaml.h"
 #include "sim/formats.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 
@@ -323,7 +324,7 @@ Manifest parse_manifest(const std::string& csv_text) {
     m.rows.push_back(csv_split(lines[i]));
     if (m.rows.back().size() != m.header.size())
       throw std::runtime_error("manifest.csv: line " + std::to_string(i + 1) + " has " +
-                               std::to_string(m.rows.back().size()) + " cells, expected " +
+                               count_text(long(m.rows.back().size()), "cell") + ", expected " +
                                std::to_string(m.header.size()));
   }
   return m;
@@ -337,9 +338,9 @@ std::string finished_run_problem(const fs::path& run_dir) {
   } else if (text.empty() || text.back() != '\n') {
     what = "cut short (no newline at the end)";
   } else if (const std::vector<std::string> lines = split_lines(text); lines.size() != 2) {
-    what = "expected a header and one row (got " + std::to_string(lines.size()) + " lines)";
+    what = "expected a header and one row (got " + count_text(long(lines.size()), "line") + ")";
   } else if (const size_t names = csv_split(lines[0]).size(), cells = csv_split(lines[1]).size(); cells != names) {
-    what = "line 2: " + std::to_string(cells) + " cells, expected " + std::to_string(names);
+    what = "line 2: " + count_text(long(cells), "cell") + ", expected " + std::to_string(names);
   }
   if (what.empty()) return "";
   return file.string() + ": " + what + "; delete " + run_dir.string() + " to run it again";
@@ -375,10 +376,14 @@ RunsTable runs_csv(const fs::path& dir, const Manifest& manifest,
   const std::vector<std::string>& cols = summary_columns();
   std::vector<std::string> header = {"run_id", "status"};
   header.insert(header.end(), manifest.header.begin() + 1, manifest.header.end() - 1);
-  // a summary column named like a swept key (method) would repeat the same value
+  // a summary column named like a swept key (method), or swarm_size beside a swept swarm.size,
+  // would repeat the same value: the swept column holds it (docs/formats.md)
+  const auto swept = [&](const std::string& key) {
+    return std::find(manifest.header.begin() + 1, manifest.header.end() - 1, key) != manifest.header.end() - 1;
+  };
   std::vector<size_t> used;
   for (size_t c = 0; c < cols.size(); ++c)
-    if (std::find(manifest.header.begin() + 1, manifest.header.end() - 1, cols[c]) == manifest.header.end() - 1) {
+    if (!swept(cols[c]) && !(cols[c] == "swarm_size" && swept("swarm.size"))) {
       used.push_back(c);
       header.push_back(cols[c]);
     }
