@@ -1,6 +1,7 @@
 // Pairwise comparisons and their families: the tests of analysis/stats.h on two points' samples,
 // Holm's correction per test across a family, and the three-way tally the verdicts count.
 #include "analysis/compare.h"
+#include "sim/count_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -116,7 +117,7 @@ std::string Tally::text(const std::string& what) const {
   auto group = [](int n, const std::string& what, const std::string& list) {
     return std::to_string(n) + " " + what + (n > 0 && !list.empty() ? " (" + list + ")" : "");
   };
-  return std::to_string(total()) + " " + what + ": " + std::to_string(n_for) + " significantly for, " +
+  return count_of(total(), what) + ": " + std::to_string(n_for) + " significantly for, " +
          group(n_none, "not detectably different", none_list) + ", " +
          group(n_against, "significantly against", against_list);
 }

@@ -17,6 +17,7 @@
 #include "sim/formats.h"
 #include "sim/input_stop.h"
 #include "sim/message_text.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -256,7 +257,7 @@ CsvTable CsvTable::from_records(std::vector<std::vector<std::string>> records, s
     if (records[r].size() != t.header_.size()) {
       const size_t got = records[r].size();
       std::string msg = path + ":" + std::to_string(record_lines[r]) + ": expected " +
-                        std::to_string(t.header_.size()) + " cells, got " + std::to_string(got);
+                        count_text(long(t.header_.size()), "cell") + ", got " + std::to_string(got);
       if (got < t.header_.size()) msg += " (row truncated; missing column '" + message_text(t.header_[got]) + "')";
       throw InputError(msg);
     }

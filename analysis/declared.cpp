@@ -16,6 +16,7 @@
 #include "analysis/csv.h"
 #include "analysis/stats.h"
 #include "sim/message_text.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -55,8 +56,7 @@ void append(std::string& list, const std::string& item) { list += (list.empty() 
 
 std::string untestable_text(const std::vector<std::string>& untestable, const std::string& what) {
   if (untestable.empty()) return "";
-  const std::string noun = untestable.size() == 1 ? what.substr(0, what.size() - 1) : what;
-  return "; not testable: " + std::to_string(untestable.size()) + " " + noun + " (" + joined(untestable) + ")";
+  return "; not testable: " + count_of(long(untestable.size()), what) + " (" + joined(untestable) + ")";
 }
 
 std::string disagreements(const Tally& t) {
@@ -590,7 +590,7 @@ Judgement judge_equivalence(const EquivalenceDecl& d, const Family& f, const Eva
   j.evidence = ev.str();
   const int n = int(rows.size());
   j.verdict = n == 0 ? "not determined" : n_diff > 0 ? "different" : (n_eq == n && j.untestable.empty() ? "equivalent" : "not determined");
-  j.reason = "margin " + band + "; " + std::to_string(n) + " comparisons: " + std::to_string(n_eq) + " equivalent, " +
+  j.reason = "margin " + band + "; " + count_of(n, "comparisons") + ": " + std::to_string(n_eq) + " equivalent, " +
              std::to_string(n_diff) + " different" + (diff_list.empty() ? "" : " (" + diff_list + ")") + ", " +
              std::to_string(n - n_eq - n_diff) + " not determined" + (nd_list.empty() ? "" : " (" + nd_list + ")") +
              untestable_text(j.untestable, "comparisons");

@@ -17,6 +17,7 @@
 #include "analysis/sensitivity.h"
 #include "sim/message_text.h"
 #include "sim/state_palette.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -66,8 +67,8 @@ void emit_figure(const FigureData& given, const std::string& dir, const std::str
   res.written.insert(res.written.end(), files.begin(), files.end());
   res.series_drawn += series;
   res.legend_entries += legend;
-  res.notes.push_back(name + ": " + std::to_string(series) + " series" +
-                      (fig.panels.empty() ? "" : " in " + std::to_string(fig.panels.size()) + " panels") + ", legend " +
+  res.notes.push_back(name + ": " + count_text(series, "series", "series") +
+                      (fig.panels.empty() ? "" : " in " + count_text(long(fig.panels.size()), "panel")) + ", legend " +
                       where);
 }
 
@@ -280,7 +281,7 @@ std::optional<Figure> sensitivity_figure(const BatchData& batch, const std::vect
   double lo = 1, hi = 1;  // the shared y window always shows "no gain"
   for (long long size : sizes) {
     Chart c;
-    c.title = std::to_string(size) + " robots";
+    c.title = count_text(size, "robot");
     c.xlabel = f.name();
     c.ylabel = "gain over baseline (η′ ratio)";
     c.xcategories = f.levels;
@@ -520,7 +521,7 @@ std::optional<Figure> thresholds_figure(const CsvTable& rd, double t_end, std::v
   const size_t picks[] = {0, ids.size() / 2, ids.size() - 1};  // the lowest, a middle and the highest id
   std::string picked;
   for (size_t k : picks) picked += (picked.empty() ? "" : ", ") + std::to_string(ids[k]);
-  notes.push_back("thresholds: " + std::to_string(ids.size()) + " robots as the median and quartiles, robots " +
+  notes.push_back("thresholds: " + count_text(long(ids.size()), "robot") + " as the median and quartiles, robots " +
                   picked + " drawn thin");
   fig.chart.series.push_back(med_lo);
   fig.chart.series.push_back(med_up);

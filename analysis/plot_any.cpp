@@ -14,6 +14,7 @@
 #include "analysis/factors.h"
 #include "analysis/proportion.h"
 #include "sim/message_text.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -357,7 +358,7 @@ PlotResult plot_measure(const std::string& dir, const MeasurePlot& given, const 
     }
     values[k].push_back(v->second);
   }
-  if (dropped) res.notes.push_back(std::to_string(dropped) + " runs with " + p.y + " <= 0 are not drawn on the log axis");
+  if (dropped) res.notes.push_back(count_text(dropped, "run") + " with " + p.y + " <= 0 " + (dropped == 1 ? "is" : "are") + " not drawn on the log axis");
   if (values.empty()) throw InputError("--y: no ok run of " + runs_csv(b) + " has a value of " + p.y);
   const bool proportion = is_proportion(p.y);
   std::vector<Chart> charts;
@@ -473,7 +474,7 @@ PlotResult plot_gain(const std::string& dir, const GainPlot& p, const std::vecto
     }
     charts.push_back(std::move(c));
   }
-  if (missing) res.notes.push_back(std::to_string(missing) + " points have runs of only one of " + p.of + " and " + p.over + ", not drawn");
+  if (missing) res.notes.push_back(count_text(missing, "point") + (missing == 1 ? " has" : " have") + " runs of only one of " + p.of + " and " + p.over + ", not drawn");
   if (csv.csv_rows.empty())
     throw InputError("--figure gain: no level of " + d.x + " has ok runs of both " + p.of + " and " + p.over + " in " +
                      runs_csv(b));

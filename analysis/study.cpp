@@ -14,6 +14,7 @@
 #include "analysis/csv.h"
 #include "analysis/report.h"
 #include "analysis/sensitivity.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -183,7 +184,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
     std::string note;
     if (c.merged) note = "merged from shards: provenance.json times the merge only";
     if (c.invocations > 1)
-      note = "resumed: " + std::to_string(c.invocations) + " invocations, jobs.log totals " + duration(c.logged_s) +
+      note = "resumed: " + count_text(c.invocations, "invocation") + ", jobs.log totals " + duration(c.logged_s) +
              "; provenance.json covers the last";
     if (c.wall_s < 0 || c.merged) wall_known = false;
     else wall += c.invocations > 1 && c.logged_s >= 0 ? c.logged_s : c.wall_s;
@@ -223,7 +224,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
       if (g.c.ratio >= 2) reaches.push_back({f.name(), f.levels[size_t(g.level)], g.method, g.size, &g.c});
       if (std::isfinite(g.c.ratio) && g.c.ratio > best) {
         best = g.c.ratio;
-        best_where = g.method + " at " + std::to_string(g.size) + " robots, " + f.keys[0] + "=" + f.levels[size_t(g.level)] +
+        best_where = g.method + " at " + count_text(g.size, "robot") + ", " + f.keys[0] + "=" + f.levels[size_t(g.level)] +
                      " (" + folder + ")";
       }
     }

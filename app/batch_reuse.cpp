@@ -8,6 +8,7 @@
 #include "app/batch_files.h"
 #include "app/provenance.h"
 #include "sim/config_yaml.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 
@@ -161,9 +162,9 @@ std::vector<const BatchRun*> reuse_runs(const RunReuse& reuse, const std::vector
   damaged += reuse.damaged();
   std::string refused;
   if (reuse.other_build()) refused += ", " + std::to_string(reuse.other_build()) + " with the same config refused: another build made them";
-  if (damaged) refused += ", " + std::to_string(damaged) + " damaged runs skipped";
-  std::fprintf(stderr, "reuse: %zu of %zu runs to do copied from %zu finished in the --reuse folders%s\n", copied,
-               todo.size(), reuse.indexed(), refused.c_str());
+  if (damaged) refused += ", " + count_text(damaged, "damaged run") + " skipped";
+  std::fprintf(stderr, "reuse: %zu of %s to do copied from %zu finished in the --reuse folders%s\n", copied,
+               count_text(long(todo.size()), "run").c_str(), reuse.indexed(), refused.c_str());
   return left;
 }
 

@@ -24,6 +24,7 @@
 #include "app/slurm_query.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 namespace {
@@ -266,23 +267,23 @@ void report_unfinished(const fs::path& out, const std::vector<fs::path>& dirs, c
     bool timed_out = false;
     // `battswarm slurm` writes each shard folder at submission; its task's batch starts jobs.log
     if (!fs::exists(folder, ec)) {
-      std::fprintf(stderr, "shard %d: missing: %s does not exist; %d runs\n", k, folder.c_str(), total[k]);
+      std::fprintf(stderr, "shard %d: missing: %s does not exist; %s\n", k, folder.c_str(), count_text(total[k], "run").c_str());
     } else if (folder_kind(folder) == FolderKind::Empty) {
-      std::fprintf(stderr, "shard %d: not started: %s is empty (its task never ran, or failed before it began); %d runs\n",
-                   k, folder.c_str(), total[k]);
+      std::fprintf(stderr, "shard %d: not started: %s is empty (its task never ran, or failed before it began); %s\n",
+                   k, folder.c_str(), count_text(total[k], "run").c_str());
     } else if (log != logs.end() && stopped_at_time_limit(log->second.second)) {
       timed_out = true;
-      std::fprintf(stderr, "shard %d: stopped at its time limit (%s): %d failed, %d not finished of %d runs in %s\n", k,
-                   log->second.second.c_str(), failed[k], missing[k], total[k], folder.c_str());
+      std::fprintf(stderr, "shard %d: stopped at its time limit (%s): %d failed, %d not finished of %s in %s\n", k,
+                   log->second.second.c_str(), failed[k], missing[k], count_text(total[k], "run").c_str(), folder.c_str());
     } else if (!fs::exists(folder / "jobs.log", ec)) {
-      std::fprintf(stderr, "shard %d: not started: %s has no jobs.log (its task never ran, or refused to start); %d runs\n",
-                   k, folder.c_str(), total[k]);
+      std::fprintf(stderr, "shard %d: not started: %s has no jobs.log (its task never ran, or refused to start); %s\n",
+                   k, folder.c_str(), count_text(total[k], "run").c_str());
     } else if (!given) {
-      std::fprintf(stderr, "shard %d: not merged: %s was not given to merge; %d runs\n", k, folder.c_str(), total[k]);
+      std::fprintf(stderr, "shard %d: not merged: %s was not given to merge; %s\n", k, folder.c_str(), count_text(total[k], "run").c_str());
       continue;
     } else {
-      std::fprintf(stderr, "shard %d: incomplete: %d failed, %d not finished of %d runs in %s\n", k, failed[k],
-                   missing[k], total[k], folder.c_str());
+      std::fprintf(stderr, "shard %d: incomplete: %d failed, %d not finished of %s in %s\n", k, failed[k],
+                   missing[k], count_text(total[k], "run").c_str(), folder.c_str());
     }
     try {
       const std::optional<long long> limit = slurm_time_minutes(slurm_script_time(script_text));
@@ -590,8 +591,8 @@ int cmd_merge(const Args& args) {
     if (plan.not_copied.size() > 10)
       std::fprintf(stderr, "... and %zu more damaged runs not copied (see %s)\n", plan.not_copied.size() - 10,
                    (out / "jobs.log").c_str());
-    std::fprintf(stderr, "merged %zu folders into %s: %d runs copied; %d ok, %d failed, %d missing -> %s\n",
-                 dirs.size(), out.c_str(), copied, table.ok, table.failed, table.missing,
+    std::fprintf(stderr, "merged %s into %s: %s copied; %d ok, %d failed, %d missing -> %s\n",
+                 count_text(long(dirs.size()), "folder").c_str(), out.c_str(), count_text(copied, "run").c_str(), table.ok, table.failed, table.missing,
                  (out / "runs.csv").c_str());
     report_unfinished(out, dirs, parsed, table);
     return table.failed + table.missing > 0 ? 1 : 0;

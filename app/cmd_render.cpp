@@ -29,6 +29,7 @@
 #include "render/live_renderer.h"
 #include "sim/config_yaml.h"
 #include "sim/trajectory.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 namespace {
@@ -439,8 +440,8 @@ int cmd_render(const Args& args) {
       std::string runs_text, window;
       if (runs.size() > 1) runs_text = " of " + std::to_string(runs.size()) + " runs";
       if (ctl.from || ctl.to) window = ", t " + format_double(t0) + "-" + format_double(t1) + " s";
-      std::printf("%s: %d frames from %d samples%s (%s, %dx%d, %g fps%s)\n", live.video_path().c_str(), live.frames_written(),
-                  samples, runs_text.c_str(), cfg.render.camera.c_str(), cfg.render.width, cfg.render.height,
+      std::printf("%s: %s from %s%s (%s, %dx%d, %g fps%s)\n", live.video_path().c_str(),
+                  count_text(live.frames_written(), "frame").c_str(), count_text(samples, "sample").c_str(), runs_text.c_str(), cfg.render.camera.c_str(), cfg.render.width, cfg.render.height,
                   cfg.render.fps, window.c_str());
     }
     if (live.stills_written() > 0)

@@ -19,6 +19,7 @@
 #include "app/slurm_query.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 namespace {
@@ -186,8 +187,9 @@ int run_inside_allocation(const BatchSpec& spec, const std::string& batch_path, 
     std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
     return 1;
   }
-  std::fprintf(stderr, "slurm %s: %zu runs in %d srun steps of %d CPUs in job %s -> %s\n", spec.name.c_str(),
-               spec.runs.size(), shards, cpus, std::getenv("SLURM_JOB_ID"), out.c_str());
+  std::fprintf(stderr, "slurm %s: %s in %s of %s in job %s -> %s\n", spec.name.c_str(),
+               count_text(long(spec.runs.size()), "run").c_str(), count_text(shards, "srun step").c_str(),
+               count_text(cpus, "CPU").c_str(), std::getenv("SLURM_JOB_ID"), out.c_str());
   std::vector<pid_t> pids;
   for (int k = 0; k < shards; ++k) {
     const std::string c = std::to_string(cpus);
@@ -312,13 +314,13 @@ int cmd_slurm(const Args& args) {
   std::vector<std::string> warnings;
   char line[256];
   if (array > runs) {
-    std::snprintf(line, sizeof line, "--array %d is above the batch's %d runs: tasks %d-%d have no run and end at once",
-                  array, runs, runs, array - 1);
+    std::snprintf(line, sizeof line, "--array %d is above the batch's %s: tasks %d-%d have no run and end at once",
+                  array, count_text(runs, "run").c_str(), runs, array - 1);
     warnings.push_back(line);
   }
   if (opts.cpus && cpus > per_shard) {
-    std::snprintf(line, sizeof line, "-j %d is above the %d runs of a shard: %d of each task's CPUs stay idle", cpus,
-                  per_shard, cpus - per_shard);
+    std::snprintf(line, sizeof line, "-j %d is above the %s of a shard: %d of each task's CPUs %s idle", cpus,
+                  count_text(per_shard, "run").c_str(), cpus - per_shard, cpus - per_shard == 1 ? "stays" : "stay");
     warnings.push_back(line);
   }
   const std::string time_limit = opts.time;
@@ -379,8 +381,8 @@ int cmd_slurm(const Args& args) {
                    write_text_atomic(script, script_text);
                    if (opts.merge_job) write_text_atomic(s.out_dir / "merge.sbatch", merge_text);
                  });
-    std::printf("wrote %s (%zu runs, %d array tasks, -j %d, time limit %s)\n", script.c_str(), spec.runs.size(), array,
-                cpus, s.time_note.c_str());
+    std::printf("wrote %s (%s, %s, -j %d, time limit %s)\n", script.c_str(),
+                count_text(long(spec.runs.size()), "run").c_str(), count_text(array, "array task").c_str(), cpus, s.time_note.c_str());
     for (const std::string& w : warnings) std::fprintf(stderr, "battswarm slurm: warning: %s\n", w.c_str());
     if (opts.merge_job) {
       std::printf("wrote %s (merge, plot and report, after the array)\n", (s.out_dir / "merge.sbatch").c_str());

@@ -18,6 +18,7 @@
 #include "sim/message_text.h"
 #include "sim/trajectory.h"
 #include "viewer/view_page.h"
+#include "sim/count_text.h"
 
 namespace battswarm {
 namespace {
@@ -196,8 +197,9 @@ int cmd_view(const Args& args) {
     return 1;
   }
   for (const std::string& note : page.notes) std::fprintf(stderr, "battswarm view: %s: %s\n", out.c_str(), note.c_str());
-  std::printf("%s: %.1f MB, %d robots, %d of %d samples (every %s s), three.js %s\n", out.c_str(),
-              double(page.html.size()) / 1e6, page.robots, page.samples, page.recorded_samples,
+  std::printf("%s: %.1f MB, %s, %d of %s (every %s s), three.js %s\n", out.c_str(),
+              double(page.html.size()) / 1e6, count_text(page.robots, "robot").c_str(), page.samples,
+              count_text(page.recorded_samples, "sample").c_str(),
               format_double(page.stride_s).c_str(), viewer::three_version());
   return 0;
 }

@@ -102,7 +102,7 @@ TEST_F(SlurmOptionsTest, DefaultWorkersFollowTheShardAndOddSizesAreWarned) {
   const Result wide = run_battswarm({"slurm", "tiny.yaml", "--array", "6", "-j", "3", "-o", "../wide"}, dir / "cfg");
   ASSERT_EQ(wide.exit_code, 0) << wide.output;
   EXPECT_TRUE(has(wide.output, "warning: --array 6 is above the batch's 4 runs: tasks 4-5 have no run")) << wide.output;
-  EXPECT_TRUE(has(wide.output, "warning: -j 3 is above the 1 runs of a shard: 2 of each task's CPUs stay idle"))
+  EXPECT_TRUE(has(wide.output, "warning: -j 3 is above the 1 run of a shard: 2 of each task's CPUs stay idle"))
       << wide.output;
 }
 
