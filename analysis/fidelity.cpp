@@ -6,6 +6,7 @@
 #include "analysis/claims.h"
 #include "analysis/factors.h"
 #include "analysis/report.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -93,7 +94,7 @@ std::string fidelity_section(const BatchData& batch, const std::vector<Group>& g
       differ_eta += eta[i].direction != Direction::None;
       differ_r += r[i].direction != Direction::None;
     }
-    md << "\n" << differ_eta << " of " << rows.size() << " points differ on η′ and " << differ_r << " on r.\n\n";
+    md << "\n" << differ_eta << " of " << count_text(long(rows.size()), "point") << " differ on η′ and " << differ_r << " on r.\n\n";
     // the claims under each fidelity, per combination of the other swept keys
     md << "The paper's claims under each fidelity (the verdicts of \"The paper's claims\" above):\n\n";
     md << "| claim |";

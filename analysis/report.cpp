@@ -15,6 +15,7 @@
 #include "analysis/factors.h"
 #include "analysis/figures.h"
 #include "analysis/sensitivity.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -135,7 +136,7 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
     return;
   }
   const std::string count = equal_work_count(batch);
-  md << "η′ up to the time each run collected its first " << count << " resources (" << count
+  md << "η′ up to the time each run collected its first " << count << (count == "1" ? " resource (" : " resources (") << count
      << " / the energy put in by then), beside the full run's η′, so that efficiency can be "
         "told from quitting. Only the runs that reached the count enter the equal-work columns.\n\n";
   table_head(md, batch, {"runs", "reached " + count, "η′ full run [95% CI]", "η′ equal work [95% CI]",
@@ -151,7 +152,7 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
        << (ew.n ? mean_ci(ew) : "–") << " | " << f4(g.stats.at("equal_work_seconds").mean) << " | "
        << f4(g.stats.at("equal_work_energy_in").mean) << " |\n";
   }
-  md << "\n" << reached << " of " << runs << " ok runs reached " << count << " resources.\n\n";
+  md << "\n" << reached << " of " << count_text(runs, "ok run") << " reached " << count << (count == "1" ? " resource" : " resources") << ".\n\n";
 }
 
 // the paper's claims, as today's report words them, from the judgements of the paper_claims entries

@@ -94,8 +94,8 @@ bool overlapping(const std::string& a, const std::string& b) {
          (longer.size() == shorter.size() || longer[shorter.size()] == '.');
 }
 
-const std::vector<std::string> kBatchKeys = {"name",   "base",  "run",   "overrides", "sweep",
-                                             "seeds",  "videos", "slurm", "analysis"};
+const std::vector<std::string> kBatchKeys = {"name",  "base",  "run",      "sweep",    "seeds",
+                                             "videos", "slurm", "analysis", "overrides"};
 
 std::string join_list(const std::vector<std::string>& v) {
   std::string out;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -163,19 +164,19 @@ void commit(const fs::path& tmp, const fs::path& dir, bool force) {
   fs::remove_all(tmp, ec);  // now the earlier run
 }
 
-
 // `run CONFIG -m key=a,b ...`: a batch without a file, run like `battswarm batch` into a folder
 // named after the config and the generated batch (the same command resumes it).
 int multirun_main(const Args& args, const std::string& config_path, const std::vector<std::string>& overrides,
-                  const std::string& seeds_text, const Args& batch_options, const std::string& out, bool one_run_flag) {
+                  const std::optional<std::string>& seeds_given, const Args& batch_options, const std::string& out, bool one_run_flag) {
   if (one_run_flag) {
     std::fprintf(stderr, "battswarm run: --force and --quiet are for one run, not with -m (a multirun resumes "
                          "its folder, as battswarm batch does)\n");
     return 2;
   }
   uint64_t seeds = 0;
-  if (!seeds_text.empty()) {
-    const bool digits = seeds_text.size() <= 6 && seeds_text.find_first_not_of("0123456789") == std::string::npos;
+  if (seeds_given) {
+    const std::string& seeds_text = *seeds_given;
+    const bool digits = !seeds_text.empty() && seeds_text.size() <= 6 && seeds_text.find_first_not_of("0123456789") == std::string::npos;
     if (!digits || std::stoull(seeds_text) < 1 || std::stoull(seeds_text) > kMaxBatchRuns) {
       std::fprintf(stderr, "battswarm run: --seeds: expected a count of seeds from 1 to %zu (got \"%s\")\n",
                    kMaxBatchRuns, message_text(seeds_text).c_str());
@@ -203,7 +204,7 @@ int cmd_run(const Args& args) {
   std::string config_path, out;
   bool quiet = false, force = false, multirun = false;
   std::vector<std::string> overrides;
-  std::string seeds;                    // -m: --seeds N or seeds=N
+  std::optional<std::string> seeds;     // -m: --seeds N or seeds=N
   Args batch_options = {"<run -m>"};    // -m: the batch flags, handed to the batch runner
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -250,9 +251,9 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "usage: battswarm run CONFIG.yaml [-o DIR] [--force] [--quiet] [key=value ...]\n");
     return 2;
   }
-  if (!multirun && (batch_options.size() > 1 || !seeds.empty())) {
+  if (!multirun && (batch_options.size() > 1 || seeds)) {
     std::fprintf(stderr, "battswarm run: %s is for a multirun (-m); one run takes -o, --force, --quiet\n",
-                 !seeds.empty() ? "--seeds" : batch_options[1].c_str());
+                 seeds ? "--seeds" : batch_options[1].c_str());
     return 2;
   }
   if (multirun) return multirun_main(args, config_path, overrides, seeds, batch_options, out, quiet || force);

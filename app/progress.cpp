@@ -6,9 +6,17 @@
 
 namespace battswarm {
 
+namespace {
+// main() swaps stderr for a filtering stream without a descriptor (fileno -1): its terminal is fd 2's
+bool is_terminal(FILE* out) {
+  const int fd = ::fileno(out);
+  return ::isatty(fd >= 0 ? fd : out == stderr ? STDERR_FILENO : -1) != 0;
+}
+}  // namespace
+
 Progress::Progress(std::string label, double total, std::string unit, FILE* out)
     : label_(std::move(label)), unit_(std::move(unit)), total_(total), out_(out),
-      tty_(::isatty(::fileno(out)) != 0), start_(std::chrono::steady_clock::now()) {}
+      tty_(is_terminal(out)), start_(std::chrono::steady_clock::now()) {}
 
 Progress::~Progress() {
   if (live_line_) {

@@ -41,7 +41,9 @@ TEST_F(BatchRun, SameBytesWithOneAndTwoWorkers) {
   const std::string runs = read_file(dir / "j1/runs.csv");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 9);
   EXPECT_EQ(runs.find(",failed,"), std::string::npos);
-  EXPECT_NE(runs.find("\"method=baseline,swarm.size=4,seed=1\",ok,baseline,4,4,1,"), std::string::npos) << runs;
+  // the swept swarm.size stands for the summary's swarm_size: one column (docs/formats.md)
+  EXPECT_NE(runs.find("\"method=baseline,swarm.size=4,seed=1\",ok,baseline,4,1,"), std::string::npos) << runs;
+  EXPECT_TRUE(runs.starts_with("run_id,status,method,swarm.size,seed,ticks,")) << runs;
   EXPECT_TRUE(fs::is_regular_file(dir / "j1/runs/method=null,swarm.size=2,seed=0/summary.csv"));
   EXPECT_TRUE(fs::is_regular_file(dir / "j1/runs/method=null,swarm.size=2,seed=0/config.yaml"));
   EXPECT_EQ(read_file(dir / "j1/batch.yaml"), read_file(dir / "tiny.yaml"));

@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include <pty.h>
+
 #include "app/batch_files.h"
 #include "sim/formats.h"
 #include "sim/sha256.h"
@@ -286,22 +288,52 @@ TEST(Numbers, ARunsReportShowsReadableNumbers) {
   EXPECT_LE(value.size(), 6u) << value;
 }
 
+// Runs the binary with a pseudo-terminal as its stdin, stdout and stderr (so its progress line is the
+// live \r line a user sees) and returns all it wrote there, or "" when no pty can be had.
+std::string run_on_a_pty(const std::vector<std::string>& args) {
+  int master = -1, slave = -1;
+  if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) return "";
+  std::vector<std::string> all = {BATTSWARM_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setsid();
+    ::dup2(slave, 0);
+    ::dup2(slave, 1);
+    ::dup2(slave, 2);
+    ::close(master);
+    ::close(slave);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(slave);
+  std::string out;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(master, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR);)
+    if (n > 0) out.append(buf, size_t(n));
+  ::close(master);  // read ends with EIO once the child has closed its side
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? out : "exit status " + std::to_string(status) + ": " + out;
+}
+
 TEST(Progress, ARunThatStopsEarlySaysSoOnItsLastLine) {
   TempDir t;
-  // under a terminal (script(1) gives it a pty), where the progress line is a live \r line
-  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "script(1) is not installed";
-  const std::string cmd = std::string(BATTSWARM_BINARY) + " run " + kPaper + " -o " + (t / "r").string() +
-                          " swarm.size=4 resources.on_field=2 resources.respawn_until=2 method=baseline";
-  const std::string log = (t / "tty.log").string();
-  ASSERT_EQ(std::system(("script -qec '" + cmd + "' /dev/null > " + log + " 2>&1").c_str()), 0) << read_file(log);
-  const std::string out = read_file(log);
+  // on a terminal the progress line is rewritten with \r: its last state is what stays on screen
+  const std::string out = run_on_a_pty({"run", kPaper, "-o", (t / "r").string(), "swarm.size=4", "resources.on_field=2",
+                                        "resources.respawn_until=2", "method=baseline"});
+  if (out.empty()) GTEST_SKIP() << "no pseudo-terminal here";
   ASSERT_TRUE(has(out, "all_collected after")) << out;
+  ASSERT_TRUE(has(out, "\033[K")) << "not the live line: " << out;
   // what the terminal shows last of the progress line: after its last \r, up to the newline
   const size_t summary = out.find("all_collected after");
   std::string before = out.substr(0, out.rfind('\n', summary));
   while (!before.empty() && before.back() == '\r') before.pop_back();  // the pty writes \n as \r\n
   const std::string last = before.substr(before.rfind('\r') + 1);
-  EXPECT_TRUE(has(last, "run: stopped early at ")) << last;
+  EXPECT_TRUE(last.starts_with("run: stopped early at ")) << last;
   EXPECT_TRUE(has(last, "/20000 s (all_collected), took ")) << last;
   EXPECT_FALSE(has(last, "ETA")) << last;
   // and without a terminal, the last line says it too

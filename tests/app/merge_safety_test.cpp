@@ -188,8 +188,8 @@ TEST_F(MergeSafety, ADamagedShardRunIsNotCopied) {
 }
 
 TEST_F(MergeSafety, AMergeKilledMidWayLeavesNothingHalfWritten) {
-  // runs long enough that a run's timeseries.csv (about 4 kB) outgrows a resolved config (1.7 kB)
-  write_file(dir / "base.yaml", "swarm: {size: 2}\nstop: {time_limit_s: 40}\n");
+  // runs long enough that a run's timeseries.csv (about 3.5 kB) outgrows a resolved config (1.7 kB)
+  write_file(dir / "base.yaml", "swarm: {size: 2}\nstop: {time_limit_s: 90}\n");
   shard("b.yaml", 0, "s0");
   shard("b.yaml", 1, "s1");
   ASSERT_EQ(run_battswarm({"batch", "b.yaml", "-j", "2", "-o", "whole"}, dir.path()).exit_code, 0);

@@ -103,3 +103,6 @@ cases:
     message: "out/batch.yaml: the folder holds a different batch (batch.yaml differs from the batch this run -m command makes; use another -o folder)"
     unchanged: [out]
     absent: []
+  - name: multirun_empty_seeds
+    run: [run, base.yaml, -m, "method=null,baseline", seeds=]
+    message: "battswarm run: --seeds: expected a count of seeds from 1 to 100000 (got \"\")"
