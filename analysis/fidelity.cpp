@@ -7,6 +7,7 @@
 #include "analysis/declared.h"
 #include "analysis/factors.h"
 #include "analysis/report.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -113,7 +114,7 @@ std::string fidelity_section(const BatchData& batch, const std::vector<Group>& g
       differ_eta += eta[i].direction != Direction::None;
       differ_r += r[i].direction != Direction::None;
     }
-    md << "\n" << differ_eta << " of " << rows.size() << " points differ on η′ and " << differ_r << " on r.\n\n";
+    md << "\n" << differ_eta << " of " << count_text(long(rows.size()), "point") << " differ on η′ and " << differ_r << " on r.\n\n";
     // equivalence: what the Welch table cannot say, whether a difference beyond a margin is ruled out
     const std::vector<std::pair<std::string, std::string>> measures = {{"eta_prime", "η′"}, {"resources_collected", "r"}};
     std::vector<std::vector<std::string>> verdicts;  // per (measure, margin): one verdict per point

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -14,6 +15,7 @@
 #include "analysis/factors.h"
 #include "analysis/figures.h"
 #include "analysis/sensitivity.h"
+#include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
@@ -41,6 +43,20 @@ std::string equal_work_count(const BatchData& batch) {
 std::string completion_mean(const Group& g) {
   const Stats& c = g.stats.at("completion");
   return c.n > 0 ? f4(c.mean) : std::string("not recorded");
+}
+
+// A recorded number for a reader: 4 significant digits (1.775, not 1.7752498423635406), whole
+// numbers and values from 10^4 up without an exponent (20000, never 2e+04); a cell that is no
+// number, or a whole number (a seed, a count), as written.
+std::string readable(const std::string& cell) {
+  if (cell.find_first_of(".eE") == std::string::npos) return cell;
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (end != cell.c_str() + cell.size() || !std::isfinite(v)) return cell;
+  char buf[64];
+  if (std::fabs(v) >= 1e4 && std::fabs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+  else std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
 }
 
 void point_columns(std::ostringstream& md, const BatchData& batch, const Group& g) {
@@ -129,7 +145,7 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
     return;
   }
   const std::string count = equal_work_count(batch);
-  md << "η′ up to the time each run collected its first " << count << " resources (" << count
+  md << "η′ up to the time each run collected its first " << count << (count == "1" ? " resource (" : " resources (") << count
      << " / the energy put in by then), beside the full run's η′, so that efficiency can be "
         "told from quitting. Only the runs that reached the count enter the equal-work columns.\n\n";
   md << "r / E_charged at equal work (eta_charged_equal_work) is the count over what was charged after the start "
@@ -150,7 +166,7 @@ void equal_work_table(std::ostringstream& md, const BatchData& batch, const std:
        << f4(g.stats.at("equal_work_seconds").mean) << " | " << f4(g.stats.at("equal_work_energy_in").mean) << " | "
        << f4(g.stats.at("energy_start").mean) << " |\n";
   }
-  md << "\n" << reached << " of " << runs << " ok runs reached " << count << " resources.\n\n";
+  md << "\n" << reached << " of " << count_text(runs, "ok run") << " reached " << count << (count == "1" ? " resource" : " resources") << ".\n\n";
 }
 
 // the paper's claims, as today's report words them, from the judgements of the paper_claims entries
@@ -384,14 +400,14 @@ std::string run_report(const std::string& dir) {
   std::ostringstream md;
   md << "# battswarm report: " << dir << " (one run)\n\n| key | value |\n| --- | --- |\n";
   for (const auto& c : summary_columns())
-    md << "| " << c << " | " << (t.has(c) ? (t.str(0, t.col(c)).empty() ? "–" : t.str(0, t.col(c))) : "not recorded")
-       << " |\n";
+    md << "| " << c << " | "
+       << (t.has(c) ? (t.str(0, t.col(c)).empty() ? "–" : readable(t.str(0, t.col(c)))) : "not recorded") << " |\n";
   const double r = t.num(0, t.col("resources_collected"));
   const bool has_existed = t.has("resources_existed");
   const double existed = has_existed ? t.num(0, t.col("resources_existed")) : 0.0;
   const std::string share = existed > 0 ? f4(r / existed) : std::string("not recorded");
   md << "| r / resources existed | " << share << " |\n\n";
-  md << "η′ = " << t.str(0, t.col("eta_prime")) << " resources / battery with r = " << f4(r);
+  md << "η′ = " << readable(t.str(0, t.col("eta_prime"))) << " resources / battery with r = " << f4(r);
   if (has_existed) md << " of " << f4(existed) << " that existed (" << share << ")";
   md << ".\n\n";
   md << "The paper's claims compare methods over swarm sizes and seeds: they need a batch folder "

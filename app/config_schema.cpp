@@ -309,6 +309,9 @@ J batch_schema() {
                                          .set("propertyNames", J{}.set("anyOf", arr({J{}.set("enum", strs(selectable)),
                                                                                      J{}.set("pattern", str("^method\\.params\\."))}))));
   keys["slurm"] = slurm_schema();
+  keys["overrides"] = J{}.set("description", str("key=value overrides applied to the base, as on the command line"))
+                          .set("type", str("array"))
+                          .set("items", J{}.set("type", str("string")).set("pattern", str("^[^=]+=")));
   keys["analysis"] = declaration_schema("declared comparisons, equivalences and factor effects (docs/analysis.md)");
   J props;
   for (const std::string& k : batch_keys()) {
