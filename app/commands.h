@@ -19,6 +19,7 @@ int cmd_plot(const Args& args);    // plot DIR [--figure NAME|all] [--format png
 int cmd_report(const Args& args);  // report DIR | report DIR... [-o FILE] (a study)
 int cmd_render(const Args& args);  // render RUN_DIR [camera=...] [key=value ...]
 int cmd_view(const Args& args);    // view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]
+int cmd_tune(const Args& args);   // tune TUNE.yaml [-j N] [-o DIR] [--reuse DIR...]
 
 // "; did you mean --resume?" for an option `option` that verb `verb` does not take, from the
 // options its help lists (battswarm help VERB); "" when none is near, or no help is registered.

@@ -125,6 +125,18 @@ const Verb kVerbs[] = {
      "Exit: 0 done, 1 an output failure (a full disk, an unwritable render folder), 2 bad input (a\n"
      "trajectory cut short or damaged, or not the config's), 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP\n"
      "(nothing replaced, no temporary file left)."},
+    {"tune", battswarm::cmd_tune, "tune TUNE.yaml [-j N] [-o DIR] [--reuse DIR...]   derivative-free search for the best parameters",
+     "Searches declared config keys (ranges, starts) for the best value of a declared objective (a\n"
+     "measure's mean, or its ratio of means over a reference method, at one swarm size) with an NLopt\n"
+     "derivative-free algorithm (default LN_BOBYQA). Every evaluation runs the same search seeds as a\n"
+     "batch under DIR/evals/; the start and the best are then validated on fresh seeds with a 95% BCa\n"
+     "interval. Writes DIR/tune.csv (every evaluation), DIR/tune.md and provenance.json (docs/tune.md).\n"
+     "Running the same command again resumes: finished evaluations are read back, never run again.\n"
+     "  -j, --jobs N    worker processes of each evaluation's batch (default: the number of cores)\n"
+     "  -o, --out DIR   the tune folder (default: out/<name of TUNE.yaml without .yaml>)\n"
+     "  --reuse DIR...  copy finished runs with the same resolved config from these tune or batch folders\n"
+     "Exit: 0 done, 1 a run or the output failed (DIR/tune.log says which), 2 bad input (the tune file,\n"
+     "with FILE:LINE:COL, or an option), 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP (finished runs kept)."},
     {"view", battswarm::cmd_view, "view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST]   browser replay",
      "Writes one self-contained HTML page (default RUN_DIR/view.html) that replays a recorded run\n"
      "(its trajectory.bin, timeseries.csv, rounds.csv) in a browser, offline: 3D arena, timeline,\n"

@@ -11,6 +11,7 @@ PACKAGES=(build-essential cmake pkg-config git
           libode-dev libosmesa6-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
           libbenchmark-dev libgtest-dev libcairo2-dev ffmpeg fonts-dejavu-core
           libavcodec-dev libavformat-dev libswscale-dev nodejs chromium)
+PACKAGES+=(libnlopt-dev)  # NLopt: the derivative-free search of `battswarm tune`
 # npm: the build installs three.js for `battswarm view` with it; a nodejs that bundles its own
 # npm (and conflicts with Debian's) already has one
 command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)

@@ -1,0 +1,89 @@
+# `battswarm tune` refuses a bad tune file in one line, FILE:LINE:COL: key: what, exit 2, and
+# writes nothing (no out/ folder).
+defaults:
+  files:
+    base.yaml: "swarm: {size: 4}\nstop: {time_limit_s: 30}\n"
+  absent: [out]
+cases:
+  - name: unknown_top_key
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\nmax_evals: 3\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:6:1: max_evals: unknown tune key (expected one of name, base, run, objective, search, search_seeds, validation_seeds, algorithm, max_evaluations); did you mean max_evaluations?"
+  - name: validation_seeds_overlap
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 10\nvalidation_seeds: {first: 5, count: 20}\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:5:19: validation_seeds: overlaps search_seeds (got seed 5 in both"
+  - name: not_derivative_free
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\nalgorithm: LD_LBFGS\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:6:12: algorithm: not an NLopt derivative-free algorithm a tune takes (got \"LD_LBFGS\""
+  - name: bobyqa_one_key
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, statistic: mean, method: baseline, swarm_size: 4}\nsearch: {baseline.retreat_below: [0.05, 0.9]}\nsearch_seeds: 2\nvalidation_seeds: [5]\nalgorithm: LN_BOBYQA\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:6:12: algorithm: LN_BOBYQA needs at least 2 search keys"
+  - name: empty_range
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  adaptive.w1: [0.5, 0.5]\n  adaptive.w2: [0, 1]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:4:16: search.adaptive.w1: expected lo < hi (got [0.5, 0.5])"
+  - name: range_outside_the_keys_own
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  adaptive.w1: [-1, 1]\n  adaptive.w2: [0, 1]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:4:3: adaptive.w1:"
+  - name: start_outside_range
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  adaptive.w1: {range: [0.5, 0.9], start: 0.2}\n  adaptive.w2: [0, 1]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:4:42: search.adaptive.w1.start: the start lies outside the range (got 0.2, expected within [0.5, 0.9])"
+  - name: not_a_numeric_key
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  swarm.placement: [0, 1]\n  adaptive.wl: [0, 1]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:4:3: search.swarm.placement: not a numeric run config key"
+  - name: misspelt_key
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  adaptive.wl: [0, 1]\n  adaptive.w2: [0, 1]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "did you mean adaptive.w1?"
+  - name: ratio_without_reference
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:2:12: objective.reference: missing (statistic: ratio divides"
+  - name: unknown_measure
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prim, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:2:22: objective.measure: unknown measure (got \"eta_prim\""
+  - name: unknown_method
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: nul, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:2:"
+  - name: missing_validation_seeds
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:1:1: validation_seeds: missing"
+  - name: zero_evaluations
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\nmax_evaluations: 0\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:6:18: max_evaluations: expected an integer from 1 to 10000 (got 0)"
+  - name: bad_jobs
+    files:
+      t.yaml: "base: base.yaml\n"
+    run: [tune, t.yaml, -j, "0"]
+    message: "battswarm tune: -j: expected a number of workers from 1 to 1024 (got \"0\")"
+  - name: folder_of_something_else
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+      busy/notes.txt: "mine\n"
+    run: [tune, t.yaml, -o, busy]
+    unchanged: [busy]
+    message: "battswarm tune: busy: the folder is not empty and holds no tune; give a new or empty folder"
