@@ -98,7 +98,7 @@ TEST_F(Tune, DeterministicForAnyWorkerCountAndResumesWithoutSimulating) {
   const auto rows = csv_rows(csv);
   ASSERT_EQ(rows.size(), 1u + 6u + 2u) << csv;  // header, 6 evaluations, 2 validations
   EXPECT_EQ(rows[1][column(rows[0], "seeds")], "0-1");
-  EXPECT_EQ(rows.back()[column(rows[0], "seeds")], "7 8 9");
+  EXPECT_EQ(rows.back()[column(rows[0], "seeds")], "7-9");  // the validation seeds, fresh
   // BOBYQA's first point is the start: the base config's values
   EXPECT_EQ(rows[1][column(rows[0], "adaptive.EL_init")], "0.3");
   EXPECT_EQ(rows[1][column(rows[0], "adaptive.C_init")], "0.5");

@@ -9,7 +9,7 @@ cases:
     files:
       t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\nmax_evals: 3\n"
     run: [tune, t.yaml]
-    message: "t.yaml:6:1: max_evals: unknown tune key (expected one of name, base, run, objective, search, search_seeds, validation_seeds, algorithm, max_evaluations); did you mean max_evaluations?"
+    message: "t.yaml:6:1: max_evals: unknown tune key (expected one of name, base, run, objective, search, search_seeds, validation_seeds, algorithm, max_evaluations)"
   - name: validation_seeds_overlap
     files:
       t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 10\nvalidation_seeds: {first: 5, count: 20}\n"
@@ -34,12 +34,17 @@ cases:
     files:
       t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  adaptive.w1: [-1, 1]\n  adaptive.w2: [0, 1]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
     run: [tune, t.yaml]
-    message: "t.yaml:4:3: adaptive.w1:"
+    message: "t.yaml:4:17: adaptive.w1: out of range (got -1, expected a value in [0, 100])"
   - name: start_outside_range
     files:
       t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  adaptive.w1: {range: [0.5, 0.9], start: 0.2}\n  adaptive.w2: [0, 1]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
     run: [tune, t.yaml]
-    message: "t.yaml:4:42: search.adaptive.w1.start: the start lies outside the range (got 0.2, expected within [0.5, 0.9])"
+    message: "t.yaml:4:43: search.adaptive.w1.start: the start lies outside the range (got 0.2, expected within [0.5, 0.9])"
+  - name: box_reaches_invalid_configs
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  adaptive.EL_init: [0.1, 0.5]\n  adaptive.C_init: [0.05, 0.6]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:4:3: search: the ranges reach configs the run loader refuses (at adaptive.EL_init = 0.5, adaptive.C_init = 0.6: adaptive.EL_init: EL_init + C_init exceeds a full battery (got 0.5 + 0.6 = 1.1, expected <= 1); expected ranges whose every combination is valid)"
   - name: not_a_numeric_key
     files:
       t.yaml: "base: base.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch:\n  swarm.placement: [0, 1]\n  adaptive.wl: [0, 1]\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
