@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -586,6 +587,116 @@ std::pair<int, int> copied_runs(Results& R, const std::string& a, const std::str
   return {same, n};
 }
 
+// ---------------------------------------------------------------- equivalence per point (fresh seeds)
+
+// every (method, size) point's TOST verdict, full against planar, Holm over the points as the
+// report's declared equivalence does (analysis/declared.cpp, judge_equivalence)
+struct PointTost {
+  std::string method;
+  long long size = 0;
+  double ratio = 0;
+  std::string verdict;  // equivalent | different | not determined
+};
+std::vector<PointTost> point_tosts(Results& R, Batch& b, const std::string& measure, double margin) {
+  std::vector<PointTost> out;
+  std::vector<double> p, lo, hi;
+  for (const auto& m : b.methods)
+    for (long long s : b.sizes) {
+      const Group &f = R.point(b, m, s, "full"), &pl = R.point(b, m, s, "planar");
+      const Tost t = tost(f.samples.at(measure).values, pl.samples.at(measure).values, margin, true, false);
+      out.push_back({m, s, t.estimate, ""});
+      p.push_back(t.p), lo.push_back(t.p_beyond_low), hi.push_back(t.p_beyond_high);
+    }
+  p = holm(p), lo = holm(lo), hi = holm(hi);
+  for (size_t i = 0; i < out.size(); ++i) {
+    const double beyond = std::isnan(lo[i]) ? hi[i] : (std::isnan(hi[i]) ? lo[i] : std::min(lo[i], hi[i]));
+    out[i].verdict = p[i] < kAlpha ? "equivalent" : (beyond < kAlpha ? "different" : "not determined");
+  }
+  // the count must be the report's: the batch's declared entry on this measure and margin
+  const Declaration d = R.config_declaration(b.name);
+  if (std::none_of(d.equivalences.begin(), d.equivalences.end(), [&](const EquivalenceDecl& e) {
+        return e.measure == measure && std::fabs(e.margin - margin) <= 1e-9 && e.relative;
+      }))
+    throw GenError("configs/" + b.name + ".yaml declares no relative equivalence on " + measure + " at this margin");
+  for (const auto& e : d.equivalences) {
+    if (e.measure != measure || std::fabs(e.margin - margin) > 1e-9) continue;
+    Declaration only;
+    only.source = d.source;
+    only.equivalences = {e};
+    EvalOptions o;
+    o.with_ci = false;
+    const auto js = evaluate(only, b.data, b.groups, o);
+    const int eq = int(std::count_if(out.begin(), out.end(), [](const PointTost& t) { return t.verdict == "equivalent"; }));
+    if (js.empty() || js[0].counts.n_for != eq)
+      throw GenError(b.name + ": the per-point TOST of " + measure + " disagrees with the declared entry " + e.name);
+  }
+  return out;
+}
+
+// "the baseline at 2; Well at 2, 4 and 16" for points of a batch, methods in the batch's order
+std::string points_text(const Batch& b, const std::vector<PointTost>& pts) {
+  std::vector<std::pair<std::vector<std::string>, std::vector<long long>>> merged;
+  for (const auto& m : b.methods) {
+    std::vector<long long> s;
+    for (const auto& t : pts)
+      if (t.method == m) s.push_back(t.size);
+    if (s.empty()) continue;
+    const std::string name = m == "baseline" ? "the baseline" : method_title(m);
+    auto it = std::find_if(merged.begin(), merged.end(), [&](const auto& p) { return p.second == s; });
+    if (it == merged.end()) merged.push_back({{name}, s});
+    else it->first.push_back(name);
+  }
+  std::vector<std::string> parts;
+  for (const auto& [ms, s] : merged) {
+    std::string who = ms.size() == b.methods.size() ? "every method" : and_list(ms);
+    parts.push_back(who + " at " + sizes_text(b.sizes, s));
+  }
+  return and_list(parts, "; ");
+}
+
+// ---------------------------------------------------------------- the starting-charge study
+
+// "1" -> "1.0", as the docs write the levels
+std::string level_text(const std::string& v) { return v.find('.') == std::string::npos ? v + ".0" : v; }
+
+// the batch's values of one extra key, in numeric order when they are numbers
+std::vector<std::string> extra_values(const Batch& b, const std::string& key) {
+  const auto k = std::find(b.data.extra_keys.begin(), b.data.extra_keys.end(), key) - b.data.extra_keys.begin();
+  if (size_t(k) == b.data.extra_keys.size()) throw GenError(b.name + ": no swept key " + key);
+  std::vector<std::string> v;
+  for (const auto& g : b.groups)
+    if (std::find(v.begin(), v.end(), g.key.extra[size_t(k)]) == v.end()) v.push_back(g.key.extra[size_t(k)]);
+  std::sort(v.begin(), v.end(), [](const std::string& a, const std::string& c) {
+    char* ea;
+    char* ec;
+    const double x = std::strtod(a.c_str(), &ea), y = std::strtod(c.c_str(), &ec);
+    return *ea == 0 && *ec == 0 ? x < y : a < c;
+  });
+  return v;
+}
+
+// the point of a method and size at the starting rule and level (keys energy.initial_rule, energy.initial_battery)
+const Group& start_point(const Batch& b, const std::string& method, long long size, const std::string& rule,
+                         const std::string& level) {
+  const auto& keys = b.data.extra_keys;
+  for (const Group& g : b.groups) {
+    if (g.key.method != method || g.key.swarm_size != size) continue;
+    bool ok = true;
+    for (size_t i = 0; i < keys.size(); ++i) {
+      if (keys[i] == "energy.initial_rule") ok = ok && g.key.extra[i] == rule;
+      if (keys[i] == "energy.initial_battery") ok = ok && std::stod(g.key.extra[i]) == std::stod(level);
+    }
+    if (ok) return g;
+  }
+  throw GenError(b.name + ": no point " + method + " at " + std::to_string(size) + " under " + rule + " " + level);
+}
+double start_gain(const Batch& b, const std::string& method, long long size, const std::string& rule,
+                  const std::string& level, const std::string& measure) {
+  return measure_mean(start_point(b, method, size, rule, level), measure) /
+         measure_mean(start_point(b, "baseline", size, rule, level), measure);
+}
+std::string range_text(double lo, double hi) { return fixed(lo, 2) == fixed(hi, 2) ? times(lo) : fixed(lo, 2) + "-" + times(hi); }
+
 // ---------------------------------------------------------------- the sensitivity study's reports
 
 struct Cell {
@@ -954,6 +1065,108 @@ class Generator {
       for (const auto& j : evaluate(only, b.data, b.groups, o))
         parts.push_back("**" + verdict_with_stability(j) + "**: " + without_lists(j.reason));
       return join(parts, "; ");
+    }
+    // ---- equivalence per point, full against planar (a batch sweeping swarm.fidelity)
+    if (fn == "fid_eq" || fn == "fid_eq_at" || fn == "fid_nd_at" || fn == "fid_diff") {
+      need(3);  // fid_* B eta|r PERCENT
+      Batch& b = R.batch(w[1]);
+      const std::string m = w[2] == "r" ? "resources_collected" : measure(w[2]);
+      const auto pts = point_tosts(R, b, m, std::stod(w[3]) / 100);
+      std::vector<PointTost> eq, nd, up, down;
+      for (const auto& t : pts) (t.verdict == "equivalent" ? eq : t.verdict == "different" ? (t.ratio > 1 ? up : down) : nd).push_back(t);
+      if (fn == "fid_eq") return std::to_string(eq.size()) + " of " + std::to_string(pts.size());
+      if (fn == "fid_eq_at") return eq.empty() ? "no point" : points_text(b, eq);
+      if (fn == "fid_nd_at") return nd.empty() ? "no point" : points_text(b, nd);
+      std::string s = std::to_string(up.size() + down.size());
+      std::vector<std::string> parts;
+      if (!up.empty()) parts.push_back("full higher at " + points_text(b, up));
+      if (!down.empty()) parts.push_back("full lower at " + points_text(b, down));
+      return parts.empty() ? s : s + " (" + join(parts, "; ") + ")";
+    }
+    if (fn == "fid_lean") {  // fid_lean B eta|r: the size where every method leans one way the most
+      need(2);
+      Batch& b = R.batch(w[1]);
+      const std::string m = w[2] == "r" ? "resources_collected" : measure(w[2]);
+      long long best_size = -1;
+      double best = 0, best_lo = 0, best_hi = 0;
+      for (long long s : b.sizes) {
+        double lo = 1e300, hi = -1e300;
+        for (const auto& meth : b.methods) {
+          const double r = measure_mean(R.point(b, meth, s, "full"), m) / measure_mean(R.point(b, meth, s, "planar"), m);
+          lo = std::min(lo, r), hi = std::max(hi, r);
+        }
+        if (lo < 1 && hi > 1) continue;  // the methods lean both ways
+        const double dev = std::max(std::fabs(1 - lo), std::fabs(1 - hi));
+        if (dev > best) best = dev, best_size = s, best_lo = lo, best_hi = hi;
+      }
+      if (best_size < 0) return "no size where every method leans the same way";
+      const bool lower = best_hi < 1;
+      const double a = std::fabs(1 - (lower ? best_hi : best_lo)), z = std::fabs(1 - (lower ? best_lo : best_hi));
+      const std::string by = fixed(100 * a, 0) == fixed(100 * z, 0) ? pct(a) : fixed(100 * a, 0) + "-" + pct(z);
+      return "at " + std::to_string(best_size) + " robots, where the full model is " + (lower ? "lower" : "higher") + " on " +
+             (w[2] == "r" ? "r" : "η′") + " for every method, by " + by + " (full / planar " + fixed(best_lo, 2) + "-" +
+             fixed(best_hi, 2) + ")";
+    }
+    // ---- the starting-charge study (energy.initial_rule x energy.initial_battery)
+    auto smeasure = [&](const std::string& m) {
+      return m == "used" ? std::string("eta_used") : m == "charged" ? std::string("eta_charged") : measure(m);
+    };
+    if (fn == "sc_levels") {  // sc_levels B: "0.5-1.0"
+      need(1);
+      const auto v = extra_values(R.batch(w[1]), "energy.initial_battery");
+      return level_text(v.front()) + "-" + level_text(v.back());
+    }
+    if (fn == "sc_gain") {  // sc_gain B METHOD SIZE RULE LEVEL MEASURE
+      need(6);
+      return times(start_gain(R.batch(w[1]), w[2], to_ll(w[3]), w[4], w[5], smeasure(w[6])));
+    }
+    if (fn == "sc_mean") {  // sc_mean B METHOD SIZE RULE LEVEL MEASURE DIGITS
+      need(7);
+      return fixed(measure_mean(start_point(R.batch(w[1]), w[2], to_ll(w[3]), w[4], w[5]), smeasure(w[6])), int(to_ll(w[7])));
+    }
+    if (fn == "sc_range" || fn == "sc_level_spread" || fn == "sc_rule_spread") {  // B METHOD SIZES MEASURE
+      need(4);
+      Batch& b = R.batch(w[1]);
+      const auto rules = extra_values(b, "energy.initial_rule"), levels = extra_values(b, "energy.initial_battery");
+      double lo = 1e300, hi = -1e300, level_spread = 0, rule_spread = 0;
+      for (const auto& s : split_on(w[3], ',')) {
+        for (const auto& rule : rules) {
+          double a = 1e300, z = -1e300;
+          for (const auto& l : levels) {
+            const double g = start_gain(b, w[2], to_ll(s), rule, l, smeasure(w[4]));
+            lo = std::min(lo, g), hi = std::max(hi, g), a = std::min(a, g), z = std::max(z, g);
+          }
+          level_spread = std::max(level_spread, z - a);
+        }
+        for (const auto& l : levels) {
+          double a = 1e300, z = -1e300;
+          for (const auto& rule : rules) {
+            const double g = start_gain(b, w[2], to_ll(s), rule, l, smeasure(w[4]));
+            a = std::min(a, g), z = std::max(z, g);
+          }
+          rule_spread = std::max(rule_spread, z - a);
+        }
+      }
+      if (fn == "sc_range") return range_text(lo, hi);
+      return fixed(fn == "sc_level_spread" ? level_spread : rule_spread, 2);
+    }
+    if (fn == "sc_rule") {  // sc_rule B METHOD SIZE MEASURE: what the spec's rule (own) does against same, per level
+      need(4);
+      Batch& b = R.batch(w[1]);
+      auto levels = extra_values(b, "energy.initial_battery");
+      std::reverse(levels.begin(), levels.end());
+      std::vector<std::string> raises, lowers, keeps;
+      for (const auto& l : levels) {
+        const double own = start_gain(b, w[2], to_ll(w[3]), "own", l, smeasure(w[4]));
+        const double same = start_gain(b, w[2], to_ll(w[3]), "same", l, smeasure(w[4]));
+        const std::string t = level_text(l) + " (" + times(own) + " against " + times(same) + ")";
+        (fixed(own, 2) == fixed(same, 2) ? keeps : own > same ? raises : lowers).push_back(t);
+      }
+      std::vector<std::string> parts;
+      if (!raises.empty()) parts.push_back("raises it at level " + and_list(raises));
+      if (!lowers.empty()) parts.push_back("lowers it at " + std::string(raises.empty() ? "level " : "") + and_list(lowers));
+      if (!keeps.empty()) parts.push_back("leaves it at " + and_list(keeps));
+      return and_list(parts, " but ");
     }
     if (fn == "copies") {  // copies A VALUE B: runs of A at swarm.fidelity=VALUE identical to B's
       need(3);
