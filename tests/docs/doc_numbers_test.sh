@@ -38,6 +38,24 @@ cmp -s "$ROOT/README.md" "$T/r/README.md" && fail "the README edit changed nothi
 expect_fail --check "a changed number and an edited verdict" \
   "docs/reproduction.md:.*differs from what the committed results give" "README.md:.*differs from what the committed results give"
 
+# the starting-charge study's per-level pair edited in the README (the own-vs-same reading)
+copy
+perl -0pi -e 's/(\*\*The starting charge\.\*\*[^\n]*?)1\.40x against 1\.16x/${1}1.40x against 1.61x/' "$T/r/README.md"
+cmp -s "$ROOT/README.md" "$T/r/README.md" && fail "the starting-charge edit changed nothing"
+expect_fail --check "an edited starting-charge gain" "README.md:.*differs from what the committed results give" "generated:.*1.40x against 1.16x"
+
+# a fidelity margin the batch does not declare is refused, not computed (the typed margin is checked)
+copy
+perl -0pi -e 's/\{fid_eq fidelity_fresh eta 10\}/{fid_eq fidelity_fresh eta 7}/' "$T/r/README.md"
+cmp -s "$ROOT/README.md" "$T/r/README.md" && fail "the margin edit changed nothing"
+set +e
+"$DOCGEN" "$T/r" 2>"$T/err"
+rc=$?
+set -e
+[ "$rc" = 2 ] || { cat "$T/err" >&2; fail "an undeclared margin: exit $rc, expected 2"; }
+grep -q "README.md:.*fidelity_fresh.yaml declares no relative equivalence on eta_prime" "$T/err" || { cat "$T/err" >&2; fail "an undeclared margin: wrong message"; }
+echo "ok: an undeclared fidelity margin"
+
 # a number typed outside any region: --check and --lint both refuse it
 copy
 "$DOCGEN" "$T/r" --lint || fail "the unchanged docs fail the digit check"
