@@ -319,6 +319,9 @@ double objective_callback(unsigned n, const double* x, double* grad, void* data)
   (void)n;
   (void)grad;  // derivative-free algorithms only
   auto* s = static_cast<Search*>(data);
+  // after a failure NLopt may still ask for the rest of its round (DIRECT evaluates several
+  // points before it looks at the stop): run none of them, keep the first error
+  if (s->error || s->stopped) return -HUGE_VAL;
   try {
     return s->evaluate(x);
   } catch (const Stopped& st) {

@@ -46,7 +46,9 @@ TEST(Schema, EveryShippedConfigValidatesAndBadOnesDoNot) {
   std::vector<std::string> args;
   for (const char* dir : {"configs", "tests/app/sensitivity_ci"})
     for (const auto& e : fs::recursive_directory_iterator(kSrc + "/" + dir))
-      if (e.path().extension() == ".yaml") args.push_back("good:" + e.path().string());
+      // tune files (configs/tune, docs/tune.md) are a kind of their own, not in the schema
+      if (e.path().extension() == ".yaml" && e.path().parent_path().filename() != "tune")
+        args.push_back("good:" + e.path().string());
   ASSERT_GT(args.size(), 20u);
   // what the loader accepts that a strict schema could refuse by mistake
   const std::map<std::string, std::string> good = {
@@ -215,6 +217,10 @@ class Folders : public ::testing::Test {
     dir_ = new TempDir;
     write_file(*dir_ / "base.yaml", "swarm: {size: 4}\nstop: {time_limit_s: 10}\noutput: {trajectory: true}\n");
     write_file(*dir_ / "b.yaml", "base: base.yaml\nsweep: {method: [baseline, null]}\n");
+    write_file(*dir_ / "tune.yaml",
+               "base: base.yaml\nobjective: {measure: resources_collected, statistic: mean, method: baseline, swarm_size: 4}\n"
+               "search:\n  baseline.retreat_below: {range: [0.1, 0.5], start: 0.3}\n"
+               "search_seeds: 1\nvalidation_seeds: {first: 100, count: 2}\nmax_evaluations: 2\n");
     ASSERT_EQ(run_battswarm({"batch", "b.yaml", "-o", "b", "-j", "2"}, dir_->path()).exit_code, 0);
     for (const char* k : {"0", "1"})
       ASSERT_EQ(run_battswarm({"batch", "b.yaml", "-o", std::string("s/shard-") + k, "--shard", std::string(k) + "/2", "-j", "1"},
@@ -254,6 +260,8 @@ std::map<std::string, std::vector<Call>> calls() {
                   {{"render", "b/runs/" + run_id, "-o", "t/v2.mp4", "width=64", "height=64", "to=2"}, 1, true}}},
       {"view", {{{"view", "b/runs/" + run_id, "-o", "t/v.html"}, 0}, {{"view", "nope"}, 2},
                 {{"view", "b/runs/" + run_id, "-o", "t/v2.html"}, 1, true}}},
+      {"tune", {{{"tune", "tune.yaml", "-o", "t/tu", "-j", "1"}, 0}, {{"tune", "nope.yaml"}, 2},
+                {{"tune", "tune.yaml", "-o", "t/tu2", "-j", "1"}, 1, false, {"/usr/bin/env", "BATTSWARM_WORKER=/bin/false"}}}},
       {"completion", {{{"completion", "bash"}, 0}, {{"completion"}, 2}, {{"completion", "bash"}, 1, true}}},
   };
 }

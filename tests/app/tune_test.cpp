@@ -132,7 +132,7 @@ TEST(TuneHelp, NamesItsFlagsAndExitCodes) {
   const Result h = run_battswarm({"tune", "--help"});
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_EQ(h.output.rfind("usage: battswarm tune ", 0), 0u) << h.output;
-  for (const char* f : {"-j, --jobs N", "-o, --out DIR", "--reuse DIR...", "Exit: 0", "130/143/129"})
+  for (const char* f : {"-j, --jobs N", "-o, --out DIR", "--reuse DIR...", "Exit codes:\n  0    done", "130  stopped by SIGINT"})
     EXPECT_NE(h.output.find(f), std::string::npos) << f;
   const Result none = run_battswarm({"tune"});
   EXPECT_EQ(none.exit_code, 2);

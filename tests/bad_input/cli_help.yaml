@@ -51,7 +51,7 @@ cases:
     regex: "^battswarm view: no run folder given \\(usage: battswarm view RUN_DIR"
   - name: unknown_verb_names_it
     run: [rnu, base.yaml]
-    message: "battswarm rnu: unknown verb (expected one of run, check, show, batch, merge, slurm, plot, report, render, view, completion; battswarm --help); did you mean run?"
+    message: "battswarm rnu: unknown verb (expected one of run, check, show, batch, merge, slurm, plot, report, render, tune, view, completion; battswarm --help); did you mean run?"
   - name: unknown_verb_to_help
     run: [help, completoin]
     regex: "^battswarm help: unknown verb 'completoin' \\(expected one of .*completion\\); did you mean completion\\?\n"
