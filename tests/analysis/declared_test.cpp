@@ -242,9 +242,10 @@ TEST(PaperClaims, PublishedVerdictsOnCommittedRuns) {
       EvalOptions o;
       o.measure = measure;
       for (const Judgement& j : evaluate(paper_claims_declaration(), batch, groups, o)) {
+        // an equal-work line ends with its stability since the reports were regenerated with it
         const std::string line = measure.empty()
                                      ? "**Claim " + std::to_string(j.claim) + "**: " + j.statement + ". **" + j.verdict + "**: " + j.reason + ".\n"
-                                     : "- **Claim " + std::to_string(j.claim) + "**: **" + j.verdict + "**: " + j.reason + ".\n";
+                                     : "- **Claim " + std::to_string(j.claim) + "**: **" + j.verdict + "**: " + j.reason + " (stability ";
         EXPECT_NE(published.find(line), std::string::npos) << name << ": " << line;
         ++checked;
       }
