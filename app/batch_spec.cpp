@@ -277,6 +277,8 @@ void check_analysis(const YamlDoc& doc, const YAML::Node& node, const BatchSpec&
 }
 
 
+}  // namespace
+
 // `base: NAME` found through the search path (config_search_path); a missing one names every
 // place looked in, in one line.
 std::string find_base(const YamlDoc& doc, const YAML::Node& n) {
@@ -295,6 +297,8 @@ std::string find_base(const YamlDoc& doc, const YAML::Node& n) {
   config_fail(doc.pos(n), "base", "no such run config file (got \"" + path_text(name) + "\", looked in " + looked +
                                       "; BATTSWARM_CONFIG_PATH adds folders)");
 }
+
+namespace {
 
 // One `overrides:` entry of the file ("key=value"), applied with its place in the file.
 void apply_file_override(ConfigBuilder& b, const YamlDoc& doc, const YAML::Node& n, size_t i) {

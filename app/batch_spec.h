@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "app/slurm_options.h"
 #include "sim/config.h"
 
@@ -66,6 +68,9 @@ BatchSpec load_batch(const YamlDoc& doc, const std::vector<std::string>& overrid
 // (share/battswarm/configs beside the binary's bin/, else the source tree's configs/), then each
 // folder of BATTSWARM_CONFIG_PATH (colon-separated). An absolute NAME is used as it is.
 std::vector<std::string> config_search_path(const std::string& batch_path);
+// The file a `base: NAME` node names, found on config_search_path(doc's file); a missing one is a
+// ConfigError at the node naming every place looked in.
+std::string find_base(const YamlDoc& doc, const YAML::Node& n);
 
 // A batch with no file (`battswarm run CONFIG -m key=a,b ...`): the batch text that sweeps each
 // `key=a,b` (split at top-level commas) over the config as base, with plain `key=v` as overrides

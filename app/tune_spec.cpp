@@ -11,6 +11,7 @@
 #include <set>
 
 #include "analysis/data.h"
+#include "app/batch_spec.h"
 #include "sim/config_yaml.h"
 #include "sim/nearest_name.h"
 
@@ -224,13 +225,10 @@ TuneSpec load_tune(const std::string& path) {
     const YAML::Node& n = top["base"].value;
     if (!n.IsScalar() || n.Scalar().empty())
       config_fail(doc.pos(n), "base", "expected a run config file name (got " + describe_node(doc, n) + ")");
-    const fs::path base_path = fs::path(path).parent_path() / n.Scalar();
-    std::error_code ec;
-    if (!fs::is_regular_file(base_path, ec))
-      config_fail(doc.pos(n), "base", "no such run config file (got \"" + path_text(n.Scalar()) +
-                                          "\", expected a file next to the tune file: " + path_text(base_path.string()) + ")");
-    base.apply(YamlDoc::from_file(base_path.string()));
-    base.first_source = base_path.string();
+    // found as a batch finds its base: next to the file, then configs/, then BATTSWARM_CONFIG_PATH
+    const std::string base_path = find_base(doc, n);
+    base.apply(YamlDoc::from_file(base_path));
+    base.first_source = base_path;
   }
   if (top.count("run")) {
     const YAML::Node& n = top["run"].value;

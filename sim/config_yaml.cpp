@@ -25,6 +25,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "sim/formats.h"
 #include "sim/nearest_name.h"
 #include "sim/placement.h"
 #include "sim/plugin.h"
@@ -636,15 +637,7 @@ void config_fail(const SourcePos& pos, const std::string& key, const std::string
   throw ConfigError(message_text(msg + what, std::string::npos));
 }
 
-std::string format_double(double value) {
-  char buf[400];
-  // plain decimals where they are short enough to read, shortest round-trip digits always
-  const double mag = std::fabs(value);
-  const bool fixed = value == 0.0 || (mag >= 1e-4 && mag < 1e15);
-  const auto res = fixed ? std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed)
-                         : std::to_chars(buf, buf + sizeof buf, value);
-  return std::string(buf, res.ptr);
-}
+std::string format_double(double value) { return formats::number(value); }
 
 // ---- YamlDoc ----
 

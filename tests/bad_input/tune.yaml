@@ -92,3 +92,15 @@ cases:
     run: [tune, t.yaml, -o, busy]
     unchanged: [busy]
     message: "battswarm tune: busy: the folder is not empty and holds no tune; give a new or empty folder"
+  - name: missing_base_names_every_place
+    # a tune finds its base as a batch does: next to it, then configs/, then BATTSWARM_CONFIG_PATH
+    files:
+      t.yaml: "base: nope.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:1:7: base: no such run config file (got \"nope.yaml\", looked in ./nope.yaml, @SRC@/configs/nope.yaml; BATTSWARM_CONFIG_PATH adds folders)"
+  - name: base_from_configs
+    # configs/paper.yaml is found on the search path: the tune file is then checked further
+    files:
+      t.yaml: "base: paper.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\nmax_evals: 3\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:6:1: max_evals: unknown tune key"
