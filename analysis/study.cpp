@@ -120,7 +120,15 @@ BatchCost batch_cost(const std::string& dir) {
     c.ok += r.status == "ok";
     c.failed += r.status == "failed";
     c.missing += r.status == "missing";
-    if (r.status == "ok") c.robot_ticks += r.values.at("ticks") * double(r.swarm_size);
+    if (r.status != "ok") continue;
+    // a run copied from another folder (batch --reuse) cost nothing here: its provenance says so
+    const fs::path run_prov = fs::path(dir) / "runs" / r.run_id / "provenance.json";
+    std::error_code ec;
+    if (fs::is_regular_file(run_prov, ec) &&
+        read_text_bounded(run_prov.string(), kMaxProvenanceBytes).find("\"reused_from\"") != std::string::npos)
+      ++c.copied;
+    else
+      c.robot_ticks += r.values.at("ticks") * double(r.swarm_size);
   }
   const fs::path prov = fs::path(dir) / "provenance.json";
   if (fs::exists(prov)) {
@@ -179,7 +187,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
     // links from the study file to the folder's files
     const std::string link = fs::relative(fs::absolute(dir), fs::absolute(out_dir)).string();
     const BatchCost c = batch_cost(dir);
-    total.runs += c.runs, total.ok += c.ok, total.failed += c.failed, total.missing += c.missing;
+    total.runs += c.runs, total.ok += c.ok, total.failed += c.failed, total.missing += c.missing, total.copied += c.copied;
     total.robot_ticks += c.robot_ticks;
     std::string note;
     if (c.merged) note = "merged from shards: provenance.json times the merge only";
@@ -272,8 +280,10 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
   }
   md << "## Cost\n\n";
   md << "- runs: " << total.runs << " (" << total.ok << " ok, " << total.failed << " failed, " << total.missing
-     << " missing)\n";
-  md << "- robot-ticks (ticks x swarm size, over the ok runs): " << sci(total.robot_ticks) << "\n";
+     << " missing)" << (total.copied > 0 ? "; " + std::to_string(total.copied) + " of the ok runs were copied from "
+                                            "earlier folders (--reuse), not simulated"
+                                          : std::string()) << "\n";
+  md << "- robot-ticks (ticks x swarm size, over the ok runs simulated here): " << sci(total.robot_ticks) << "\n";
   if (wall_known) {
     md << "- wall time (provenance.json start to end, summed over the folders; jobs.log's invocations for a "
           "resumed one): "

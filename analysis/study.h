@@ -15,7 +15,8 @@ std::vector<std::string> study_folders(const std::string& dir);
 // A batch's cost as its files record it.
 struct BatchCost {
   int runs = 0, ok = 0, failed = 0, missing = 0;
-  double robot_ticks = 0;  // sum over ok runs of ticks x swarm_size
+  int copied = 0;          // ok runs copied in with --reuse (provenance.json names reused_from)
+  double robot_ticks = 0;  // sum over the ok runs simulated here (not copied) of ticks x swarm_size
   double wall_s = -1;      // provenance.json ended_at - started_at; -1 when not recorded
   double logged_s = -1;    // jobs.log: the sum of each batch start .. batch end; -1 without one
   int invocations = 0;     // "batch start" lines in jobs.log (more than 1: resumed)

@@ -52,6 +52,10 @@ TEST(Study, GainsClaimsReachAndCost) {
                                        "2026-12-15T10:40:00Z batch end: 60 ok, 0 failed\n"
                                        "2026-12-15T11:00:00Z batch start: 60 runs to do\n"
                                        "2026-12-15T11:05:30Z batch end: 120 ok, 0 failed\n");
+  // one run of p was copied in by --reuse: it counts as a run, not as simulated work
+  const std::string copied = load_batch(p).runs.front().run_id;
+  fs::create_directories(p + "/runs/" + copied);
+  testing::write_file(p + "/runs/" + copied + "/provenance.json", "{\n  \"reused_from\": \"elsewhere\",\n  \"seed\": 0\n}\n");
   EXPECT_EQ(study_folders(parent), (std::vector<std::string>{p, d}));  // sorted by name
   int steps = 0, last_total = 0;
   const std::string out = write_study_report(study_folders(parent), parent + "/study.md", [&](int done, int total) {
@@ -68,12 +72,13 @@ TEST(Study, GainsClaimsReachAndCost) {
   for (const auto& dir : {p, d})
     for (const auto& r : load_batch(dir).runs) {
       ++runs;
-      ticks += r.values.at("ticks") * double(r.swarm_size);
+      if (r.run_id != copied || dir != p) ticks += r.values.at("ticks") * double(r.swarm_size);
     }
   EXPECT_NE(md.find("- runs: " + std::to_string(runs) + " (" + std::to_string(runs) + " ok"), std::string::npos) << md;
+  EXPECT_NE(md.find("; 1 of the ok runs were copied from earlier folders (--reuse), not simulated\n"), std::string::npos) << md;
   char want[64];
   std::snprintf(want, sizeof want, "%.3g", ticks);
-  EXPECT_NE(md.find(std::string("robot-ticks (ticks x swarm size, over the ok runs): ") + want), std::string::npos);
+  EXPECT_NE(md.find(std::string("robot-ticks (ticks x swarm size, over the ok runs simulated here): ") + want), std::string::npos) << md;
   // wall time: 1200 s, plus the resumed folder's two invocations from jobs.log (600 + 330 s)
   EXPECT_NE(md.find("summed over the folders; jobs.log's invocations for a resumed one): 2130 s"), std::string::npos) << md;
   EXPECT_NE(md.find("resumed: 2 invocations, jobs.log totals 930 s"), std::string::npos);
