@@ -61,6 +61,7 @@ publish_batch paper_fig2 fig2
 publish_batch paper_fig1_full fig1
 publish_batch paper_fig2_full fig2
 publish_batch fidelity_fig1 fig1_fidelity
+publish_batch fidelity_fresh fig1_fidelity
 if [ -f "$S/study.md" ]; then
   mkdir -p "$R/sensitivity"
   # the study's folder as the repository names it, never an absolute path of the machine it ran on
