@@ -206,6 +206,7 @@ class Runner {
     sigaddset(&stops, SIGINT);
     sigaddset(&stops, SIGTERM);
     sigaddset(&stops, SIGHUP);
+    sigaddset(&stops, SIGUSR1);
     ::sigprocmask(SIG_BLOCK, &stops, &old);
     const pid_t pid = ::fork();
     if (pid == 0) {
@@ -493,6 +494,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
   // SIGINT, SIGTERM: stop the workers, keep what finished, remove the rest, say how to resume
   // (from here on, so that a signal while the folder is prepared ends as cleanly)
   install_stop_handlers();
+  install_time_limit_handler();
   resume_verb = o.verb;
   BatchSpec spec;
   try {

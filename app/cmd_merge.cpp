@@ -211,7 +211,8 @@ bool stopped_at_time_limit(const fs::path& log) {
   if (size <= 0) return false;
   in.seekg(std::max<std::streamoff>(0, size - 65536));
   std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return tail.find("DUE TO TIME LIMIT") != std::string::npos;
+  // slurmstepd's line for a task killed at its limit, or the batch's for Slurm's warning before it
+  return tail.find("DUE TO TIME LIMIT") != std::string::npos || tail.find("stopped by SIGUSR1") != std::string::npos;
 }
 
 // Lists the shards whose runs are not all done, each with its resubmit command; without a

@@ -83,7 +83,8 @@ const Verb kVerbs[] = {
      "Ctrl-C or SIGTERM stops the workers, removes their temporary files and prints what was done\n"
      "and the command that resumes; a second Ctrl-C stops at once. A closed output pipe stops nothing.",
      "0 all ok\n1 some runs failed (runs/<id>.failed) or the batch could not go on (a full disk, a busy folder)\n"
-     "2 bad input\n" STOPPED(" (finished runs kept; the command that resumes is printed)")},
+     "2 bad input\n" STOPPED(" (finished runs kept; the command that resumes is printed)")
+     "\n138 stopped by SIGUSR1, the Slurm script's warning before its time limit (finished runs kept)"},
     {"merge", battswarm::cmd_merge, "merge [-o OUT] DIR...                    combine shard folders",
      "Combines the shard folders of one batch into one batch folder, with the runs.csv an unsharded\n"
      "batch would have written.\n"
@@ -107,7 +108,7 @@ const Verb kVerbs[] = {
      "  --setup \"LINE\"           a shell line run before battswarm, e.g. \"module load ode\" (repeatable)\n"
      "  --max-running N   at most N tasks at once (--array=0-K%N)\n"
      "  --requeue         let Slurm requeue a task (its shard resumes; logs are appended)\n"
-     "  --signal-grace S  SIGTERM each task S s before its limit, so it stops cleanly (default 120; 0: off)\n"
+     "  --signal-grace S  SIGUSR1 each task S s before its limit, so it stops cleanly (default 120; 0: off)\n"
      "  --no-merge-job    do not write merge.sbatch (merge, plot and report after the array)\n"
      "  --inside-allocation  run now, inside salloc or an sbatch job: one srun step per task of the\n"
      "                    allocation (SLURM_NTASKS), each a shard, then the merge into DIR\n"

@@ -88,7 +88,7 @@ const std::vector<SlurmKey>& slurm_keys() {
       {"time", K::Text, 0, 0, "the tasks' time limit, e.g. 90, 2:00:00 or 1-12:00:00 (default: estimated)"},
       {"max_running", K::Count, 1, 1000000, "at most this many tasks at once (--array=0-K%N)"},
       {"requeue", K::Flag, 0, 0, "#SBATCH --requeue: Slurm may requeue a task; its shard resumes"},
-      {"signal_grace_s", K::Count, 0, 86400, "s, SIGTERM each task this long before its limit (0: none)"},
+      {"signal_grace_s", K::Count, 0, 86400, "s, SIGUSR1 each task this long before its limit (0: none)"},
       {"merge_job", K::Flag, 0, 0, "write merge.sbatch, run after the array with --dependency=afterany"}};
   return keys;
 }

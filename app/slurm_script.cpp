@@ -257,9 +257,10 @@ void cluster_directives(ScriptText& t, const SlurmOptions& o) {
   if (!o.constraint.empty()) t.sbatch(Lit("--constraint"), sbatch_value(o.constraint, "slurm.constraint", Lit("&|[]*!")));
   if (!o.gres.empty()) t.sbatch(Lit("--gres"), sbatch_value(o.gres, "slurm.gres"));
   if (o.requeue) t.sbatch_extra(sbatch_option("requeue", "--requeue"), nullptr);
-  // SIGTERM to the batch (B:) this long before the limit: `battswarm batch` stops its workers,
-  // keeps every finished run and leaves the shard to resume
-  if (o.signal_grace_s > 0) t.sbatch(Lit("--signal"), Lit("B:TERM@"), sbatch_value(o.signal_grace_s));
+  // SIGUSR1 to the batch (B:) this long before the limit: `battswarm batch` stops its workers,
+  // keeps every finished run and leaves the shard to resume; USR1, not TERM, so that merge can
+  // tell a task stopped for time (it advises a longer --time) from one cancelled by hand
+  if (o.signal_grace_s > 0) t.sbatch(Lit("--signal"), Lit("B:USR1@"), sbatch_value(o.signal_grace_s));
   for (const std::string& d : o.extra) extra_directive(t, d);
 }
 

@@ -18,6 +18,7 @@ extern "C" void on_stop_signal(int sig) {
     sigaction(SIGINT, &dfl, nullptr);
     sigaction(SIGTERM, &dfl, nullptr);
     sigaction(SIGHUP, &dfl, nullptr);
+    sigaction(SIGUSR1, &dfl, nullptr);
   }
 }
 
@@ -45,6 +46,8 @@ void install_stop_handlers() {
   sigaction(SIGPIPE, &ign, nullptr);
 }
 
+void install_time_limit_handler() { install(SIGUSR1); }
+
 void reset_stop_signals_for_worker() {
   g_first = 0;
   g_count = 0;
@@ -52,6 +55,7 @@ void reset_stop_signals_for_worker() {
   sa.sa_handler = SIG_IGN;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGHUP, &sa, nullptr);  // a hangup reaches the whole group too
+  sigaction(SIGUSR1, &sa, nullptr);  // the batch's time-limit warning, never a worker's
   sa.sa_handler = SIG_DFL;
   sigaction(SIGTERM, &sa, nullptr);
 }
@@ -64,6 +68,7 @@ const char* signal_name(int sig) {
     case SIGINT: return "SIGINT";
     case SIGTERM: return "SIGTERM";
     case SIGHUP: return "SIGHUP";
+    case SIGUSR1: return "SIGUSR1";
     default: return "a signal";
   }
 }

@@ -10,6 +10,9 @@ namespace battswarm {
 // Installs the handlers (again after a fork is harmless), and ignores SIGPIPE: a closed output
 // pipe makes writes fail rather than end the process before it cleans up.
 void install_stop_handlers();
+// A batch also stops on SIGUSR1, which its Slurm script asks for shortly before the time limit
+// (--signal=B:USR1@grace): a stop that merge can tell from a user's scancel (SIGTERM).
+void install_time_limit_handler();
 // In a batch's forked worker, before it runs: SIGINT and SIGHUP ignored (a Ctrl-C or a hangup
 // reaches the whole process group, and the batch decides), SIGTERM default until the run installs its handler,
 // and no signal counted yet.

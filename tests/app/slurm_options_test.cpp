@@ -52,7 +52,7 @@ TEST_F(SlurmOptionsTest, SectionAndFlagsAreWrittenIntoTheScriptSoEveryResubmitKe
        {"#SBATCH --array=0-1%2\n", "#SBATCH --partition=long\n", "#SBATCH --account=proj-42\n", "#SBATCH --qos=high\n",
         "#SBATCH --mem=2G\n", "#SBATCH --constraint=intel&avx2\n", "#SBATCH --mail-user=ada@uni.example\n",
         "#SBATCH --mail-type=END,FAIL\n", "#SBATCH --requeue\n", "#SBATCH --open-mode=append\n",
-        "#SBATCH --signal=B:TERM@120\n", "#SBATCH --exclusive\n", "#SBATCH --nodes=1\n", "#SBATCH --gres=gpu:1\n"})
+        "#SBATCH --signal=B:USR1@120\n", "#SBATCH --exclusive\n", "#SBATCH --nodes=1\n", "#SBATCH --gres=gpu:1\n"})
     EXPECT_TRUE(has(script, line)) << line << "\n" << script;
   EXPECT_FALSE(has(script, "--partition=short")) << script;  // the flag wins over the section
   // a resubmit names only the task: every directive comes from the script

@@ -318,6 +318,27 @@ done
 same_as_local "$T/recover"
 log "after resubmission the merge equals the local batch"
 
+STEP="stopping a task at its time limit"
+# task 2 sleeps past its 2-minute limit: Slurm's warning 30 s before it (--signal=B:USR1@30; Slurm
+# may send it up to a minute early) stops its batch cleanly, and merge, seeing the batch's
+# "stopped by SIGUSR1", gives its resubmit line twice the limit
+printf '#!/bin/sh\n[ "${SLURM_ARRAY_TASK_ID:-}" = 2 ] && sleep 600\nexec "%s" "$@"\n' "$BIN" > "$T/late.sh"
+chmod +x "$T/late.sh"
+(cd "$BATCH" && "$BIN" slurm live.yaml --array 4 -j 1 --time 2 --signal-grace 30 --no-merge-job -o ../late) > "$T/slurm.txt" ||
+  fail "battswarm slurm failed"
+SLURM_TXT=$(cat "$T/slurm.txt")
+grep -q "^#SBATCH --signal=B:USR1@30$" "$T/late/slurm.sbatch" || fail "no --signal=B:USR1@30 in $T/late/slurm.sbatch"
+JOB=$(BATTSWARM_WORKER="$T/late.sh" submit "$(printed "$SLURM_TXT" submit:)")
+WAIT_S=$((WAIT_S + 180)) wait_for "job $JOB to end" job_ended "$JOB"  # up to its 2-minute limit
+grep -q "stopped by SIGUSR1" "$T/late/slurm-${JOB}_2.out" || fail "task 2's batch did not stop on SIGUSR1: $(cat "$T/late/slurm-${JOB}_2.out")"
+code=0
+(cd "$T/elsewhere" && eval "$(printed "$SLURM_TXT" then:)") 2> "$T/merge.txt" || code=$?
+REPORT=$(cat "$T/merge.txt")
+[ "$code" -eq 1 ] || fail "merge with a timed-out shard exited $code, expected 1: $REPORT"
+grep -q "^shard 2: stopped at its time limit" <<< "$REPORT" || fail "shard 2 not named as stopped at its limit: $REPORT"
+grep -q "^  resubmit: sbatch --array=2 --time=0:04:00 " <<< "$REPORT" || fail "no resubmit line with twice the limit: $REPORT"
+log "a task stopped by Slurm's warning before its limit: merge resubmits it with --time=0:04:00"
+
 STEP="merging while tasks are still in the queue"
 # every run sleeps first: two tasks run (2 CPUs), the others pend; merge must not advise
 # resubmitting a running one, since a second copy would fight the first for its shard
@@ -351,7 +372,7 @@ ALLOC_JOB=$(sed -n 's/^Submitted batch job \([0-9]*\)$/\1/p' <<< "$ALLOC_OUT")
 alloc_ended() { grep -qE "JobState=(COMPLETED|FAILED|CANCELLED|TIMEOUT)" <<< "$(scontrol show job "$ALLOC_JOB" -o 2> /dev/null || true)"; }
 wait_for "allocation job $ALLOC_JOB to end" alloc_ended
 grep -q "JobState=COMPLETED" <<< "$(scontrol show job "$ALLOC_JOB" -o)" || fail "allocation job failed: $(cat "$T/alloc.out")"
-grep -q "12 runs in 2 srun steps of 1 CPUs in job $ALLOC_JOB" "$T/alloc.out" || fail "no 2-step line: $(cat "$T/alloc.out")"
+grep -q "12 runs in 2 srun steps of 1 CPU in job $ALLOC_JOB" "$T/alloc.out" || fail "no 2-step line: $(cat "$T/alloc.out")"
 same_as_local "$T/alloc"
 log "inside one allocation: 2 srun steps, merged equal to the local batch"
 
