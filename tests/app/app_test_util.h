@@ -24,6 +24,21 @@ namespace battswarm::testing {
 
 namespace fs = std::filesystem;
 
+// A CSV file's rows as cells, split at every comma (the outputs tested have no quoted commas);
+// a trailing comma is an empty last cell.
+inline std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream ss(text);
+  for (std::string line; std::getline(ss, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 // A fresh folder under the system temp dir, removed at the end of the test.
 class TempDir {
  public:
