@@ -3,4 +3,5 @@ add_test(NAME DocNumbers.CommittedDocsMatchResults COMMAND docgen ${PROJECT_SOUR
 # and the check fails on a changed number or a hand-typed one
 add_test(NAME DocNumbers.CheckCatchesHandEdits
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_numbers_test.sh $<TARGET_FILE:docgen> ${PROJECT_SOURCE_DIR})
-set_tests_properties(DocNumbers.CommittedDocsMatchResults DocNumbers.CheckCatchesHandEdits PROPERTIES TIMEOUT 600)
+# each reads every committed batch several times: minutes under ASan+UBSan
+set_tests_properties(DocNumbers.CommittedDocsMatchResults DocNumbers.CheckCatchesHandEdits PROPERTIES TIMEOUT 1800)
