@@ -282,6 +282,8 @@ void check_analysis(const YamlDoc& doc, const YAML::Node& node, const BatchSpec&
 // `base: NAME` found through the search path (config_search_path); a missing one names every
 // place looked in, in one line.
 std::string find_base(const YamlDoc& doc, const YAML::Node& n) {
+  if (!n.IsScalar() || n.Scalar().empty())
+    config_fail(doc.pos(n), "base", "expected a run config file name (got " + describe_node(doc, n) + ")");
   const std::string name = n.Scalar();
   std::error_code ec;
   if (fs::path(name).is_absolute()) {
@@ -564,8 +566,6 @@ BatchSpec load_batch(const YamlDoc& doc, const std::vector<std::string>& overrid
   base.first_source = path;
   if (top.count("base")) {
     const YAML::Node& n = top["base"].value;
-    if (!n.IsScalar() || n.Scalar().empty())
-      config_fail(doc.pos(n), "base", "expected a run config file name (got " + describe_node(doc, n) + ")");
     const std::string base_path = find_base(doc, n);
     const YamlDoc base_doc = YamlDoc::from_file(base_path);
     base.apply(base_doc);

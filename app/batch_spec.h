@@ -68,7 +68,7 @@ BatchSpec load_batch(const YamlDoc& doc, const std::vector<std::string>& overrid
 // (share/battswarm/configs beside the binary's bin/, else the source tree's configs/), then each
 // folder of BATTSWARM_CONFIG_PATH (colon-separated). An absolute NAME is used as it is.
 std::vector<std::string> config_search_path(const std::string& batch_path);
-// The file a `base: NAME` node names, found on config_search_path(doc's file); a missing one is a
+// The file a `base: NAME` node names (a non-empty string, or a ConfigError), found on config_search_path(doc's file); a missing one is a
 // ConfigError at the node naming every place looked in.
 std::string find_base(const YamlDoc& doc, const YAML::Node& n);
 

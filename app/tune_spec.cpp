@@ -223,8 +223,6 @@ TuneSpec load_tune(const std::string& path) {
   base.first_source = path;
   if (top.count("base")) {
     const YAML::Node& n = top["base"].value;
-    if (!n.IsScalar() || n.Scalar().empty())
-      config_fail(doc.pos(n), "base", "expected a run config file name (got " + describe_node(doc, n) + ")");
     // found as a batch finds its base: next to the file, then configs/, then BATTSWARM_CONFIG_PATH
     const std::string base_path = find_base(doc, n);
     base.apply(YamlDoc::from_file(base_path));

@@ -104,3 +104,12 @@ cases:
       t.yaml: "base: paper.yaml\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\nmax_evals: 3\n"
     run: [tune, t.yaml]
     message: "t.yaml:6:1: max_evals: unknown tune key"
+  - name: base_not_a_string
+    files:
+      t.yaml: "base: [a.yaml]\nobjective: {measure: eta_prime, method: null, reference: baseline, swarm_size: 4}\nsearch: {adaptive.w1: [0, 1], adaptive.w2: [0, 1]}\nsearch_seeds: 2\nvalidation_seeds: [5]\n"
+    run: [tune, t.yaml]
+    message: "t.yaml:1:7: base: expected a run config file name (got a list)"
+  - name: batch_base_empty
+    files: {b.yaml: "base: ''\nsweep: {method: [null]}\n"}
+    run: [check, b.yaml]
+    message: "b.yaml:1:7: base: expected a run config file name (got "
