@@ -8,4 +8,6 @@ scripts/install-deps.sh
 # -O1 with assertions on: a third of -O3's compile time, and what ASan recommends
 BUILD_DIR=build-asan scripts/build.sh -DBATTSWARM_SANITIZE=ON -DBATTSWARM_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_RELEASE=-O1 "$@"
 cd build-asan
-ctest --output-on-failure -j "$(nproc)" --timeout 1800
+# -LE: the live Slurm test has its own step (scripts/test-slurm.sh); the doc-number checks (label
+# docs) read only committed files with docgen and take minutes here, so the normal stage runs them
+ctest --output-on-failure -j "$(nproc)" --timeout 1800 -LE 'slurm|docs'

@@ -3,5 +3,6 @@ add_test(NAME DocNumbers.CommittedDocsMatchResults COMMAND docgen ${PROJECT_SOUR
 # and the check fails on a changed number or a hand-typed one
 add_test(NAME DocNumbers.CheckCatchesHandEdits
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_numbers_test.sh $<TARGET_FILE:docgen> ${PROJECT_SOURCE_DIR})
-# each reads every committed batch several times: minutes under ASan+UBSan
-set_tests_properties(DocNumbers.CommittedDocsMatchResults DocNumbers.CheckCatchesHandEdits PROPERTIES TIMEOUT 1800)
+# each reads every committed batch several times: minutes under ASan+UBSan, where the sanitizer
+# stage leaves them out (label docs): docgen reads only committed files, and the normal stage runs them
+set_tests_properties(DocNumbers.CommittedDocsMatchResults DocNumbers.CheckCatchesHandEdits PROPERTIES TIMEOUT 1800 LABELS docs)
