@@ -27,6 +27,7 @@
 #include "app/folder_lock.h"
 #include "app/progress.h"
 #include "app/provenance.h"
+#include "app/run_cost.h"
 #include "app/stop_signals.h"
 #include "app/worker_wait.h"
 #include "sim/config_yaml.h"
@@ -555,6 +556,8 @@ int run_batch(const BatchOptions& o, const Args& args) {
     // another writer may have filled the folder before this one took the lock
     if (const std::string why = refusal(o.out); !why.empty()) throw UsageError(why);
     todo = prepare_folder(o, spec, mine, reuse, prov);
+    // the longest runs first, so that no long run starts last while the other workers idle
+    order_longest_first(todo);
   } catch (const SetupStopped&) {
     const int sig = stop_signal();
     std::fprintf(stderr,

@@ -8,25 +8,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "app/run_cost.h"
 #include "sim/message_text.h"
-#include "sim/model.h"
 
 namespace battswarm {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The speeds --time is derived from, per core, in one place. Planar: scripts/bench.sh measures
-// 0.8-1.05M robot-ticks/s on this 2-core machine (docs/method.md), rounded down to 600k for
-// slower cluster cores. Full: whole runs of the full-fidelity Fig. 1 batch went at 53k-208k
-// robot-ticks/s per worker (docs/method.md, "The 3D s-bot"; the slowest, 256 Null-informed robots
-// ending in a packed nest), rounded down to 40k. Both are at the default substeps; more substeps
-// cost proportionally more.
-constexpr double kPlanarRobotTicksPerS = 600'000;
-constexpr double kFullRobotTicksPerS = 40'000;
-// Video: rendered and H.264-encoded pixels per s (41 frames/s at 1280x720 measured, 38M px/s).
-constexpr double kVideoPixelsPerS = 30e6;
-constexpr double kRunOverheadS = 1.0;   // s per run: the worker's start, writing its CSVs
 constexpr double kSafetyFactor = 2.0;   // for slower or shared cores; Slurm kills at the limit
 constexpr double kTaskStartS = 60.0;    // s per task: the binary loading from a shared filesystem
 
@@ -34,21 +23,6 @@ constexpr double kTaskStartS = 60.0;    // s per task: the binary loading from a
 constexpr char kShardArg[] = "--shard \"${SLURM_ARRAY_TASK_ID}/";
 
 }  // namespace
-
-double worst_case_run_seconds(const RunConfig& config) {
-  const Model m = make_model(config);
-  const PhysicsConfig defaults;
-  const bool planar = m.fidelity == Fidelity::Planar;
-  const double default_substeps = planar ? defaults.substeps : defaults.full_substeps;
-  const double rate = (planar ? kPlanarRobotTicksPerS : kFullRobotTicksPerS) *
-                      std::min(1.0, default_substeps / std::max(1, m.substeps));
-  double s = static_cast<double>(m.time_limit_ticks) * m.robots / rate + kRunOverheadS;
-  if (config.render.video) {
-    const double frames = std::ceil(config.stop.time_limit_s / config.render.stride_s);
-    s += frames * config.render.width * config.render.height / kVideoPixelsPerS;
-  }
-  return s;
-}
 
 double worst_case_task_seconds(const BatchSpec& spec, int tasks, int cpus) {
   std::vector<double> sum(tasks, 0.0), longest(tasks, 0.0);

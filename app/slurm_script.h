@@ -19,14 +19,11 @@
 #include <vector>
 
 #include "app/batch_spec.h"
+#include "app/run_cost.h"
 #include "app/slurm_options.h"
 #include "sim/config.h"
 
 namespace battswarm {
-
-// s of one core, worst case: the run goes to its time limit (ticks x robots at its fidelity's
-// robot-ticks/s), plus its video frames and a fixed per-run overhead.
-double worst_case_run_seconds(const RunConfig& config);
 
 // s: the longest array task when task K runs the runs with index % tasks == K on `cpus` workers
 // (Graham's bound: a task's run seconds / cpus + its longest run).

@@ -56,6 +56,32 @@ TEST_F(BatchRun, SameBytesWithOneAndTwoWorkers) {
   EXPECT_EQ(read_file(dir / "j1/runs.csv"), runs);
 }
 
+TEST_F(BatchRun, TheLongestRunsStartFirstAndRunsCsvKeepsTheManifestOrder) {
+  // with 60 s at 16 robots against 10 s at 2, the worst-case costs differ 48-fold
+  write_file(dir / "mixed.yaml",
+             "base: base.yaml\nsweep:\n  zip:\n    swarm.size: [2, 16]\n    stop.time_limit_s: [10, 60]\n  method: [baseline]\n"
+             "seeds: 2\n");
+  const Result r = run_battswarm({"batch", "mixed.yaml", "-j", "1", "-o", "m"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<std::string> started;
+  std::istringstream log(read_file(dir / "m/jobs.log"));
+  for (std::string line; std::getline(log, line);)
+    if (const size_t at = line.find(" start "); at != std::string::npos) started.push_back(line.substr(at + 7, line.find(" pid=") - at - 7));
+  ASSERT_EQ(started.size(), 4u) << read_file(dir / "m/jobs.log");
+  // the two 16-robot runs first, each pair in manifest (seed) order
+  EXPECT_EQ(started[0], "swarm.size=16,stop.time_limit_s=60,method=baseline,seed=0");
+  EXPECT_EQ(started[1], "swarm.size=16,stop.time_limit_s=60,method=baseline,seed=1");
+  EXPECT_EQ(started[2], "swarm.size=2,stop.time_limit_s=10,method=baseline,seed=0");
+  EXPECT_EQ(started[3], "swarm.size=2,stop.time_limit_s=10,method=baseline,seed=1");
+  // runs.csv in the manifest's order, whatever order the runs ran in
+  const std::string runs = read_file(dir / "m/runs.csv");
+  const size_t small = runs.find("\"swarm.size=2,stop.time_limit_s=10,method=baseline,seed=0\""),
+               big = runs.find("\"swarm.size=16,stop.time_limit_s=60,method=baseline,seed=1\"");
+  ASSERT_NE(small, std::string::npos) << runs;
+  ASSERT_NE(big, std::string::npos) << runs;
+  EXPECT_LT(small, big) << runs;
+}
+
 TEST_F(BatchRun, KillNineThenResumeGivesTheSameBytes) {
   ASSERT_EQ(batch({"-j", "2", "-o", "clean"}).exit_code, 0);
   // start a one-worker batch, kill -9 it once some runs are done
