@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <unordered_map>
 
 namespace battswarm::analysis {
 
@@ -89,6 +90,17 @@ double quantile7(const std::vector<double>& sorted, double p) {
   return sorted[lo] + (h - double(lo)) * (sorted[lo + 1] - sorted[lo]);
 }
 
+namespace {
+// t(0.975, df) for the CI of a mean, df = n - 1: bisection costs ~60 incomplete-beta calls, and a
+// seed bootstrap describes every point again in each of its resamples with the same few n
+double t975(int df) {
+  thread_local std::unordered_map<int, double> cache;
+  const auto it = cache.find(df);
+  if (it != cache.end()) return it->second;
+  return cache[df] = t_quantile(0.975, double(df));
+}
+}  // namespace
+
 Stats describe(std::vector<double> v) {
   Stats s;
   s.n = int(v.size());
@@ -108,7 +120,7 @@ Stats describe(std::vector<double> v) {
   double ss = 0;
   for (double x : v) ss += (x - s.mean) * (x - s.mean);
   s.std = std::sqrt(ss / double(s.n - 1));
-  const double half = t_quantile(0.975, double(s.n - 1)) * s.std / std::sqrt(double(s.n));
+  const double half = t975(s.n - 1) * s.std / std::sqrt(double(s.n));
   s.ci_low = s.mean - half;
   s.ci_high = s.mean + half;
   return s;
