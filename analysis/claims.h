@@ -24,6 +24,8 @@ struct Claim {
   // comparisons (claims 1, 4) or sizes (claims 2, 3) that could not be made: the methods ran at
   // that size, but a side has no value of the measure (at equal work: no run reached the count)
   std::vector<std::string> untestable;
+  double stability = -1;  // share of seed resamples with the same verdict (-1: not computed)
+  int stability_resamples = 0;
 };
 
 // The four claims on `measure` (eta_prime; eta_prime_equal_work for the equal-work view), over
@@ -45,6 +47,9 @@ struct Claim {
 // A claim record from a judgement of a paper_claims entry.
 Claim claim_of(const Judgement& j);
 
-std::vector<Claim> evaluate_claims(const std::vector<Group>& groups, const std::string& measure = "eta_prime");
+// With `stability_resamples` > 0 each claim also gets its stability under the seed bootstrap
+// (analysis/declared.h `evaluate`).
+std::vector<Claim> evaluate_claims(const std::vector<Group>& groups, const std::string& measure = "eta_prime",
+                                   int stability_resamples = 0);
 
 }  // namespace battswarm::analysis

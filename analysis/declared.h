@@ -164,7 +164,8 @@ std::vector<Judgement> evaluate(const Declaration& d, const BatchData& batch, co
 // "0.97 of 200 (stable)" / "0.64 of 200: fragile" / "–"
 std::string stability_text(const Judgement& j);
 // flips in more than 1 resample in 5
-inline bool fragile(const Judgement& j) { return j.stability >= 0 && j.stability < 0.8; }
+inline bool fragile(double stability) { return stability >= 0 && stability < 0.8; }
+inline bool fragile(const Judgement& j) { return fragile(j.stability); }
 
 // The seed bootstrap: `resamples` draws of the batch's seeds with replacement (splitmix64 from
 // the fixed seed kStabilitySeed), each giving the groups made of the drawn seeds' runs (a seed

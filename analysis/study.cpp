@@ -75,10 +75,15 @@ std::string sci(double v) {
 
 const char* mark(Direction d) { return d == Direction::For ? " ▲" : (d == Direction::Against ? " ▼" : ""); }
 
+// "holds (9/3/0), stability 0.97" or "holds (2/2/0), fragile (0.64)"
 std::string verdict_cell(const Claim& c) {
   const Tally& t = c.counts;
-  return std::string(verdict_name(c.verdict)) + " (" + std::to_string(t.n_for) + "/" + std::to_string(t.n_none) + "/" +
-         std::to_string(t.n_against) + ")";
+  std::string cell = std::string(verdict_name(c.verdict)) + " (" + std::to_string(t.n_for) + "/" +
+                     std::to_string(t.n_none) + "/" + std::to_string(t.n_against) + ")";
+  if (c.stability < 0) return cell;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", c.stability);
+  return cell + (fragile(c.stability) ? ", fragile (" + std::string(buf) + ")" : ", stability " + std::string(buf));
 }
 
 struct Reach {
@@ -166,7 +171,11 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
   md << "One batch folder per factor. For each, every method's gain over the baseline (ratio of mean η′, 95% "
         "BCa bootstrap CI) at each level and swarm size, Welch's t-test Holm-corrected across the folder's "
         "gains: ▲ significantly above 1, ▼ significantly below, no mark not detectably different. The claims "
-        "are judged at each level as in a batch report (counts: for / no difference / against).\n\n";
+        "are judged at each level as in a batch report (counts: for / no difference / against), with the "
+        "verdict's stability: the share of "
+     << paper_claims_declaration().stability_resamples
+     << " seed resamples (the seeds drawn with replacement) that give the same verdict; under 0.8 it is "
+        "fragile.\n\n";
   std::vector<Reach> reaches;
   std::vector<std::vector<Gain>> all_gains;  // kept alive for `reaches`
   std::vector<std::vector<Group>> all_groups;
@@ -256,7 +265,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
       std::vector<Group> sub;
       for (const auto& g : groups)
         if (f.level_index(g.key.extra) == int(l)) sub.push_back(g);
-      per_level.push_back(evaluate_claims(sub));
+      per_level.push_back(evaluate_claims(sub, "eta_prime", paper_claims_declaration().stability_resamples));
     }
     for (size_t k = 0; k < 4; ++k) {
       factors_md << "| " << k + 1 << " |";

@@ -2,8 +2,8 @@
 # Copies the committed results out of the batch folders that made them (README "Results",
 # docs/reproduction.md): for each paper batch its runs.csv, its per-point table (the figure's CSV),
 # its report and its figure (PNG and SVG, in media/); for the sensitivity study, each factor's
-# report and sensitivity figure and the study report, in the same layout as the study folder so
-# that their links hold. Folders that are absent are skipped with a note.
+# batch folder packed as docs/results/sensitivity/FACTOR/batch.tar.xz (runs.csv, manifest, configs,
+# provenance; scripts/study-from-results.sh). Folders that are absent are skipped with a note.
 # Then it regenerates the batch reports and the results docs from what docs/results/ now holds
 # (below, "--docs").
 #   scripts/publish-results.sh [OUT [STUDY]]   OUT: where main.sh paper / paper-full wrote (default
@@ -11,8 +11,9 @@
 #                                              out/sensitivity, as scripts/sensitivity.sh writes it)
 #   scripts/publish-results.sh --docs          only regenerate, from the committed docs/results/:
 #     each docs/results/NAME_report.md by `battswarm report` on a folder rebuilt from NAME_runs.csv
-#     and configs/NAME.yaml, then the generated regions of README.md, docs/reproduction.md and
-#     docs/analysis.md (tools/docgen; `ctest -R DocNumbers` checks them)
+#     and configs/NAME.yaml; the study's reports, figures and study.md from its archives; then
+#     the generated regions of README.md, docs/reproduction.md and docs/analysis.md (tools/docgen;
+#     `ctest -R DocNumbers` checks them)
 # BATTSWARM and DOCGEN name the binaries (default build/app/battswarm, build/tools/docgen).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -34,6 +35,18 @@ regenerate() {
     cp "$t/$name/report.md" "$R/${name}_report.md"
     echo "publish: docs/results/${name}_report.md regenerated from docs/results/${name}_runs.csv"
   done < "$t/names"
+  # the study: every factor's report and figure, and study.md, from the committed archives
+  if compgen -G "$R/sensitivity/*/batch.tar.xz" > /dev/null; then
+    BATTSWARM=$B "$ROOT/scripts/study-from-results.sh" "$t/sensitivity"
+    cp "$t/sensitivity/study.md" "$R/sensitivity/study.md"
+    for d in "$t"/sensitivity/*/; do
+      f=$(basename "$d")
+      mkdir -p "$R/sensitivity/$f/figures"
+      cp "$d/report.md" "$R/sensitivity/$f/report.md"
+      cp "$d/figures/sensitivity.png" "$d/figures/sensitivity.csv" "$R/sensitivity/$f/figures/"
+    done
+    echo "publish: docs/results/sensitivity/ regenerated from its batch.tar.xz archives"
+  fi
   "$G" "$ROOT"
 }
 if [ "${1:-}" = "--docs" ]; then
@@ -62,22 +75,26 @@ publish_batch paper_fig1_full fig1
 publish_batch paper_fig2_full fig2
 publish_batch fidelity_fig1 fig1_fidelity
 publish_batch fidelity_fresh fig1_fidelity
+# the study: each factor's batch folder, without its per-run outputs, as FACTOR/batch.tar.xz; the
+# reports and figures are then made again from those archives (below), never copied
+pack_factor() {  # FOLDER ARCHIVE
+  local d=$1 tmp
+  tmp=$2.tmp-$$
+  (cd "$d" && find runs -mindepth 2 -maxdepth 2 -name provenance.json | LC_ALL=C sort > "$tmp.list")
+  tar -C "$d" --sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner -cf - \
+    version.yaml batch.yaml manifest.csv resolved.sha256 runs.csv provenance.json jobs.log configs \
+    -T "$tmp.list" | xz -9 > "$tmp"
+  rm -f "$tmp.list"
+  mv "$tmp" "$2"
+}
 if [ -f "$S/study.md" ]; then
-  mkdir -p "$R/sensitivity"
-  # the study's folder as the repository names it, never an absolute path of the machine it ran on
-  rel=$(realpath -m --relative-to="$ROOT" "$S")
-  sed "1s|^# battswarm study: .*|# battswarm study: $rel\n\nMade by \`scripts/sensitivity.sh run\` and \`scripts/sensitivity.sh report\` in \`$rel\` (relative to the repository root); its raw runs are not committed, only these reports.|" \
-    "$S/study.md" > "$R/sensitivity/study.md"
   for d in "$S"/*/; do
     f=$(basename "$d")
-    [ -f "$d/report.md" ] || continue
-    mkdir -p "$R/sensitivity/$f/figures"
-    cp "$d/report.md" "$R/sensitivity/$f/report.md"
-    for ext in png csv; do
-      [ -f "$d/figures/sensitivity.$ext" ] && cp "$d/figures/sensitivity.$ext" "$R/sensitivity/$f/figures/"
-    done
+    [ -f "$d/runs.csv" ] || continue
+    mkdir -p "$R/sensitivity/$f"
+    pack_factor "$d" "$R/sensitivity/$f/batch.tar.xz"
   done
-  echo "publish: $S -> docs/results/sensitivity/"
+  echo "publish: $S -> docs/results/sensitivity/*/batch.tar.xz"
 else
   echo "publish: no study report in $S; skipped" >&2
 fi

@@ -12,9 +12,8 @@
 #       merges each factor's shard folders (DIR/<factor>/shard-*) into DIR/<factor>.
 #   scripts/sensitivity.sh report [DIR] [--configs CDIR]
 #       merges as above, then per factor draws the sensitivity figure
-#       (battswarm plot DIR/<factor> --figure sensitivity) and writes its report.md (battswarm
-#       report DIR/<factor>), and finally the study report over all factor folders (battswarm report
-#       DIR/<factor>...).
+#       (battswarm plot DIR/<factor> --figure sensitivity), and last `battswarm report DIR/<factor>...`,
+#       which writes every factor's report.md and the study report DIR/study.md over them.
 # BATTSWARM names the binary (default build/app/battswarm). Exit 2 on bad input, 1 if any run failed.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -102,9 +101,9 @@ report_study() {
   for cfg in "${factors[@]}"; do
     dest=$out/$(basename "$cfg" .yaml)
     "$BIN" plot "$dest" --figure sensitivity
-    "$BIN" report "$dest"
     folders+=("$dest")
   done
+  # each folder's report.md, then the study report over them
   "$BIN" report "${folders[@]}"
 }
 

@@ -3,6 +3,7 @@
 #include "analysis/study.h"
 
 #include <filesystem>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -100,6 +101,19 @@ TEST(Study, GainsClaimsReachAndCost) {
   EXPECT_NE(md.find(" ▲ |"), std::string::npos);  // significant gains are marked
   EXPECT_NE(md.find("| 1 | "), std::string::npos);
   EXPECT_NE(md.find("[energy_p/report.md](energy_p/report.md)"), std::string::npos);
+  // every claim cell carries its verdict's stability under the seed bootstrap, as the factor's own
+  // report gives it: 2 factors x 4 claims x 4 levels
+  static const std::regex cell(R"((holds|does not hold|cannot be judged) \(\d+/\d+/\d+\), (stability ([01]\.\d\d)|fragile \(0\.[0-7]\d\)) \|)");
+  int cells = 0;
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), cell); it != std::sregex_iterator(); ++it) {
+    ++cells;
+    if ((*it)[3].matched) {
+      EXPECT_GE(std::stod((*it)[3]), 0.8) << (*it)[0];  // "stability" only from 0.8 on
+    }
+  }
+  EXPECT_EQ(cells, 32) << md;
+  // noiseless gains, and no Ill runs: every resample gives claim 1 "cannot be judged" again
+  EXPECT_NE(md.find("| 1 | cannot be judged (4/0/0), stability 1.00 |"), std::string::npos) << md;
 }
 
 TEST(Study, NowhereTwoXAndUnrecordedTimes) {

@@ -6,3 +6,7 @@ add_test(NAME DocNumbers.CheckCatchesHandEdits
 # each reads every committed batch several times: minutes under ASan+UBSan, where the sanitizer
 # stage leaves them out (label docs): docgen reads only committed files, and the normal stage runs them
 set_tests_properties(DocNumbers.CommittedDocsMatchResults DocNumbers.CheckCatchesHandEdits PROPERTIES TIMEOUT 1800 LABELS docs)
+# the sensitivity study's committed reports are what its committed raw runs give (scripts/study-from-results.sh)
+add_test(NAME DocNumbers.StudyReportsComeFromTheCommittedRuns
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_from_results_test.sh $<TARGET_FILE:battswarm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(DocNumbers.StudyReportsComeFromTheCommittedRuns PROPERTIES TIMEOUT 1800 LABELS docs)

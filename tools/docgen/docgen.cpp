@@ -705,7 +705,13 @@ struct Cell {
 };
 struct ClaimCell {
   std::string verdict, counts;  // "does not hold", "3/8/1"
+  double stability = -1;        // the seed bootstrap's share of the same verdict (-1: study.md has none)
 };
+// ", stability 0.97" / ", fragile (0.64)" / "" (as analysis/study.cpp writes them)
+std::string stability_clause(const ClaimCell& c) {
+  if (c.stability < 0) return "";
+  return fragile(c.stability) ? ", fragile (" + fixed(c.stability, 2) + ")" : ", stability " + fixed(c.stability, 2);
+}
 struct Factor {
   std::string name, key;  // "alpha", "energy.alpha_s (zip: ...)"
   std::vector<std::string> levels;
@@ -730,7 +736,8 @@ Study load_study(const fs::path& root) {
   std::string line, section;
   Factor* f = nullptr;
   static const std::regex cell_re(R"(^\s*(\S+) \[[^\]]*\]\s*(▲|▼)?\s*$)");
-  static const std::regex claim_re(R"(^\s*(holds|does not hold|cannot be judged) \((\d+/\d+/\d+)\)\s*$)");
+  static const std::regex claim_re(
+      R"(^\s*(holds|does not hold|cannot be judged) \((\d+/\d+/\d+)\)(?:, stability ([01]\.\d\d)|, fragile \(([01]\.\d\d)\))?\s*$)");
   while (std::getline(in, line)) {
     if (line.rfind("## ", 0) == 0) {
       section = line.substr(3);
@@ -790,7 +797,8 @@ Study load_study(const fs::path& root) {
         std::smatch m;
         const std::string text = c[2 + l];
         if (!std::regex_match(text, m, claim_re)) throw GenError("study.md: cannot read the verdict '" + text + "'");
-        f->claims[n].push_back({m[1].str(), m[2].str()});
+        const std::string stab = m[3].matched ? m[3].str() : m[4].str();
+        f->claims[n].push_back({m[1].str(), m[2].str(), stab.empty() ? -1.0 : std::stod(stab)});
         f->signature[l] += text + "|";
       }
     }
@@ -893,7 +901,7 @@ std::string s_table(const Study& st, const Factor& f) {
     for (int n = 1; n <= 4; ++n) {
       const ClaimCell& cc = f.claims.at(n).at(l);
       s << " " << (cc.verdict == "holds" ? "**holds**" : cc.verdict == "does not hold" ? "no" : cc.verdict) << " (" << cc.counts
-        << ") |";
+        << ")" << (fragile(cc.stability) ? ", fragile (" + fixed(cc.stability, 2) + ")" : "") << " |";
     }
     s << "\n";
   }
@@ -1410,13 +1418,32 @@ class Generator {
         }
       return std::to_string(holds) + " of " + std::to_string(levels);
     }
+    if (fn == "s_fragile_all") {  // s_fragile_all N: of the distinct levels where claim N holds, how many are fragile
+      need(1);
+      const int n = int(to_ll(w[1]));
+      int holds = 0, weak = 0, default_seen = 0;
+      bool known = true;
+      for (const auto& f : st.factors)
+        for (size_t l = 0; l < f.levels.size(); ++l) {
+          if (is_default(st, f, l) && default_seen++) continue;
+          const ClaimCell& c = f.claims.at(n)[l];
+          if (c.verdict != "holds") continue;
+          ++holds;
+          weak += fragile(c.stability);
+          known = known && c.stability >= 0;
+        }
+      if (!known) throw GenError("{" + expr + "}: study.md gives no stability for its verdicts");
+      if (holds == 0) return "it holds nowhere";
+      if (weak == 0) return "none of them fragile";
+      return (weak == holds ? std::string("all ") : std::string()) + std::to_string(weak) + " of them fragile, stability under 0.8";
+    }
     if (fn == "s_default_claim") {  // s_default_claim N: the default level's verdict and counts
       need(1);
       for (const auto& f : st.factors)
         for (size_t l = 0; l < f.levels.size(); ++l)
           if (is_default(st, f, l)) {
             const ClaimCell& c = f.claims.at(int(to_ll(w[1])))[l];
-            return c.verdict + " (" + c.counts + ")";
+            return c.verdict + " (" + c.counts + ")" + stability_clause(c);
           }
       throw GenError("no default level found in study.md");
     }
