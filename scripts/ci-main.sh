@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CI: runs the README's main command (scripts/main.sh) and checks that everything it promises
-# exists and is not empty: the quick batch's figures, report and video, and the demo run's
-# video, still frame and figures. Nothing else would notice if that command broke.
+# exists and is not empty: the quick batch's figures, report and video, its baseline-against-Null
+# comparison video, and the demo run's video, still frame and figures. Nothing else would notice
+# if that command broke.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OUT=${OUT:-out/main}
@@ -28,6 +29,8 @@ need "$Q/runs.csv" "$Q/report.md"
 for fig in fig1 fig2 eta collected; do need "$Q/figures/$fig".{png,svg,pdf,csv}; done
 if grep -q ',failed,\|,missing,' "$Q/runs.csv"; then echo "ci-main: $Q/runs.csv has failed or missing runs" >&2; missing=1; fi
 video "$Q/runs/method=null,swarm.size=16,seed=0/video.mp4"
+# baseline against Null from the quick batch, side by side with the chart strip
+video "$OUT/compare/baseline_vs_null.mp4"
 D=$OUT/demo
 video "$D/video.mp4"
 need "$D/frame_000060.00.png" "$D/trajectory.bin" "$D/summary.csv"
