@@ -9,7 +9,7 @@ trap 'rm -rf "$T"' EXIT
 copy() {  # a fresh copy of what docgen reads
   rm -rf "$T/r" && mkdir -p "$T/r/docs"
   cp "$ROOT/README.md" "$T/r/"
-  cp "$ROOT/docs/reproduction.md" "$ROOT/docs/analysis.md" "$T/r/docs/"
+  cp "$ROOT/docs/reproduction.md" "$ROOT/docs/analysis.md" "$ROOT/docs/render.md" "$T/r/docs/"
   cp -r "$ROOT/docs/results" "$ROOT/docs/bench" "$T/r/docs/"
   cp -r "$ROOT/configs" "$T/r/"
 }

@@ -1,7 +1,8 @@
 // docgen: fills the generated regions of the results docs from the committed results, and checks
 // that no number is typed by hand there (docs/reproduction.md, "How this page is made").
 //
-//   docgen ROOT            rewrite every region of README.md, docs/reproduction.md, docs/analysis.md
+//   docgen ROOT            rewrite every region of README.md, docs/reproduction.md, docs/analysis.md,
+//                          docs/render.md
 //   docgen ROOT --check    exit 1 (naming each region and line) when a committed doc differs from
 //                          what the results give, or when a digit stands outside a region
 //   docgen ROOT --lint     only the digit check (no results are read)
@@ -908,6 +909,77 @@ std::string s_table(const Study& st, const Factor& f) {
   return s.str();
 }
 
+// ---------------------------------------------------------------- the render speed table (docs/render.md)
+
+// render_bench's JSON as one table: a row per benchmark kind and msaa, a column per frame size and
+// robot count, frames/s (wall) with the CPU ms per frame over every thread; the median over repetitions
+std::string render_table(const fs::path& file, const std::string& name) {
+  const std::string text = read_file(file);
+  static const std::regex name_re(R"re("name": "([^"]+)")re"), arg_re(R"((\w+):(\d+))");
+  std::vector<std::string> rows, cols;
+  std::map<std::pair<std::string, std::string>, std::pair<std::vector<double>, std::vector<double>>> cells;
+  auto field = [](const std::string& block, const std::string& key) {
+    std::smatch m;
+    const std::regex re("\"" + key + "\": ([-0-9.e+]+)");
+    return std::regex_search(block, m, re) ? std::stod(m[1]) : NAN;
+  };
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), name_re); it != std::sregex_iterator(); ++it) {
+    const size_t at = size_t(it->position(0));
+    const std::string block = text.substr(at, text.find('}', at) - at);
+    if (block.find("\"run_type\": \"iteration\"") == std::string::npos) continue;
+    const std::string bench = (*it)[1];
+    std::map<std::string, std::string> args;
+    for (auto a = std::sregex_iterator(bench.begin(), bench.end(), arg_re); a != std::sregex_iterator(); ++a)
+      args[(*a)[1]] = (*a)[2];
+    const std::string kind = bench.substr(0, bench.find('/'));
+    std::string label = kind == "BM_RenderFrame" ? "render only"
+                        : kind == "BM_RenderEncode" ? "render + H.264"
+                        : kind == "BM_RenderCompare" ? "2-run comparison + strip + H.264"
+                        : kind == "BM_EncodeOnly" ? std::string("H.264 only, ") + (args["libav"] == "1" ? "libavcodec" : "OpenCV writer")
+                                                  : kind;
+    if (!args.count("h") || !args.count("robots")) throw GenError(name + ": benchmark " + bench + " has no h: or robots: argument");
+    const std::string row = label + ", msaa " + (args.count("msaa") ? args["msaa"] : "?");
+    const std::string col = args["h"] + "p, " + args["robots"];
+    if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
+    if (std::find(cols.begin(), cols.end(), col) == cols.end()) cols.push_back(col);
+    auto& c = cells[{row, col}];
+    c.first.push_back(field(block, "fps"));
+    c.second.push_back(field(block, "cpu_ms_per_frame"));
+  }
+  if (rows.empty()) throw GenError(name + ": no render benchmark runs");
+  auto median = [](std::vector<double> v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+    if (v.empty()) return double(NAN);
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  std::ostringstream s;
+  s << "| frames/s (CPU ms per frame) |";
+  for (const auto& c : cols) s << " " << c << " |";
+  s << "\n| --- |";
+  for (size_t i = 0; i < cols.size(); ++i) s << " --- |";
+  s << "\n";
+  for (const auto& r : rows) {
+    s << "| " << r << " |";
+    for (const auto& c : cols) {
+      const auto it = cells.find({r, c});
+      if (it == cells.end()) {
+        s << "  |";
+        continue;
+      }
+      const double fps = median(it->second.first), cpu = median(it->second.second);
+      s << " " << fixed(fps, 1) << (std::isfinite(cpu) ? " (" + fixed(cpu, 0) + ")" : "") << " |";
+    }
+    s << "\n";
+  }
+  std::smatch m;
+  static const std::regex date_re(R"re("date": "([^"]+)")re"), cpus_re(R"re("num_cpus": (\d+))re");
+  const std::string date = std::regex_search(text, m, date_re) ? m[1].str() : "?";
+  const std::string cpus = std::regex_search(text, m, cpus_re) ? m[1].str() : "?";
+  s << "\n(from `docs/bench/" << name << "`, " << date << ", " << cpus << " CPUs)";
+  return s.str();
+}
+
 // ---------------------------------------------------------------- the rank tests' floor (docs/analysis.md)
 
 // the exact signed-rank p of n pairs all of one sign, and with the smallest |difference| of the other sign
@@ -1197,6 +1269,7 @@ class Generator {
       if (!std::regex_search(rest, m, re)) throw GenError(w[1] + ": " + w[2] + " has no " + w[3]);
       return m[1].str();
     }
+    if (fn == "render_table") return need(1), render_table(R.root() / "docs" / "bench" / w[1], w[1]);
     if (fn == "minutes") {  // minutes FILE NAME: wall_time_s in minutes
       need(2);
       return fixed(std::stod(call("bench " + w[1] + " " + w[2] + " wall_time_s")) / 60, 0);
@@ -1660,7 +1733,8 @@ void rebuild_batches(const fs::path& root, const fs::path& out) {
   }
 }
 
-const std::vector<std::string> kDocs = {"README.md", "docs/reproduction.md", "docs/analysis.md"};
+// docs/render.md has one region (its speed table) and numbers of its own elsewhere: no digit check there
+const std::vector<std::string> kDocs = {"README.md", "docs/reproduction.md", "docs/analysis.md", "docs/render.md"};
 
 }  // namespace
 
