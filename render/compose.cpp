@@ -114,7 +114,7 @@ void Compositor::draw_view(size_t i, const Snapshot& snap, bool ended) {
   build_scene(p.cfg, snap, v.width, v.height, scene_);
   scene_.overlay.clear();  // the numbers are in the header band, off the arena
   scene_.legend = false;
-  gl_->render(scene_).copyTo(roi);
+  gl_->render(scene_, roi);  // straight into the frame: no copy
 
   // trails: the last trail_s seconds of each robot's path, fading into the floor's grey
   Trail& tr = trails_[i];

@@ -200,7 +200,7 @@ struct Batch {
 struct GlRenderer::Batches {
   Mesh box = unit_box();
   Mesh cylinder[kLods], disc[kLods], soft_disc[kLods], sphere[kLods];
-  Batch lit, unlit, translucent;
+  Batch lit, unlit, translucent, depth;  // depth: static occluders under a cached frame
   Batches() {
     for (int l = 0; l < kLods; ++l) {
       cylinder[l] = unit_cylinder(kLodSegments[l]);
@@ -324,6 +324,7 @@ GlRenderer::~GlRenderer() {
   batches_->lit.release();
   batches_->unlit.release();
   batches_->translucent.release();
+  batches_->depth.release();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (draw_fbo_) glDeleteFramebuffers(1, &draw_fbo_);
   if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
@@ -337,18 +338,120 @@ void GlRenderer::make_current() {
     throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
 }
 
-void GlRenderer::draw(const Scene& scene) {
+namespace {
+
+// Drawn once per camera into the cached image: world primitives other than resources.
+bool is_static(const Primitive& p) { return p.robot < 0 && p.role != Role::Resource; }
+// Static primitives that can hide a robot (they stand up from the floor): their depth is drawn
+// under every frame's moving part. Floor, grid and nest lie below everything that moves.
+bool is_occluder(const Primitive& p) {
+  return is_static(p) && p.role != Role::Floor && p.role != Role::Grid && p.role != Role::Nest;
+}
+
+bool same(const Primitive& a, const Primitive& b) {
+  return a.shape == b.shape && a.role == b.role && a.emissive == b.emissive && a.robot == b.robot &&
+         a.pose.matrix() == b.pose.matrix() && a.size == b.size && a.color == b.color;
+}
+
+// round(v / 255) for v in 0..255*255
+inline unsigned div255(unsigned v) { return (v + 128 + ((v + 128) >> 8)) >> 8; }
+
+// One output pixel from the sum of n samples (RGBA, premultiplied when bg): the mean, laid over
+// the static image's pixel b (BGR) with what the samples leave uncovered.
+inline void put(const unsigned sum[4], unsigned n, const uint8_t* b, uint8_t* o) {
+  const unsigned half = n / 2;
+  const unsigned r = (sum[0] + half) / n, g = (sum[1] + half) / n, bl = (sum[2] + half) / n;
+  if (!b) {
+    o[0] = uint8_t(bl), o[1] = uint8_t(g), o[2] = uint8_t(r);
+    return;
+  }
+  const unsigned k = 255 - (sum[3] + half) / n;
+  o[0] = uint8_t(std::min(255u, bl + div255(k * b[0])));
+  o[1] = uint8_t(std::min(255u, g + div255(k * b[1])));
+  o[2] = uint8_t(std::min(255u, r + div255(k * b[2])));
+}
+
+// out (BGR, top row first) from src (RGBA as read back, bottom row first, f times out's size per
+// axis): an f x f box filter (INTER_AREA's for whole factors), the colour swap, the vertical flip
+// and, with bg (BGR, out's size), the premultiplied "over" onto it, in one pass over src.
+void resolve(const cv::Mat& src, int f, const cv::Mat* bg, cv::Mat& out) {
+  const int W = out.cols, H = out.rows, SH = src.rows;
+  const unsigned n = unsigned(f * f);
+  for (int y = 0; y < H; ++y) {
+    const uint8_t* b = bg ? bg->ptr<uint8_t>(y) : nullptr;
+    uint8_t* o = out.ptr<uint8_t>(y);
+    if (f == 2) {
+      // the default (msaa 4): two rows, two pixels each; a block no sample covers is bg's pixel
+      const uint8_t* r0 = src.ptr<uint8_t>(SH - 1 - 2 * y);
+      const uint8_t* r1 = src.ptr<uint8_t>(SH - 2 - 2 * y);
+      for (int x = 0; x < W; ++x, r0 += 8, r1 += 8, o += 3) {
+        const uint8_t* bx = b ? b + 3 * x : nullptr;
+        if (bx && (r0[3] | r0[7] | r1[3] | r1[7]) == 0) {
+          o[0] = bx[0], o[1] = bx[1], o[2] = bx[2];
+          continue;
+        }
+        unsigned sum[4];
+        for (int c = 0; c < 4; ++c) sum[c] = unsigned(r0[c]) + r0[4 + c] + r1[c] + r1[4 + c];
+        put(sum, 4, bx, o);
+      }
+      continue;
+    }
+    if (f == 1) {
+      const uint8_t* r = src.ptr<uint8_t>(SH - 1 - y);
+      for (int x = 0; x < W; ++x, r += 4, o += 3) {
+        const uint8_t* bx = b ? b + 3 * x : nullptr;
+        if (bx && r[3] == 0) {
+          o[0] = bx[0], o[1] = bx[1], o[2] = bx[2];
+        } else if (!bx || r[3] == 255) {
+          o[0] = r[2], o[1] = r[1], o[2] = r[0];
+        } else {
+          const unsigned sum[4] = {r[0], r[1], r[2], r[3]};
+          put(sum, 1, bx, o);
+        }
+      }
+      continue;
+    }
+    for (int x = 0; x < W; ++x, o += 3) {
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (int j = 0; j < f; ++j) {
+        const uint8_t* r = src.ptr<uint8_t>(SH - 1 - f * y - j) + 4 * f * x;
+        for (int i = 0; i < f; ++i, r += 4)
+          for (int c = 0; c < 4; ++c) sum[c] += r[c];
+      }
+      put(sum, n, b ? b + 3 * x : nullptr, o);
+    }
+  }
+}
+
+}  // namespace
+
+bool GlRenderer::StaticKey::operator==(const StaticKey& o) const {
+  if (view != o.view || projection != o.projection || background != o.background) return false;
+  if (lights.size() != o.lights.size() || prims.size() != o.prims.size()) return false;
+  for (size_t i = 0; i < lights.size(); ++i)
+    if (lights[i].position != o.lights[i].position || lights[i].diffuse != o.lights[i].diffuse ||
+        lights[i].ambient != o.lights[i].ambient)
+      return false;
+  for (size_t i = 0; i < prims.size(); ++i)
+    if (!same(prims[i], o.prims[i])) return false;
+  return true;
+}
+
+void GlRenderer::draw(const Scene& scene, Part part) {
   const int w = ss_w_, h = ss_h_;
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, 0, w, h);
-  glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
+  // the moving part goes onto transparent black, premultiplied, to be laid over the static image
+  if (part == Part::Dynamic) glClearColor(0, 0, 0, 0);
+  else glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_NORMALIZE);
   glShadeModel(GL_SMOOTH);
   if (samples_ > 0) glEnable(GL_MULTISAMPLE);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // colour blends as before; alpha accumulates coverage (A = As + Ad (1 - As)) for the overlay
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glFrontFace(GL_CCW);
   glCullFace(GL_BACK);
 
@@ -381,23 +484,32 @@ void GlRenderer::draw(const Scene& scene) {
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, mspec);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 28.0f);
 
-  // sort primitives into three batches, then one draw call each: lit, unlit, translucent
+  // sort primitives into batches, then one draw call each: (occluder depth,) lit, unlit, translucent
   Batches& B = *batches_;
   B.lit.clear();
   B.unlit.clear();
   B.translucent.clear();
+  B.depth.clear();
   for (const Primitive& p : scene.primitives) {
+    const bool fixed = is_static(p);
+    if ((part == Part::Static && !fixed) || (part == Part::Dynamic && fixed && !is_occluder(p))) continue;
     const double radius_px = screen_radius_px(p, scene.camera, h);
     // robot details smaller than a pixel (gripper jaws in a wide view) are not worth drawing
     if (p.robot >= 0 && radius_px < 0.5 * supersample_) continue;
     const bool translucent = p.color[3] < 0.999f || p.shape == Shape::SoftDisc;
-    Batch& b = translucent ? B.translucent : p.emissive ? B.unlit : B.lit;
+    Batch& b = part == Part::Dynamic && fixed ? B.depth : translucent ? B.translucent : p.emissive ? B.unlit : B.lit;
     b.add(B.mesh(p.shape, pick_lod(radius_px / supersample_)), p);
   }
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
   glEnable(GL_CULL_FACE);
+  if (!B.depth.idx.empty()) {
+    // the static occluders' depth only: their colour is in the cached image
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    B.depth.draw();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
   glEnable(GL_LIGHTING);
   B.lit.draw();
   glDisable(GL_LIGHTING);
@@ -410,9 +522,7 @@ void GlRenderer::draw(const Scene& scene) {
   glDisable(GL_BLEND);
 }
 
-const cv::Mat& GlRenderer::render(const Scene& scene) {
-  make_current();
-  draw(scene);
+void GlRenderer::read_back() {
   const int w = ss_w_, h = ss_h_;
   if (samples_ > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
@@ -422,21 +532,69 @@ const cv::Mat& GlRenderer::render(const Scene& scene) {
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   }
-  // BGRA is llvmpipe's own layout (a plain copy); BGR would be repacked pixel by pixel
-  glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, raw_.data);
-  // downsample first, then drop alpha and flip (GL rows come bottom-up) on the small image
-  if (ss_w_ != width_ || ss_h_ != height_) {
-    // INTER_AREA is a box filter, fast for whole factors; for 1.41x its generic path is slower
-    // than drawing, and bilinear already averages the 2x2 neighbourhood
-    const bool whole = ss_w_ % width_ == 0 && ss_h_ % height_ == 0;
-    cv::resize(raw_, small_, frame_.size(), 0, 0, whole ? cv::INTER_AREA : cv::INTER_LINEAR);
-    cv::cvtColor(small_, bgr_, cv::COLOR_BGRA2BGR);
-  } else {
-    cv::cvtColor(raw_, bgr_, cv::COLOR_BGRA2BGR);
+  // RGBA is the renderbuffer's own layout here (a plain copy, 1.6x faster than BGRA)
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, raw_.data);
+}
+
+void GlRenderer::resolve_into(const cv::Mat* bg, cv::Mat& out) {
+  const int f = ss_w_ / width_;
+  if (ss_w_ == f * width_ && ss_h_ == f * height_) {
+    resolve(raw_, f, bg, out);
+    return;
   }
-  cv::flip(bgr_, frame_, 0);
-  draw_overlay(frame_, scene.overlay, scene.legend);
+  // 1.41x (msaa 2): bilinear already averages the 2x2 neighbourhood (INTER_AREA's generic path
+  // costs more than the drawing); premultiplied colour and coverage filter alike
+  cv::resize(raw_, small_, cv::Size(width_, height_), 0, 0, cv::INTER_LINEAR);
+  resolve(small_, 1, bg, out);
+}
+
+const GlRenderer::Cached* GlRenderer::cached_for(const Scene& scene) {
+  // this frame's static part, into key_ (capacity kept: no allocation per frame)
+  key_.view = scene.camera.view;
+  key_.projection = scene.camera.projection;
+  key_.background = scene.background;
+  key_.lights.assign(scene.lights.begin(), scene.lights.end());
+  key_.prims.clear();
+  for (const Primitive& p : scene.primitives)
+    if (is_static(p)) key_.prims.push_back(p);
+  for (const Cached& c : cached_)
+    if (c.key == key_) return &c;
+  const auto seen = std::find(seen_.begin(), seen_.end(), key_);
+  if (seen == seen_.end()) {
+    // first time: drawn whole; a camera that moves every frame never gets here twice
+    constexpr size_t kMaxSeen = 4;
+    if (seen_.size() == kMaxSeen) seen_.erase(seen_.begin());
+    seen_.push_back(key_);
+    return nullptr;
+  }
+  seen_.erase(seen);
+  // second time in a row (or within a comparison's panels): draw the static part once, keep it
+  constexpr size_t kMaxCached = 4;  // a comparison's panels at most
+  if (cached_.size() == kMaxCached) cached_.erase(cached_.begin());
+  Cached& c = cached_.emplace_back();
+  c.key = key_;
+  draw(scene, Part::Static);
+  read_back();
+  c.bgr.create(height_, width_, CV_8UC3);
+  resolve_into(nullptr, c.bgr);
+  return &c;
+}
+
+const cv::Mat& GlRenderer::render(const Scene& scene) {
+  render(scene, frame_);
   return frame_;
+}
+
+void GlRenderer::render(const Scene& scene, cv::Mat& out) {
+  if (out.rows != height_ || out.cols != width_ || out.type() != CV_8UC3) out.create(height_, width_, CV_8UC3);
+  make_current();
+  const Cached* bg = cache_static_ ? cached_for(scene) : nullptr;
+  last_cached_ = bg != nullptr;
+  draw(scene, bg ? Part::Dynamic : Part::All);
+  read_back();
+  // downsample, lay over the static image, swap to BGR and flip, in one pass
+  resolve_into(bg ? &bg->bgr : nullptr, out);
+  draw_overlay(out, scene.overlay, scene.legend);
 }
 
 }  // namespace battswarm

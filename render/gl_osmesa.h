@@ -3,6 +3,9 @@
 // into one of three vertex batches (lit, unlit, translucent), so a frame of 256 robots is three
 // draw calls rather than thousands. Anti-aliasing by supersampling (render sqrt(msaa) times
 // larger per axis, downsample with cv::resize INTER_AREA) or by a multisample FBO.
+// What does not move (floor, grid, nest, walls, nest light) is drawn once per camera and kept as
+// a finished image; each frame draws only robots, resources and shadows over a transparent
+// buffer (premultiplied alpha) and lays the result over that image.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +36,14 @@ class GlRenderer {
   // Draws the scene (overlay included) and returns the frame: BGR, top row first. The
   // returned Mat is reused by the next call.
   const cv::Mat& render(const Scene& scene);
+  // The same into `out` (BGR, width x height, e.g. a panel's region of a larger frame).
+  void render(const Scene& scene, cv::Mat& out);
+
+  // The static part of a scene (world primitives other than resources: floor, grid, nest,
+  // walls, nest light) is cached once the same static part and camera come twice in a row; a
+  // moving camera (follow) is drawn whole every frame. false: always draw whole (for tests).
+  void set_cache_static(bool on) { cache_static_ = on; }
+  bool last_frame_cached() const { return last_cached_; }  // the last render() used the cache
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -41,8 +52,29 @@ class GlRenderer {
   const std::string& gl_renderer() const { return gl_renderer_; }  // e.g. "llvmpipe (...)"
 
  private:
+  enum class Part : uint8_t { All, Static, Dynamic };
+  struct StaticKey {
+    Eigen::Matrix4d view, projection;
+    Eigen::Vector3f background;
+    std::vector<Light> lights;
+    std::vector<Primitive> prims;
+    bool operator==(const StaticKey& o) const;
+  };
+  struct Cached {
+    StaticKey key;
+    cv::Mat bgr;  // the static part alone, final size, BGR, top row first
+  };
   void make_current();
-  void draw(const Scene& scene);
+  void draw(const Scene& scene, Part part);
+  void read_back();
+  const Cached* cached_for(const Scene& scene);
+  // raw_ (as read back) -> out: downsampled, laid over bg when given, BGR, top row first
+  void resolve_into(const cv::Mat* bg, cv::Mat& out);
+
+  bool cache_static_ = true, last_cached_ = false;
+  StaticKey key_;                  // this frame's, filled in place
+  std::vector<StaticKey> seen_;    // static parts seen once, not yet cached (newest last)
+  std::vector<Cached> cached_;     // up to kMaxCached, one per panel of a comparison
 
   int width_, height_;
   int samples_ = 0;
@@ -55,7 +87,7 @@ class GlRenderer {
   struct Batches;
   std::unique_ptr<Batches> batches_;  // per-frame vertex arrays, reused (no per-frame allocation)
   std::string gl_renderer_;
-  cv::Mat raw_, small_, bgr_, frame_;  // read-back BGRA (bottom-up, supersampled), downsampled, BGR, final
+  cv::Mat raw_, small_, frame_;  // read-back RGBA (bottom-up, supersampled), downsampled (msaa 2), final BGR
 };
 
 // Overlay: text lines top-left on a dark translucent box and the LED legend bottom-left,
