@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 
@@ -374,17 +375,32 @@ inline void put(const unsigned sum[4], unsigned n, const uint8_t* b, uint8_t* o)
 // out (BGR, top row first) from src (RGBA as read back, bottom row first, f times out's size per
 // axis): an f x f box filter (INTER_AREA's for whole factors), the colour swap, the vertical flip
 // and, with bg (BGR, out's size), the premultiplied "over" onto it, in one pass over src.
-void resolve(const cv::Mat& src, int f, const cv::Mat* bg, cv::Mat& out) {
-  const int W = out.cols, H = out.rows, SH = src.rows;
+// With spans (one per band of `band` rows), only the columns [first, second) of a row are read
+// from src; the others are bg's.
+void resolve(const cv::Mat& src, int f, const cv::Mat* bg, cv::Mat& out,
+             const std::vector<std::pair<int, int>>* spans = nullptr, int band = 1) {
+  const int H = out.rows, SH = src.rows;
   const unsigned n = unsigned(f * f);
   for (int y = 0; y < H; ++y) {
     const uint8_t* b = bg ? bg->ptr<uint8_t>(y) : nullptr;
     uint8_t* o = out.ptr<uint8_t>(y);
+    int x_begin = 0, W = out.cols;
+    if (spans) {
+      const auto [x0, x1] = (*spans)[size_t(y / band)];
+      if (x0 >= x1) {
+        std::memcpy(o, b, size_t(3 * out.cols));
+        continue;
+      }
+      std::memcpy(o, b, size_t(3 * x0));
+      std::memcpy(o + 3 * x1, b + 3 * x1, size_t(3 * (out.cols - x1)));
+      x_begin = x0, W = x1;
+    }
+    o += 3 * x_begin;
     if (f == 2) {
       // the default (msaa 4): two rows, two pixels each; a block no sample covers is bg's pixel
-      const uint8_t* r0 = src.ptr<uint8_t>(SH - 1 - 2 * y);
-      const uint8_t* r1 = src.ptr<uint8_t>(SH - 2 - 2 * y);
-      for (int x = 0; x < W; ++x, r0 += 8, r1 += 8, o += 3) {
+      const uint8_t* r0 = src.ptr<uint8_t>(SH - 1 - 2 * y) + 8 * x_begin;
+      const uint8_t* r1 = src.ptr<uint8_t>(SH - 2 - 2 * y) + 8 * x_begin;
+      for (int x = x_begin; x < W; ++x, r0 += 8, r1 += 8, o += 3) {
         const uint8_t* bx = b ? b + 3 * x : nullptr;
         if (bx && (r0[3] | r0[7] | r1[3] | r1[7]) == 0) {
           o[0] = bx[0], o[1] = bx[1], o[2] = bx[2];
@@ -397,8 +413,8 @@ void resolve(const cv::Mat& src, int f, const cv::Mat* bg, cv::Mat& out) {
       continue;
     }
     if (f == 1) {
-      const uint8_t* r = src.ptr<uint8_t>(SH - 1 - y);
-      for (int x = 0; x < W; ++x, r += 4, o += 3) {
+      const uint8_t* r = src.ptr<uint8_t>(SH - 1 - y) + 4 * x_begin;
+      for (int x = x_begin; x < W; ++x, r += 4, o += 3) {
         const uint8_t* bx = b ? b + 3 * x : nullptr;
         if (bx && r[3] == 0) {
           o[0] = bx[0], o[1] = bx[1], o[2] = bx[2];
@@ -411,7 +427,7 @@ void resolve(const cv::Mat& src, int f, const cv::Mat* bg, cv::Mat& out) {
       }
       continue;
     }
-    for (int x = 0; x < W; ++x, o += 3) {
+    for (int x = x_begin; x < W; ++x, o += 3) {
       unsigned sum[4] = {0, 0, 0, 0};
       for (int j = 0; j < f; ++j) {
         const uint8_t* r = src.ptr<uint8_t>(SH - 1 - f * y - j) + 4 * f * x;
@@ -441,10 +457,6 @@ void GlRenderer::draw(const Scene& scene, Part part) {
   const int w = ss_w_, h = ss_h_;
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, 0, w, h);
-  // the moving part goes onto transparent black, premultiplied, to be laid over the static image
-  if (part == Part::Dynamic) glClearColor(0, 0, 0, 0);
-  else glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_NORMALIZE);
@@ -490,6 +502,11 @@ void GlRenderer::draw(const Scene& scene, Part part) {
   B.unlit.clear();
   B.translucent.clear();
   B.depth.clear();
+  // bands only where the frame is the read-back itself (not through a resize or a resolve blit)
+  const int f = ss_w_ / width_;
+  banded_ = part == Part::Dynamic && samples_ == 0 && ss_w_ == f * width_ && ss_h_ == f * height_;
+  if (banded_) spans_.assign(size_t((height_ + kBand - 1) / kBand), {width_, 0});
+  const Eigen::Matrix4d pv = scene.camera.projection * scene.camera.view;
   for (const Primitive& p : scene.primitives) {
     const bool fixed = is_static(p);
     if ((part == Part::Static && !fixed) || (part == Part::Dynamic && fixed && !is_occluder(p))) continue;
@@ -499,6 +516,24 @@ void GlRenderer::draw(const Scene& scene, Part part) {
     const bool translucent = p.color[3] < 0.999f || p.shape == Shape::SoftDisc;
     Batch& b = part == Part::Dynamic && fixed ? B.depth : translucent ? B.translucent : p.emissive ? B.unlit : B.lit;
     b.add(B.mesh(p.shape, pick_lod(radius_px / supersample_)), p);
+    if (banded_ && !fixed) banded_ = cover(pv, p);
+  }
+  // the moving part goes onto transparent black, premultiplied, to be laid over the static image
+  if (part == Part::Dynamic) glClearColor(0, 0, 0, 0);
+  else glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
+  if (banded_) {
+    // clear only the bands' spans: the rest of the buffer is never read
+    glEnable(GL_SCISSOR_TEST);
+    for (size_t k = 0; k < spans_.size(); ++k) {
+      const auto [x0, x1] = spans_[k];
+      if (x0 >= x1) continue;
+      const int y0 = int(k) * kBand, y1 = std::min(height_, y0 + kBand);
+      glScissor(x0 * f, h - y1 * f, (x1 - x0) * f, (y1 - y0) * f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);
+  } else {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
@@ -522,6 +557,30 @@ void GlRenderer::draw(const Scene& scene, Part part) {
   glDisable(GL_BLEND);
 }
 
+bool GlRenderer::cover(const Eigen::Matrix4d& pv, const Primitive& p) {
+  // the primitive's world box (centre +- its bounding radius), its 8 corners projected: under a
+  // perspective their screen box holds everything drawn inside, when all are in front
+  const double r = p.shape == Shape::Box ? 0.5 * p.size.norm()
+                                         : Eigen::Vector3d(p.size.x(), p.size.y(), 0.5 * p.size.z()).norm();
+  const Eigen::Vector3d c = p.pose.translation();
+  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d q(c.x() + (k & 1 ? r : -r), c.y() + (k & 2 ? r : -r), c.z() + (k & 4 ? r : -r));
+    const Eigen::Vector4d v = pv * q.homogeneous();
+    if (v.w() < 1e-6) return false;  // behind the eye: the whole frame
+    const double x = 0.5 * (v.x() / v.w() + 1.0) * width_, y = 0.5 * (1.0 - v.y() / v.w()) * height_;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  // a pixel of margin: a sample at a pixel's edge belongs to the pixel beside it
+  const int ix0 = std::max(0, int(std::floor(x0)) - 1), ix1 = std::min(width_, int(std::ceil(x1)) + 1);
+  const int iy0 = std::max(0, int(std::floor(y0)) - 1), iy1 = std::min(height_, int(std::ceil(y1)) + 1);
+  for (int b = iy0 / kBand; b * kBand < iy1; ++b) {
+    spans_[size_t(b)].first = std::min(spans_[size_t(b)].first, ix0);
+    spans_[size_t(b)].second = std::max(spans_[size_t(b)].second, ix1);
+  }
+  return true;
+}
+
 void GlRenderer::read_back() {
   const int w = ss_w_, h = ss_h_;
   if (samples_ > 0) {
@@ -533,13 +592,27 @@ void GlRenderer::read_back() {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   }
   // RGBA is the renderbuffer's own layout here (a plain copy, 1.6x faster than BGRA)
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, raw_.data);
+  if (!banded_) {
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, raw_.data);
+    return;
+  }
+  // each band's span into its place in raw_ (rows bottom-up, as GL counts them)
+  const int f = ss_w_ / width_;
+  glPixelStorei(GL_PACK_ROW_LENGTH, w);
+  for (size_t k = 0; k < spans_.size(); ++k) {
+    const auto [x0, x1] = spans_[k];
+    if (x0 >= x1) continue;
+    const int y0 = int(k) * kBand, y1 = std::min(height_, y0 + kBand);
+    const int gy = h - y1 * f;
+    glReadPixels(x0 * f, gy, (x1 - x0) * f, (y1 - y0) * f, GL_RGBA, GL_UNSIGNED_BYTE, raw_.ptr(gy) + 4 * x0 * f);
+  }
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
 }
 
 void GlRenderer::resolve_into(const cv::Mat* bg, cv::Mat& out) {
   const int f = ss_w_ / width_;
   if (ss_w_ == f * width_ && ss_h_ == f * height_) {
-    resolve(raw_, f, bg, out);
+    resolve(raw_, f, bg, out, bg && banded_ ? &spans_ : nullptr, kBand);
     return;
   }
   // 1.41x (msaa 2): bilinear already averages the 2x2 neighbourhood (INTER_AREA's generic path

@@ -67,11 +67,18 @@ class GlRenderer {
   void make_current();
   void draw(const Scene& scene, Part part);
   void read_back();
+  // Widens spans_ by the primitive's box on screen; false when part of it is behind the eye.
+  bool cover(const Eigen::Matrix4d& pv, const Primitive& p);
   const Cached* cached_for(const Scene& scene);
   // raw_ (as read back) -> out: downsampled, laid over bg when given, BGR, top row first
   void resolve_into(const cv::Mat* bg, cv::Mat& out);
 
   bool cache_static_ = true, last_cached_ = false;
+  // Over a cached frame: per band of kBand output rows, the columns [first, second) the moving
+  // part can touch; only these are cleared, read back and resolved (empty when first >= second).
+  static constexpr int kBand = 16;
+  std::vector<std::pair<int, int>> spans_;
+  bool banded_ = false;  // spans_ hold for the last draw (else: the whole frame)
   StaticKey key_;                  // this frame's, filled in place
   std::vector<StaticKey> seen_;    // static parts seen once, not yet cached (newest last)
   std::vector<Cached> cached_;     // up to kMaxCached, one per panel of a comparison

@@ -81,6 +81,13 @@ TEST(StaticCache, SamePixelsAsAFullRedraw) {
     EXPECT_LT(d.mean, 0.02) << "msaa " << msaa << ", frame " << frame;
     EXPECT_LT(d.share_over_8, 3e-4) << "msaa " << msaa << ", frame " << frame;
   }
+  // most robots gone: what the last frames drew outside this frame's robots must not show
+  Snapshot few = snap;
+  few.robots.resize(3);
+  build_scene(cfg, few, W, H, scene);
+  const Diff fd = diff(cached.render(scene), whole.render(scene));
+  EXPECT_TRUE(cached.last_frame_cached());
+  EXPECT_LT(fd.share_over_8, 1e-4) << "msaa " << msaa << ", 3 robots left";
   // and the test can fail: a frame with the robots elsewhere differs from it
   Snapshot moved = snap;
   for (RobotSnapshot& r : moved.robots) r.position.y() += 0.1;
