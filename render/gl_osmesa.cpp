@@ -2,6 +2,8 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include "render/gl_osmesa.h"
 
+#include <malloc.h>
+
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -10,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
@@ -244,6 +247,14 @@ int pick_lod(double radius_px) {
 GlRenderer::GlRenderer(int width, int height, int msaa, Antialias aa)
     : width_(width), height_(height), ss_w_(width), ss_h_(height) {
   if (width < 1 || height < 1) throw std::runtime_error("renderer: bad frame size");
+  // llvmpipe frees and reallocates megabytes every frame; glibc's default hands the heap's top
+  // back to the kernel each time and faults it in again (1800 page faults a 720p frame, ~10 %
+  // of its CPU): keep up to 32 MB of free heap, and take blocks under 4 MB from the heap
+  static std::once_flag malloc_tuned;
+  std::call_once(malloc_tuned, [] {
+    mallopt(M_MMAP_THRESHOLD, 4 << 20);
+    mallopt(M_TRIM_THRESHOLD, 32 << 20);
+  });
   const int attribs[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_STENCIL_BITS, 0,         OSMESA_ACCUM_BITS, 0,
                          OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE, 0};
