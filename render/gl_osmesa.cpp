@@ -532,20 +532,8 @@ void GlRenderer::draw(const Scene& scene, Part part) {
   // the moving part goes onto transparent black, premultiplied, to be laid over the static image
   if (part == Part::Dynamic) glClearColor(0, 0, 0, 0);
   else glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
-  if (banded_) {
-    // clear only the bands' spans: the rest of the buffer is never read
-    glEnable(GL_SCISSOR_TEST);
-    for (size_t k = 0; k < spans_.size(); ++k) {
-      const auto [x0, x1] = spans_[k];
-      if (x0 >= x1) continue;
-      const int y0 = int(k) * kBand, y1 = std::min(height_, y0 + kBand);
-      glScissor(x0 * f, h - y1 * f, (x1 - x0) * f, (y1 - y0) * f);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    }
-    glDisable(GL_SCISSOR_TEST);
-  } else {
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  }
+  // the whole buffer: a scissored clear is a drawn quad on llvmpipe, slower than its tile clear
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);

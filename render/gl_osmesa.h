@@ -75,7 +75,7 @@ class GlRenderer {
 
   bool cache_static_ = true, last_cached_ = false;
   // Over a cached frame: per band of kBand output rows, the columns [first, second) the moving
-  // part can touch; only these are cleared, read back and resolved (empty when first >= second).
+  // part can touch; only these are read back and resolved (empty when first >= second).
   static constexpr int kBand = 16;
   std::vector<std::pair<int, int>> spans_;
   bool banded_ = false;  // spans_ hold for the last draw (else: the whole frame)
