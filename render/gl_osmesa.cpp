@@ -50,11 +50,13 @@ struct Mesh {
 float ring_c(int i, int n) { return float(std::cos(2.0 * std::numbers::pi * i / n)); }
 float ring_s(int i, int n) { return float(std::sin(2.0 * std::numbers::pi * i / n)); }
 
-Mesh unit_box() {
+// `hidden`: Face bits left out.
+Mesh unit_box(uint8_t hidden = 0) {
   Mesh m;
   for (int axis = 0; axis < 3; ++axis)
     for (float sign : {-1.0f, 1.0f}) {
       if (axis == 2 && sign < 0) continue;  // no bottom face: no camera looks from below the floor
+      if (hidden & (axis == 2 ? kFaceTop : 1 << (2 * axis + (sign > 0)))) continue;
       Eigen::Vector3f n = Eigen::Vector3f::Zero(), u = n, v = n;
       n[axis] = sign;
       u[(axis + 1) % 3] = 1;
@@ -68,8 +70,8 @@ Mesh unit_box() {
   return m;
 }
 
-// Side and top cap; no bottom cap: every cylinder in the scene stands on something.
-Mesh unit_cylinder(int segments) {
+// Side and top cap (unless `open`); no bottom cap: every cylinder in the scene stands on something.
+Mesh unit_cylinder(int segments, bool open = false) {
   Mesh m;
   for (int i = 0; i <= segments; ++i) {
     const Eigen::Vector3f n(ring_c(i, segments), ring_s(i, segments), 0);
@@ -80,6 +82,7 @@ Mesh unit_cylinder(int segments) {
     m.tri(2 * i, 2 * i + 1, 2 * i + 2);
     m.tri(2 * i + 1, 2 * i + 3, 2 * i + 2);
   }
+  if (open) return m;
   const Eigen::Vector3f up(0, 0, 1);
   const uint32_t c = m.vertex({0, 0, 0.5f}, up);
   const uint32_t first = uint32_t(m.p.size());
@@ -159,12 +162,13 @@ struct Batch {
     uint8_t rgb[3];
     for (int k = 0; k < 3; ++k) rgb[k] = uint8_t(std::lround(255.0f * std::clamp(prim.color[k], 0.0f, 1.0f)));
     const float alpha = std::clamp(prim.color[3], 0.0f, 1.0f);
+    const uint8_t opaque = uint8_t(std::lround(255.0f * alpha));  // a vertex whose factor is 1: most
     const uint32_t base = uint32_t(v.size());
     for (size_t i = 0; i < m.p.size(); ++i) {
       // unit shapes scale equally in x and y, or have axis-aligned normals: R n stays a normal
       const Eigen::Vector3f p = M * m.p[i] + t, n = R * m.n[i];
-      v.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()},
-                   {rgb[0], rgb[1], rgb[2], uint8_t(std::lround(255.0f * alpha * m.a[i]))}});
+      const uint8_t a = m.a[i] == 1.0f ? opaque : uint8_t(std::lround(255.0f * alpha * m.a[i]));
+      v.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {rgb[0], rgb[1], rgb[2], a}});
     }
     for (uint32_t k : m.idx) idx.push_back(base + k);
   }
@@ -202,26 +206,31 @@ struct Batch {
 }  // namespace
 
 struct GlRenderer::Batches {
-  Mesh box = unit_box();
-  Mesh cylinder[kLods], disc[kLods], soft_disc[kLods], sphere[kLods];
+  Mesh box[32];  // by the Face bits left out; built when first wanted
+  Mesh cylinder[kLods], open_cylinder[kLods], disc[kLods], soft_disc[kLods], sphere[kLods];
   Batch lit, unlit, translucent, depth;  // depth: static occluders under a cached frame
   Batches() {
     for (int l = 0; l < kLods; ++l) {
       cylinder[l] = unit_cylinder(kLodSegments[l]);
+      open_cylinder[l] = unit_cylinder(kLodSegments[l], true);
       disc[l] = unit_disc(false, kLodSegments[l]);
       soft_disc[l] = unit_disc(true, kLodSegments[l]);
       sphere[l] = unit_sphere(kLodSegments[l]);
     }
   }
-  const Mesh& mesh(Shape s, int lod) const {
+  const Mesh& mesh(Shape s, int lod, uint8_t hidden) {
     switch (s) {
-      case Shape::Box: return box;
-      case Shape::Cylinder: return cylinder[lod];
+      case Shape::Box: {
+        Mesh& b = box[hidden & 31];
+        if (b.p.empty()) b = unit_box(hidden & 31);
+        return b;
+      }
+      case Shape::Cylinder: return hidden & kFaceTop ? open_cylinder[lod] : cylinder[lod];
       case Shape::Disc: return disc[lod];
       case Shape::SoftDisc: return soft_disc[lod];
       case Shape::Sphere: return sphere[lod];
     }
-    return box;
+    return cylinder[lod];
   }
 };
 
@@ -361,7 +370,7 @@ bool is_occluder(const Primitive& p) {
 }
 
 bool same(const Primitive& a, const Primitive& b) {
-  return a.shape == b.shape && a.role == b.role && a.emissive == b.emissive && a.robot == b.robot &&
+  return a.shape == b.shape && a.role == b.role && a.emissive == b.emissive && a.robot == b.robot && a.hidden == b.hidden &&
          a.pose.matrix() == b.pose.matrix() && a.size == b.size && a.color == b.color;
 }
 
@@ -526,7 +535,7 @@ void GlRenderer::draw(const Scene& scene, Part part) {
     if (p.robot >= 0 && radius_px < 0.5 * supersample_) continue;
     const bool translucent = p.color[3] < 0.999f || p.shape == Shape::SoftDisc;
     Batch& b = part == Part::Dynamic && fixed ? B.depth : translucent ? B.translucent : p.emissive ? B.unlit : B.lit;
-    b.add(B.mesh(p.shape, pick_lod(radius_px / supersample_)), p);
+    b.add(B.mesh(p.shape, pick_lod(radius_px / supersample_), draw_hidden_ ? 0 : p.hidden), p);
     if (banded_ && !fixed) banded_ = cover(pv, p);
   }
   // the moving part goes onto transparent black, premultiplied, to be laid over the static image

@@ -44,6 +44,8 @@ class GlRenderer {
   // moving camera (follow) is drawn whole every frame. false: always draw whole (for tests).
   void set_cache_static(bool on) { cache_static_ = on; }
   bool last_frame_cached() const { return last_cached_; }  // the last render() used the cache
+  // true: draw the faces primitives mark hidden too (for tests: the picture must not change).
+  void set_draw_hidden_faces(bool on) { draw_hidden_ = on; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -73,7 +75,7 @@ class GlRenderer {
   // raw_ (as read back) -> out: downsampled, laid over bg when given, BGR, top row first
   void resolve_into(const cv::Mat* bg, cv::Mat& out);
 
-  bool cache_static_ = true, last_cached_ = false;
+  bool cache_static_ = true, last_cached_ = false, draw_hidden_ = false;
   // Over a cached frame: per band of kBand output rows, the columns [first, second) the moving
   // part can touch; only these are read back and resolved (empty when first >= second).
   static constexpr int kBand = 16;

@@ -88,9 +88,11 @@ void add_robot(Scene& s, const RunConfig& cfg, const SbotModel& m, const RobotSn
     part(Shape::Box, Role::Treel, {0, side * 0.78 * R, zf + 0.21 * H}, {1.9 * R, 0.38 * R, 0.42 * H},
          dead ? kDeadTreel : kTreel);
   part(Shape::Box, Role::Chassis, {0, 0, zf + 0.27 * H}, {1.5 * R, 1.2 * R, 0.30 * H}, body);
+  s.primitives.back().hidden = kFaceYNeg | kFaceYPos;  // its sides lie inside the treels
   // turret, LED ring on top of it, dark cap in the middle of the ring
   part(Shape::Cylinder, Role::Turret, {0, 0, zf + 0.58 * H}, {0.82 * R, 0.82 * R, 0.32 * H},
        dead ? kDead : kTurret);
+  s.primitives.back().hidden = kFaceTop;  // the wider LED ring stands on it
   part(Shape::Cylinder, Role::Led, {0, 0, zf + 0.80 * H}, {0.92 * R, 0.92 * R, 0.12 * H},
        led_color(r.state), !dead);
   part(Shape::Cylinder, Role::Turret, {0, 0, zf + 0.93 * H}, {0.5 * R, 0.5 * R, 0.14 * H},

@@ -30,6 +30,10 @@ enum class Role : uint8_t {
   Chassis, Treel, Turret, Led, Gripper, Shadow, BatteryBack, BatteryFill,
 };
 
+// Faces of a unit shape that a neighbouring part always covers (bits): the backend leaves them
+// out. A box's sides by their outward axis, a cylinder's top cap.
+enum Face : uint8_t { kFaceXNeg = 1, kFaceXPos = 2, kFaceYNeg = 4, kFaceYPos = 8, kFaceTop = 16 };
+
 struct Primitive {
   Shape shape = Shape::Box;
   Role role = Role::Floor;
@@ -38,6 +42,7 @@ struct Primitive {
   Eigen::Vector4f color{1, 1, 1, 1};                       // linear RGBA in [0, 1]
   bool emissive = false;  // drawn unlit at full colour (LEDs, the nest light, battery bars)
   int robot = -1;         // owning robot index, -1 for the world
+  uint8_t hidden = 0;     // Face bits never seen from any camera above the floor: not drawn
 };
 
 // A look-at view and a projection, both as OpenGL-convention 4x4 matrices (column-major, as

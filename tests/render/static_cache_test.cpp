@@ -154,6 +154,29 @@ TEST(StaticCache, AMovingCameraIsDrawnWhole) {
   }
 }
 
+TEST(HiddenFaces, LeavingThemOutChangesNoPixel) {
+  // the chassis' sides (inside the treels) and the turret's top (under the LED ring), from every
+  // camera, robots turned every way: the same picture with and without them
+  for (const char* camera : {"overview", "top", "follow"}) {
+    RunConfig cfg = overview();
+    cfg.render.camera = camera;
+    Snapshot snap = crowded(cfg);
+    for (size_t i = 0; i < snap.robots.size(); ++i)
+      snap.robots[i].orientation = Eigen::AngleAxisd(0.37 * double(i), Eigen::Vector3d::UnitZ());
+    Scene scene;
+    build_scene(cfg, snap, 640, 360, scene);
+    int marked = 0;
+    for (const Primitive& p : scene.primitives) marked += p.hidden != 0;
+    EXPECT_EQ(marked, 2 * int(snap.robots.size()));
+    GlRenderer lean(640, 360, 4), full(640, 360, 4);
+    full.set_draw_hidden_faces(true);
+    const Diff d = diff(lean.render(scene), full.render(scene));
+    std::printf("%s: mean %.4f, max %d\n", camera, d.mean, d.max);
+    EXPECT_LT(d.mean, 1e-3) << camera;
+    EXPECT_LE(d.max, 8) << camera;
+  }
+}
+
 // Edge steps: for each pixel on a robot's edge, how many distinct grey levels the 3x3
 // neighbourhood holds. An aliased edge jumps from floor to robot (2 levels); a supersampled one
 // has the steps in between.
