@@ -2,7 +2,8 @@
 // Unit shape meshes are built once; each frame every primitive's mesh is placed by its pose
 // into one of three vertex batches (lit, unlit, translucent), so a frame of 256 robots is three
 // draw calls rather than thousands. Anti-aliasing by supersampling (render sqrt(msaa) times
-// larger per axis, downsample with cv::resize INTER_AREA) or by a multisample FBO.
+// larger per axis, then one pass does the box filter, the colour swap and the flip) or by a
+// multisample FBO.
 // What does not move (floor, grid, nest, walls, nest light) is drawn once per camera and kept as
 // a finished image; each frame draws only robots, resources and shadows over a transparent
 // buffer (premultiplied alpha) and lays the result over that image.

@@ -1,6 +1,7 @@
 // Render speed: frames/s for scene build + GL draw + read-back + overlay (+ H.264 encode), at
-// 1280x720 and 1920x1080 with 16 and 256 robots. Target (issue 6): 256 robots with encoding,
-// >= 30 frames/s at 720p and >= 15 at 1080p on a 2-core machine.
+// 1280x720 and 1920x1080 with 16 and 256 robots. Targets (issue 20), 256 robots with H.264 on
+// 2 cores: 60 frames/s at 720p and 30 at 1080p for one run (about 33 and 66 ms of CPU a frame),
+// 30 at 720p for a two-run comparison with its strip.
 #include <sys/resource.h>
 
 #include <algorithm>
