@@ -41,8 +41,8 @@ class GlRenderer {
   void render(const Scene& scene, cv::Mat& out);
 
   // The static part of a scene (world primitives other than resources: floor, grid, nest,
-  // walls, nest light) is cached once the same static part and camera come twice in a row; a
-  // moving camera (follow) is drawn whole every frame. false: always draw whole (for tests).
+  // walls, nest light) is cached when the same static part, camera and lights come a second
+  // time; a moving camera (follow) is drawn whole every frame. false: always draw whole (tests).
   void set_cache_static(bool on) { cache_static_ = on; }
   bool last_frame_cached() const { return last_cached_; }  // the last render() used the cache
   // true: draw the faces primitives mark hidden too (for tests: the picture must not change).
@@ -84,7 +84,7 @@ class GlRenderer {
   bool banded_ = false;  // spans_ hold for the last draw (else: the whole frame)
   StaticKey key_;                  // this frame's, filled in place
   std::vector<StaticKey> seen_;    // static parts seen once, not yet cached (newest last)
-  std::vector<Cached> cached_;     // up to kMaxCached, one per panel of a comparison
+  std::vector<Cached> cached_;     // up to 4, one per panel of a comparison
 
   int width_, height_;
   int samples_ = 0;
