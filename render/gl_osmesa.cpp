@@ -2,6 +2,8 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include "render/gl_osmesa.h"
 
+#include <malloc.h>
+
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -9,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
@@ -46,11 +50,13 @@ struct Mesh {
 float ring_c(int i, int n) { return float(std::cos(2.0 * std::numbers::pi * i / n)); }
 float ring_s(int i, int n) { return float(std::sin(2.0 * std::numbers::pi * i / n)); }
 
-Mesh unit_box() {
+// `hidden`: Face bits left out.
+Mesh unit_box(uint8_t hidden = 0) {
   Mesh m;
   for (int axis = 0; axis < 3; ++axis)
     for (float sign : {-1.0f, 1.0f}) {
       if (axis == 2 && sign < 0) continue;  // no bottom face: no camera looks from below the floor
+      if (hidden & (axis == 2 ? kFaceTop : 1 << (2 * axis + (sign > 0)))) continue;
       Eigen::Vector3f n = Eigen::Vector3f::Zero(), u = n, v = n;
       n[axis] = sign;
       u[(axis + 1) % 3] = 1;
@@ -64,8 +70,8 @@ Mesh unit_box() {
   return m;
 }
 
-// Side and top cap; no bottom cap: every cylinder in the scene stands on something.
-Mesh unit_cylinder(int segments) {
+// Side and top cap (unless `open`); no bottom cap: every cylinder in the scene stands on something.
+Mesh unit_cylinder(int segments, bool open = false) {
   Mesh m;
   for (int i = 0; i <= segments; ++i) {
     const Eigen::Vector3f n(ring_c(i, segments), ring_s(i, segments), 0);
@@ -76,6 +82,7 @@ Mesh unit_cylinder(int segments) {
     m.tri(2 * i, 2 * i + 1, 2 * i + 2);
     m.tri(2 * i + 1, 2 * i + 3, 2 * i + 2);
   }
+  if (open) return m;
   const Eigen::Vector3f up(0, 0, 1);
   const uint32_t c = m.vertex({0, 0, 0.5f}, up);
   const uint32_t first = uint32_t(m.p.size());
@@ -155,12 +162,13 @@ struct Batch {
     uint8_t rgb[3];
     for (int k = 0; k < 3; ++k) rgb[k] = uint8_t(std::lround(255.0f * std::clamp(prim.color[k], 0.0f, 1.0f)));
     const float alpha = std::clamp(prim.color[3], 0.0f, 1.0f);
+    const uint8_t opaque = uint8_t(std::lround(255.0f * alpha));  // a vertex whose factor is 1: most
     const uint32_t base = uint32_t(v.size());
     for (size_t i = 0; i < m.p.size(); ++i) {
       // unit shapes scale equally in x and y, or have axis-aligned normals: R n stays a normal
       const Eigen::Vector3f p = M * m.p[i] + t, n = R * m.n[i];
-      v.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()},
-                   {rgb[0], rgb[1], rgb[2], uint8_t(std::lround(255.0f * alpha * m.a[i]))}});
+      const uint8_t a = m.a[i] == 1.0f ? opaque : uint8_t(std::lround(255.0f * alpha * m.a[i]));
+      v.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, {rgb[0], rgb[1], rgb[2], a}});
     }
     for (uint32_t k : m.idx) idx.push_back(base + k);
   }
@@ -198,26 +206,31 @@ struct Batch {
 }  // namespace
 
 struct GlRenderer::Batches {
-  Mesh box = unit_box();
-  Mesh cylinder[kLods], disc[kLods], soft_disc[kLods], sphere[kLods];
-  Batch lit, unlit, translucent;
+  Mesh box[32];  // by the Face bits left out; built when first wanted
+  Mesh cylinder[kLods], open_cylinder[kLods], disc[kLods], soft_disc[kLods], sphere[kLods];
+  Batch lit, unlit, translucent, depth;  // depth: static occluders under a cached frame
   Batches() {
     for (int l = 0; l < kLods; ++l) {
       cylinder[l] = unit_cylinder(kLodSegments[l]);
+      open_cylinder[l] = unit_cylinder(kLodSegments[l], true);
       disc[l] = unit_disc(false, kLodSegments[l]);
       soft_disc[l] = unit_disc(true, kLodSegments[l]);
       sphere[l] = unit_sphere(kLodSegments[l]);
     }
   }
-  const Mesh& mesh(Shape s, int lod) const {
+  const Mesh& mesh(Shape s, int lod, uint8_t hidden) {
     switch (s) {
-      case Shape::Box: return box;
-      case Shape::Cylinder: return cylinder[lod];
+      case Shape::Box: {
+        Mesh& b = box[hidden & 31];
+        if (b.p.empty()) b = unit_box(hidden & 31);
+        return b;
+      }
+      case Shape::Cylinder: return hidden & kFaceTop ? open_cylinder[lod] : cylinder[lod];
       case Shape::Disc: return disc[lod];
       case Shape::SoftDisc: return soft_disc[lod];
       case Shape::Sphere: return sphere[lod];
     }
-    return box;
+    return cylinder[lod];
   }
 };
 
@@ -243,6 +256,14 @@ int pick_lod(double radius_px) {
 GlRenderer::GlRenderer(int width, int height, int msaa, Antialias aa)
     : width_(width), height_(height), ss_w_(width), ss_h_(height) {
   if (width < 1 || height < 1) throw std::runtime_error("renderer: bad frame size");
+  // llvmpipe frees and reallocates megabytes every frame; glibc's default hands the heap's top
+  // back to the kernel each time and faults it in again (1800 page faults a 720p frame, ~10 %
+  // of its CPU): keep up to 32 MB of free heap, and take blocks under 4 MB from the heap
+  static std::once_flag malloc_tuned;
+  std::call_once(malloc_tuned, [] {
+    mallopt(M_MMAP_THRESHOLD, 4 << 20);
+    mallopt(M_TRIM_THRESHOLD, 32 << 20);
+  });
   const int attribs[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_STENCIL_BITS, 0,         OSMESA_ACCUM_BITS, 0,
                          OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE, 0};
@@ -324,6 +345,7 @@ GlRenderer::~GlRenderer() {
   batches_->lit.release();
   batches_->unlit.release();
   batches_->translucent.release();
+  batches_->depth.release();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (draw_fbo_) glDeleteFramebuffers(1, &draw_fbo_);
   if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
@@ -337,18 +359,131 @@ void GlRenderer::make_current() {
     throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
 }
 
-void GlRenderer::draw(const Scene& scene) {
+namespace {
+
+// Drawn once per camera into the cached image: world primitives other than resources.
+bool is_static(const Primitive& p) { return p.robot < 0 && p.role != Role::Resource; }
+// Static primitives that can hide a robot (they stand up from the floor): their depth is drawn
+// under every frame's moving part. Floor, grid and nest lie below everything that moves.
+bool is_occluder(const Primitive& p) {
+  return is_static(p) && p.role != Role::Floor && p.role != Role::Grid && p.role != Role::Nest;
+}
+
+bool same(const Primitive& a, const Primitive& b) {
+  return a.shape == b.shape && a.role == b.role && a.emissive == b.emissive && a.robot == b.robot && a.hidden == b.hidden &&
+         a.pose.matrix() == b.pose.matrix() && a.size == b.size && a.color == b.color;
+}
+
+// round(v / 255) for v in 0..255*255
+inline unsigned div255(unsigned v) { return (v + 128 + ((v + 128) >> 8)) >> 8; }
+
+// One output pixel from the sum of n samples (RGBA, premultiplied when bg): the mean, laid over
+// the static image's pixel b (BGR) with what the samples leave uncovered.
+inline void put(const unsigned sum[4], unsigned n, const uint8_t* b, uint8_t* o) {
+  const unsigned half = n / 2;
+  const unsigned r = (sum[0] + half) / n, g = (sum[1] + half) / n, bl = (sum[2] + half) / n;
+  if (!b) {
+    o[0] = uint8_t(bl), o[1] = uint8_t(g), o[2] = uint8_t(r);
+    return;
+  }
+  const unsigned k = 255 - (sum[3] + half) / n;
+  o[0] = uint8_t(std::min(255u, bl + div255(k * b[0])));
+  o[1] = uint8_t(std::min(255u, g + div255(k * b[1])));
+  o[2] = uint8_t(std::min(255u, r + div255(k * b[2])));
+}
+
+// out (BGR, top row first) from src (RGBA as read back, bottom row first, f times out's size per
+// axis): an f x f box filter (INTER_AREA's for whole factors), the colour swap, the vertical flip
+// and, with bg (BGR, out's size), the premultiplied "over" onto it, in one pass over src.
+// With spans (one per band of `band` rows), only the columns [first, second) of a row are read
+// from src; the others are bg's.
+void resolve(const cv::Mat& src, int f, const cv::Mat* bg, cv::Mat& out,
+             const std::vector<std::pair<int, int>>* spans = nullptr, int band = 1) {
+  const int H = out.rows, SH = src.rows;
+  const unsigned n = unsigned(f * f);
+  for (int y = 0; y < H; ++y) {
+    const uint8_t* b = bg ? bg->ptr<uint8_t>(y) : nullptr;
+    uint8_t* o = out.ptr<uint8_t>(y);
+    int x_begin = 0, W = out.cols;
+    if (spans) {
+      const auto [x0, x1] = (*spans)[size_t(y / band)];
+      if (x0 >= x1) {
+        std::memcpy(o, b, size_t(3 * out.cols));
+        continue;
+      }
+      std::memcpy(o, b, size_t(3 * x0));
+      std::memcpy(o + 3 * x1, b + 3 * x1, size_t(3 * (out.cols - x1)));
+      x_begin = x0, W = x1;
+    }
+    o += 3 * x_begin;
+    if (f == 2) {
+      // the default (msaa 4): two rows, two pixels each; a block no sample covers is bg's pixel
+      const uint8_t* r0 = src.ptr<uint8_t>(SH - 1 - 2 * y) + 8 * x_begin;
+      const uint8_t* r1 = src.ptr<uint8_t>(SH - 2 - 2 * y) + 8 * x_begin;
+      for (int x = x_begin; x < W; ++x, r0 += 8, r1 += 8, o += 3) {
+        const uint8_t* bx = b ? b + 3 * x : nullptr;
+        if (bx && (r0[3] | r0[7] | r1[3] | r1[7]) == 0) {
+          o[0] = bx[0], o[1] = bx[1], o[2] = bx[2];
+          continue;
+        }
+        unsigned sum[4];
+        for (int c = 0; c < 4; ++c) sum[c] = unsigned(r0[c]) + r0[4 + c] + r1[c] + r1[4 + c];
+        put(sum, 4, bx, o);
+      }
+      continue;
+    }
+    if (f == 1) {
+      const uint8_t* r = src.ptr<uint8_t>(SH - 1 - y) + 4 * x_begin;
+      for (int x = x_begin; x < W; ++x, r += 4, o += 3) {
+        const uint8_t* bx = b ? b + 3 * x : nullptr;
+        if (bx && r[3] == 0) {
+          o[0] = bx[0], o[1] = bx[1], o[2] = bx[2];
+        } else if (!bx || r[3] == 255) {
+          o[0] = r[2], o[1] = r[1], o[2] = r[0];
+        } else {
+          const unsigned sum[4] = {r[0], r[1], r[2], r[3]};
+          put(sum, 1, bx, o);
+        }
+      }
+      continue;
+    }
+    for (int x = x_begin; x < W; ++x, o += 3) {
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (int j = 0; j < f; ++j) {
+        const uint8_t* r = src.ptr<uint8_t>(SH - 1 - f * y - j) + 4 * f * x;
+        for (int i = 0; i < f; ++i, r += 4)
+          for (int c = 0; c < 4; ++c) sum[c] += r[c];
+      }
+      put(sum, n, b ? b + 3 * x : nullptr, o);
+    }
+  }
+}
+
+}  // namespace
+
+bool GlRenderer::StaticKey::operator==(const StaticKey& o) const {
+  if (view != o.view || projection != o.projection || background != o.background) return false;
+  if (lights.size() != o.lights.size() || prims.size() != o.prims.size()) return false;
+  for (size_t i = 0; i < lights.size(); ++i)
+    if (lights[i].position != o.lights[i].position || lights[i].diffuse != o.lights[i].diffuse ||
+        lights[i].ambient != o.lights[i].ambient)
+      return false;
+  for (size_t i = 0; i < prims.size(); ++i)
+    if (!same(prims[i], o.prims[i])) return false;
+  return true;
+}
+
+void GlRenderer::draw(const Scene& scene, Part part) {
   const int w = ss_w_, h = ss_h_;
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, 0, w, h);
-  glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_NORMALIZE);
   glShadeModel(GL_SMOOTH);
   if (samples_ > 0) glEnable(GL_MULTISAMPLE);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // colour blends as before; alpha accumulates coverage (A = As + Ad (1 - As)) for the overlay
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glFrontFace(GL_CCW);
   glCullFace(GL_BACK);
 
@@ -381,23 +516,43 @@ void GlRenderer::draw(const Scene& scene) {
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, mspec);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 28.0f);
 
-  // sort primitives into three batches, then one draw call each: lit, unlit, translucent
+  // sort primitives into batches, then one draw call each: (occluder depth,) lit, unlit, translucent
   Batches& B = *batches_;
   B.lit.clear();
   B.unlit.clear();
   B.translucent.clear();
+  B.depth.clear();
+  // bands only where the frame is the read-back itself (not through a resize or a resolve blit)
+  const int f = ss_w_ / width_;
+  banded_ = part == Part::Dynamic && samples_ == 0 && ss_w_ == f * width_ && ss_h_ == f * height_;
+  if (banded_) spans_.assign(size_t((height_ + kBand - 1) / kBand), {width_, 0});
+  const Eigen::Matrix4d pv = scene.camera.projection * scene.camera.view;
   for (const Primitive& p : scene.primitives) {
+    const bool fixed = is_static(p);
+    if ((part == Part::Static && !fixed) || (part == Part::Dynamic && fixed && !is_occluder(p))) continue;
     const double radius_px = screen_radius_px(p, scene.camera, h);
     // robot details smaller than a pixel (gripper jaws in a wide view) are not worth drawing
     if (p.robot >= 0 && radius_px < 0.5 * supersample_) continue;
     const bool translucent = p.color[3] < 0.999f || p.shape == Shape::SoftDisc;
-    Batch& b = translucent ? B.translucent : p.emissive ? B.unlit : B.lit;
-    b.add(B.mesh(p.shape, pick_lod(radius_px / supersample_)), p);
+    Batch& b = part == Part::Dynamic && fixed ? B.depth : translucent ? B.translucent : p.emissive ? B.unlit : B.lit;
+    b.add(B.mesh(p.shape, pick_lod(radius_px / supersample_), draw_hidden_ ? 0 : p.hidden), p);
+    if (banded_ && !fixed) banded_ = cover(pv, p);
   }
+  // the moving part goes onto transparent black, premultiplied, to be laid over the static image
+  if (part == Part::Dynamic) glClearColor(0, 0, 0, 0);
+  else glClearColor(scene.background[0], scene.background[1], scene.background[2], 1);
+  // the whole buffer: a scissored clear is a drawn quad on llvmpipe, slower than its tile clear
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glEnableClientState(GL_COLOR_ARRAY);
   glEnable(GL_CULL_FACE);
+  if (!B.depth.idx.empty()) {
+    // the static occluders' depth only: their colour is in the cached image
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    B.depth.draw();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
   glEnable(GL_LIGHTING);
   B.lit.draw();
   glDisable(GL_LIGHTING);
@@ -410,9 +565,31 @@ void GlRenderer::draw(const Scene& scene) {
   glDisable(GL_BLEND);
 }
 
-const cv::Mat& GlRenderer::render(const Scene& scene) {
-  make_current();
-  draw(scene);
+bool GlRenderer::cover(const Eigen::Matrix4d& pv, const Primitive& p) {
+  // the primitive's world box (centre +- its bounding radius), its 8 corners projected: under a
+  // perspective their screen box holds everything drawn inside, when all are in front
+  const double r = p.shape == Shape::Box ? 0.5 * p.size.norm()
+                                         : Eigen::Vector3d(p.size.x(), p.size.y(), 0.5 * p.size.z()).norm();
+  const Eigen::Vector3d c = p.pose.translation();
+  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d q(c.x() + (k & 1 ? r : -r), c.y() + (k & 2 ? r : -r), c.z() + (k & 4 ? r : -r));
+    const Eigen::Vector4d v = pv * q.homogeneous();
+    if (v.w() < 1e-6) return false;  // behind the eye: the whole frame
+    const double x = 0.5 * (v.x() / v.w() + 1.0) * width_, y = 0.5 * (1.0 - v.y() / v.w()) * height_;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  // a pixel of margin: a sample at a pixel's edge belongs to the pixel beside it
+  const int ix0 = std::max(0, int(std::floor(x0)) - 1), ix1 = std::min(width_, int(std::ceil(x1)) + 1);
+  const int iy0 = std::max(0, int(std::floor(y0)) - 1), iy1 = std::min(height_, int(std::ceil(y1)) + 1);
+  for (int b = iy0 / kBand; b * kBand < iy1; ++b) {
+    spans_[size_t(b)].first = std::min(spans_[size_t(b)].first, ix0);
+    spans_[size_t(b)].second = std::max(spans_[size_t(b)].second, ix1);
+  }
+  return true;
+}
+
+void GlRenderer::read_back() {
   const int w = ss_w_, h = ss_h_;
   if (samples_ > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
@@ -422,21 +599,83 @@ const cv::Mat& GlRenderer::render(const Scene& scene) {
   } else {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   }
-  // BGRA is llvmpipe's own layout (a plain copy); BGR would be repacked pixel by pixel
-  glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, raw_.data);
-  // downsample first, then drop alpha and flip (GL rows come bottom-up) on the small image
-  if (ss_w_ != width_ || ss_h_ != height_) {
-    // INTER_AREA is a box filter, fast for whole factors; for 1.41x its generic path is slower
-    // than drawing, and bilinear already averages the 2x2 neighbourhood
-    const bool whole = ss_w_ % width_ == 0 && ss_h_ % height_ == 0;
-    cv::resize(raw_, small_, frame_.size(), 0, 0, whole ? cv::INTER_AREA : cv::INTER_LINEAR);
-    cv::cvtColor(small_, bgr_, cv::COLOR_BGRA2BGR);
-  } else {
-    cv::cvtColor(raw_, bgr_, cv::COLOR_BGRA2BGR);
+  // RGBA is the renderbuffer's own layout here (a plain copy, 1.6x faster than BGRA)
+  if (!banded_) {
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, raw_.data);
+    return;
   }
-  cv::flip(bgr_, frame_, 0);
-  draw_overlay(frame_, scene.overlay, scene.legend);
+  // each band's span into its place in raw_ (rows bottom-up, as GL counts them)
+  const int f = ss_w_ / width_;
+  glPixelStorei(GL_PACK_ROW_LENGTH, w);
+  for (size_t k = 0; k < spans_.size(); ++k) {
+    const auto [x0, x1] = spans_[k];
+    if (x0 >= x1) continue;
+    const int y0 = int(k) * kBand, y1 = std::min(height_, y0 + kBand);
+    const int gy = h - y1 * f;
+    glReadPixels(x0 * f, gy, (x1 - x0) * f, (y1 - y0) * f, GL_RGBA, GL_UNSIGNED_BYTE, raw_.ptr(gy) + 4 * x0 * f);
+  }
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+}
+
+void GlRenderer::resolve_into(const cv::Mat* bg, cv::Mat& out) {
+  const int f = ss_w_ / width_;
+  if (ss_w_ == f * width_ && ss_h_ == f * height_) {
+    resolve(raw_, f, bg, out, bg && banded_ ? &spans_ : nullptr, kBand);
+    return;
+  }
+  // 1.41x (msaa 2): bilinear already averages the 2x2 neighbourhood (INTER_AREA's generic path
+  // costs more than the drawing); premultiplied colour and coverage filter alike
+  cv::resize(raw_, small_, cv::Size(width_, height_), 0, 0, cv::INTER_LINEAR);
+  resolve(small_, 1, bg, out);
+}
+
+const GlRenderer::Cached* GlRenderer::cached_for(const Scene& scene) {
+  // this frame's static part, into key_ (capacity kept: no allocation per frame)
+  key_.view = scene.camera.view;
+  key_.projection = scene.camera.projection;
+  key_.background = scene.background;
+  key_.lights.assign(scene.lights.begin(), scene.lights.end());
+  key_.prims.clear();
+  for (const Primitive& p : scene.primitives)
+    if (is_static(p)) key_.prims.push_back(p);
+  for (const Cached& c : cached_)
+    if (c.key == key_) return &c;
+  const auto seen = std::find(seen_.begin(), seen_.end(), key_);
+  if (seen == seen_.end()) {
+    // first time: drawn whole; a camera that moves every frame never gets here twice
+    constexpr size_t kMaxSeen = 4;
+    if (seen_.size() == kMaxSeen) seen_.erase(seen_.begin());
+    seen_.push_back(key_);
+    return nullptr;
+  }
+  seen_.erase(seen);
+  // second time in a row (or within a comparison's panels): draw the static part once, keep it
+  constexpr size_t kMaxCached = 4;  // a comparison's panels at most
+  if (cached_.size() == kMaxCached) cached_.erase(cached_.begin());
+  Cached& c = cached_.emplace_back();
+  c.key = key_;
+  draw(scene, Part::Static);
+  read_back();
+  c.bgr.create(height_, width_, CV_8UC3);
+  resolve_into(nullptr, c.bgr);
+  return &c;
+}
+
+const cv::Mat& GlRenderer::render(const Scene& scene) {
+  render(scene, frame_);
   return frame_;
+}
+
+void GlRenderer::render(const Scene& scene, cv::Mat& out) {
+  if (out.rows != height_ || out.cols != width_ || out.type() != CV_8UC3) out.create(height_, width_, CV_8UC3);
+  make_current();
+  const Cached* bg = cache_static_ ? cached_for(scene) : nullptr;
+  last_cached_ = bg != nullptr;
+  draw(scene, bg ? Part::Dynamic : Part::All);
+  read_back();
+  // downsample, lay over the static image, swap to BGR and flip, in one pass
+  resolve_into(bg ? &bg->bgr : nullptr, out);
+  draw_overlay(out, scene.overlay, scene.legend);
 }
 
 }  // namespace battswarm
