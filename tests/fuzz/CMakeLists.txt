@@ -17,6 +17,7 @@ add_library(battswarm_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/app/folder_lock.cpp
   ${PROJECT_SOURCE_DIR}/app/slurm_options.cpp
   ${PROJECT_SOURCE_DIR}/app/slurm_script.cpp
+  ${PROJECT_SOURCE_DIR}/app/run_cost.cpp
   ${PROJECT_SOURCE_DIR}/app/stop_signals.cpp
   ${PROJECT_SOURCE_DIR}/render/outputs.cpp
   ${FUZZ_ANALYSIS_SOURCES})
