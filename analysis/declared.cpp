@@ -987,6 +987,13 @@ std::vector<Judgement> evaluate(const Declaration& d, const BatchData& batch, co
   return out;
 }
 
+std::string stability_clause(double stability) {
+  if (stability < 0) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", stability);
+  return fragile(stability) ? ", fragile (" + std::string(buf) + ")" : ", stability " + std::string(buf);
+}
+
 std::string stability_text(const Judgement& j) {
   if (j.stability < 0) return "–";
   char buf[96];

@@ -166,6 +166,8 @@ std::string stability_text(const Judgement& j);
 // flips in more than 1 resample in 5
 inline bool fragile(double stability) { return stability >= 0 && stability < 0.8; }
 inline bool fragile(const Judgement& j) { return fragile(j.stability); }
+// ", stability 0.97", ", fragile (0.64)", or "" when not computed (the study's claim cells)
+std::string stability_clause(double stability);
 
 // The seed bootstrap: `resamples` draws of the batch's seeds with replacement (splitmix64 from
 // the fixed seed kStabilitySeed), each giving the groups made of the drawn seeds' runs (a seed

@@ -78,12 +78,8 @@ const char* mark(Direction d) { return d == Direction::For ? " ▲" : (d == Dire
 // "holds (9/3/0), stability 0.97" or "holds (2/2/0), fragile (0.64)"
 std::string verdict_cell(const Claim& c) {
   const Tally& t = c.counts;
-  std::string cell = std::string(verdict_name(c.verdict)) + " (" + std::to_string(t.n_for) + "/" +
-                     std::to_string(t.n_none) + "/" + std::to_string(t.n_against) + ")";
-  if (c.stability < 0) return cell;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", c.stability);
-  return cell + (fragile(c.stability) ? ", fragile (" + std::string(buf) + ")" : ", stability " + std::string(buf));
+  return std::string(verdict_name(c.verdict)) + " (" + std::to_string(t.n_for) + "/" + std::to_string(t.n_none) + "/" +
+         std::to_string(t.n_against) + ")" + stability_clause(c.stability);
 }
 
 struct Reach {

@@ -708,11 +708,7 @@ struct ClaimCell {
   std::string verdict, counts;  // "does not hold", "3/8/1"
   double stability = -1;        // the seed bootstrap's share of the same verdict (-1: study.md has none)
 };
-// ", stability 0.97" / ", fragile (0.64)" / "" (as analysis/study.cpp writes them)
-std::string stability_clause(const ClaimCell& c) {
-  if (c.stability < 0) return "";
-  return fragile(c.stability) ? ", fragile (" + fixed(c.stability, 2) + ")" : ", stability " + fixed(c.stability, 2);
-}
+
 struct Factor {
   std::string name, key;  // "alpha", "energy.alpha_s (zip: ...)"
   std::vector<std::string> levels;
@@ -878,6 +874,16 @@ const Cell& gain_cell(const Factor& f, const std::string& method, long long size
   const auto m = f.gains.find(method);
   if (m == f.gains.end() || !m->second.count(size)) throw GenError(f.name + ": no gain of " + method + " at " + std::to_string(size));
   return m->second.at(size)[l];
+}
+
+// claim n's cell at every level of every factor, the paper's default level (shared by all) once
+std::vector<const ClaimCell*> distinct_level_cells(const Study& st, int n) {
+  std::vector<const ClaimCell*> out;
+  int default_seen = 0;
+  for (const auto& f : st.factors)
+    for (size_t l = 0; l < f.levels.size(); ++l)
+      if (!(is_default(st, f, l) && default_seen++)) out.push_back(&f.claims.at(n)[l]);
+  return out;
 }
 
 std::string s_table(const Study& st, const Factor& f) {
@@ -1481,30 +1487,20 @@ class Generator {
     }
     if (fn == "s_holds_all") {  // s_holds_all N: distinct levels (the default once) where claim N holds
       need(1);
-      const int n = int(to_ll(w[1]));
-      int levels = 0, holds = 0, default_seen = 0;
-      for (const auto& f : st.factors)
-        for (size_t l = 0; l < f.levels.size(); ++l) {
-          if (is_default(st, f, l) && default_seen++) continue;
-          ++levels;
-          holds += f.claims.at(n)[l].verdict == "holds";
-        }
-      return std::to_string(holds) + " of " + std::to_string(levels);
+      const std::vector<const ClaimCell*> cells = distinct_level_cells(st, int(to_ll(w[1])));
+      const long holds = std::count_if(cells.begin(), cells.end(), [](const ClaimCell* c) { return c->verdict == "holds"; });
+      return std::to_string(holds) + " of " + std::to_string(cells.size());
     }
     if (fn == "s_fragile_all") {  // s_fragile_all N: of the distinct levels where claim N holds, how many are fragile
       need(1);
-      const int n = int(to_ll(w[1]));
-      int holds = 0, weak = 0, default_seen = 0;
+      int holds = 0, weak = 0;
       bool known = true;
-      for (const auto& f : st.factors)
-        for (size_t l = 0; l < f.levels.size(); ++l) {
-          if (is_default(st, f, l) && default_seen++) continue;
-          const ClaimCell& c = f.claims.at(n)[l];
-          if (c.verdict != "holds") continue;
-          ++holds;
-          weak += fragile(c.stability);
-          known = known && c.stability >= 0;
-        }
+      for (const ClaimCell* c : distinct_level_cells(st, int(to_ll(w[1])))) {
+        if (c->verdict != "holds") continue;
+        ++holds;
+        weak += fragile(c->stability);
+        known = known && c->stability >= 0;
+      }
       if (!known) throw GenError("{" + expr + "}: study.md gives no stability for its verdicts");
       if (holds == 0) return "it holds nowhere";
       if (weak == 0) return "none of them fragile";
@@ -1516,7 +1512,7 @@ class Generator {
         for (size_t l = 0; l < f.levels.size(); ++l)
           if (is_default(st, f, l)) {
             const ClaimCell& c = f.claims.at(int(to_ll(w[1])))[l];
-            return c.verdict + " (" + c.counts + ")" + stability_clause(c);
+            return c.verdict + " (" + c.counts + ")" + stability_clause(c.stability);
           }
       throw GenError("no default level found in study.md");
     }
