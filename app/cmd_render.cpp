@@ -439,6 +439,9 @@ int cmd_render(const Args& args) {
     std::vector<const Snapshot*> snaps(runs.size());
     std::vector<bool> ended(runs.size());
     int frame = 0;
+    // a video's frames are pipelined (frame k drawn while frame k-1 is finished and encoded);
+    // stills alone are drawn one by one, each when the clock says it is due
+    double pushed_t = 0;
     for (double t : times) {
       poll_stop();
       for (size_t i = 0; i < runs.size(); ++i) {
@@ -446,9 +449,15 @@ int cmd_render(const Args& args) {
         snaps[i] = &runs[i].cur;
         ended[i] = t > runs[i].end_s + 1e-9;
       }
-      if (cfg.render.video || live.due(t)) live.add_frame(comp.draw(t, snaps, ended), t, cfg.render.video);
+      if (cfg.render.video) {
+        if (const cv::Mat* done = comp.push(t, snaps, ended)) live.add_frame(*done, pushed_t, true);
+        pushed_t = t;
+      } else if (live.due(t)) {
+        live.add_frame(comp.draw(t, snaps, ended), t, false);
+      }
       progress.update(++frame);
     }
+    if (const cv::Mat* done = comp.flush()) live.add_frame(*done, pushed_t, true);
     progress.finish();
     for (Replay& r : runs) {
       // every record is checked to the end, as before: a damaged tail fails the render

@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <condition_variable>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -68,7 +72,8 @@ Compositor::Compositor(std::vector<PanelSpec> panels, const ComposeOptions& opt,
   trails_.resize(panels_.size());
   frozen_.resize(panels_.size());
   kept_.resize(panels_.size());
-  kept_time_.assign(panels_.size(), -1e300);
+  will_freeze_.assign(panels_.size(), false);
+  will_keep_.assign(panels_.size(), -1e300);
   const cv::Rect& v = layout_.view[0];
   for (PanelSpec& p : panels_) {
     robot_px_.push_back(robot_pixels(p.cfg, v.width, v.height));
@@ -78,7 +83,6 @@ Compositor::Compositor(std::vector<PanelSpec> panels, const ComposeOptions& opt,
   frame_.create(opt.height, opt.width, CV_8UC3);
 }
 
-Compositor::~Compositor() = default;
 
 std::string Compositor::size_warning() const {
   std::string out;
@@ -98,24 +102,35 @@ std::string Compositor::size_warning() const {
   return out;
 }
 
-void Compositor::draw_view(size_t i, const Snapshot& snap, bool ended) {
+void Compositor::draw_views(Job& job, std::unique_ptr<GlRenderer>& gl, Scene& scene) const {
+  for (size_t i = 0; i < panels_.size(); ++i) {
+    if (job.views[i] != View::Draw) continue;
+    const cv::Rect& v = layout_.view[i];
+    if (!gl) gl = std::make_unique<GlRenderer>(v.width, v.height, opt_.msaa);
+    build_scene(panels_[i].cfg, job.snaps[i], v.width, v.height, scene);
+    scene.overlay.clear();  // the numbers are in the header band, off the arena
+    scene.legend = false;
+    gl->render(scene, job.images[i]);
+    job.cameras[i] = scene.camera;
+  }
+}
+
+void Compositor::finish_view(size_t i, Job& job) {
   const PanelSpec& p = panels_[i];
   const cv::Rect& v = layout_.view[i];
+  const Snapshot& snap = job.snaps[i];
+  const bool ended = job.ended[i];
+  const Camera& camera = job.cameras[i];
   cv::Mat roi = frame_(v);
-  if (ended && !frozen_[i].empty()) {
+  if (job.views[i] == View::Frozen) {
     frozen_[i].copyTo(roi);
     return;
   }
-  if (opt_.reuse_views && !ended && snap.time_s == kept_time_[i]) {
+  if (job.views[i] == View::Kept) {
     kept_[i].copyTo(roi);  // the same sample: the same picture (trails included)
     return;
   }
-  if (!gl_) gl_ = std::make_unique<GlRenderer>(v.width, v.height, opt_.msaa);
-  build_scene(p.cfg, snap, v.width, v.height, scene_);
-  scene_.overlay.clear();  // the numbers are in the header band, off the arena
-  scene_.legend = false;
-  gl_->render(scene_, roi);  // straight into the frame: no copy
-
+  job.images[i].copyTo(roi);
   // trails: the last trail_s seconds of each robot's path, fading into the floor's grey
   Trail& tr = trails_[i];
   if (opt_.trail_s > 0 && !ended) {
@@ -140,7 +155,7 @@ void Compositor::draw_view(size_t i, const Snapshot& snap, bool ended) {
       const auto& [t, xy] = tr.samples[k];
       const double fade = std::clamp((snap.time_s - t) / opt_.trail_s, 0.0, 1.0);
       for (size_t r = 0; r < xy.size() && r < px.size(); ++r) {
-        const Eigen::Vector2d q = project(scene_.camera, Eigen::Vector3d(xy[r].x(), xy[r].y(), 0.004), v.width, v.height);
+        const Eigen::Vector2d q = project(camera, Eigen::Vector3d(xy[r].x(), xy[r].y(), 0.004), v.width, v.height);
         px[r] = cv::Point(int(std::lround(q.x())), int(std::lround(q.y())));
         if (k > 0 && tr.states[k][r] != RobotState::Lost) {
           const cv::Scalar c = bgr(state_color(tr.states[k][r]));
@@ -154,7 +169,7 @@ void Compositor::draw_view(size_t i, const Snapshot& snap, bool ended) {
   if (opt_.highlight && !snap.robots.empty()) {
     const int k = followed(p.cfg, snap);
     const Eigen::Vector3d& pos = snap.robots[size_t(k)].position;
-    const Eigen::Vector2d q = project(scene_.camera, Eigen::Vector3d(pos.x(), pos.y(), p.cfg.robot.height), v.width, v.height);
+    const Eigen::Vector2d q = project(camera, Eigen::Vector3d(pos.x(), pos.y(), p.cfg.robot.height), v.width, v.height);
     const cv::Point c(int(std::lround(q.x())), int(std::lround(q.y())));
     const int rad = std::max(7, int(std::lround(0.9 * robot_px_[i])));
     const int th = std::max(1, int(std::lround(v.height / 300.0)));
@@ -169,7 +184,6 @@ void Compositor::draw_view(size_t i, const Snapshot& snap, bool ended) {
   }
   if (opt_.reuse_views && !ended) {
     roi.copyTo(kept_[i]);
-    kept_time_[i] = snap.time_s;
   }
   if (ended) {
     // frozen: the last frame, dimmed, marked; kept so it is drawn once
@@ -188,14 +202,136 @@ void Compositor::draw_view(size_t i, const Snapshot& snap, bool ended) {
   }
 }
 
+struct Compositor::Drawer {
+  std::thread thread;
+  std::mutex mutex;
+  std::condition_variable cond;
+  Job* job = nullptr;  // to draw; nullptr once drawn
+  bool stop = false;
+};
+
+Compositor::~Compositor() {
+  for (std::unique_ptr<Drawer>& d : drawers_) {
+    if (!d) continue;
+    {
+      std::lock_guard<std::mutex> lock(d->mutex);
+      d->stop = true;
+    }
+    d->cond.notify_all();
+    d->thread.join();  // after the job it has: jobs_ outlive it
+  }
+}
+
 const cv::Mat& Compositor::draw(double time_s, const std::vector<const Snapshot*>& snaps, const std::vector<bool>& ended) {
+  if (waiting_) throw std::logic_error("Compositor::draw() while a pushed frame waits (flush() it first)");
+  push(time_s, snaps, ended);
+  return *flush();
+}
+
+const cv::Mat* Compositor::push(double time_s, const std::vector<const Snapshot*>& snaps, const std::vector<bool>& ended) {
+  if (snaps.size() != panels_.size() || ended.size() != panels_.size())
+    throw std::invalid_argument("Compositor: one snapshot and one ended flag per panel");
+  const int64_t k = pushed_++;
+  Job& job = jobs_[k % 2];  // its frame k - 2 was finished by the push of frame k - 1
+  const size_t n = panels_.size();
+  job.time_s = time_s;
+  job.frame = k;
+  job.error = nullptr;
+  job.snaps.resize(n);
+  job.ended.assign(ended.begin(), ended.end());
+  job.views.resize(n);
+  job.images.resize(n);
+  job.cameras.resize(n);
+  bool draws = false;
+  for (size_t i = 0; i < n; ++i) {
+    job.snaps[i] = *snaps[i];
+    // decided here, in frame order, what finish() will find kept by the frames before
+    if (ended[i] && will_freeze_[i]) {
+      job.views[i] = View::Frozen;
+    } else if (opt_.reuse_views && !ended[i] && snaps[i]->time_s == will_keep_[i]) {
+      job.views[i] = View::Kept;
+    } else {
+      job.views[i] = View::Draw;
+      draws = true;
+      if (ended[i]) will_freeze_[i] = true;
+      if (opt_.reuse_views && !ended[i]) will_keep_[i] = snaps[i]->time_s;
+    }
+  }
+  if (drawers_[k % 2]) {
+    std::lock_guard<std::mutex> lock(drawers_[k % 2]->mutex);
+    job.drawn = !draws;
+  } else {
+    job.drawn = !draws;
+  }
+  if (draws) {
+    std::unique_ptr<Drawer>& d = drawers_[k % 2];
+    if (!d) {
+      d = std::make_unique<Drawer>();
+      Drawer* dp = d.get();
+      dp->thread = std::thread([this, dp] {
+        std::unique_ptr<GlRenderer> gl;  // made, used and destroyed on this thread
+        Scene scene;
+        std::unique_lock<std::mutex> lock(dp->mutex);
+        for (;;) {
+          dp->cond.wait(lock, [&] { return dp->job || dp->stop; });
+          if (!dp->job) break;
+          Job* j = dp->job;
+          lock.unlock();
+          try {
+            draw_views(*j, gl, scene);
+          } catch (...) {
+            j->error = std::current_exception();
+          }
+          lock.lock();
+          j->drawn = true;
+          dp->job = nullptr;
+          dp->cond.notify_all();
+        }
+        lock.unlock();
+        gl.reset();
+      });
+    }
+    {
+      std::lock_guard<std::mutex> lock(d->mutex);
+      d->job = &job;
+    }
+    d->cond.notify_all();
+  }
+  const cv::Mat* out = waiting_ ? &finish_frame(k - 1) : nullptr;
+  waiting_ = true;
+  return out;
+}
+
+const cv::Mat* Compositor::flush() {
+  if (!waiting_) return nullptr;
+  waiting_ = false;
+  return &finish_frame(pushed_ - 1);
+}
+
+const cv::Mat& Compositor::finish_frame(int64_t k) {
+  Job& job = jobs_[k % 2];
+  if (const std::unique_ptr<Drawer>& d = drawers_[k % 2]) {
+    // under its lock: the drawer sets `drawn` (and `error` before it)
+    std::unique_lock<std::mutex> lock(d->mutex);
+    d->cond.wait(lock, [&] { return job.drawn; });
+  }
+  if (job.error) {
+    waiting_ = false;
+    std::rethrow_exception(std::exchange(job.error, nullptr));
+  }
+  finish(job);
+  return frame_;
+}
+
+void Compositor::finish(Job& job) {
+  const double time_s = job.time_s;
   frame_.setTo(kBackground);
   const bool many = panels_.size() > 1;
   for (size_t i = 0; i < panels_.size(); ++i) {
     const PanelSpec& p = panels_[i];
-    const Snapshot& s = *snaps[i];
+    const Snapshot& s = job.snaps[i];
     if (many) cv::rectangle(frame_, layout_.panel[i], bgr(p.color), std::max(2, int(std::lround(0.004 * opt_.height))));
-    draw_view(i, s, ended[i]);
+    finish_view(i, job);
     // header: the label and the clock on line 1, the numbers on line 2, shrunk to fit
     const cv::Rect& h = layout_.header[i];
     const int pad = int(h.height * 0.22);
@@ -248,7 +384,6 @@ const cv::Mat& Compositor::draw(double time_s, const std::vector<const Snapshot*
       x += cv::getTextSize(name, kFont, fs, th, &base).width + sw;
     }
   }
-  return frame_;
 }
 
 }  // namespace battswarm

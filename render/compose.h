@@ -5,7 +5,9 @@
 // each robot's path, fading) and the followed robot's ring and id are drawn onto the view.
 #pragma once
 
+#include <cstdint>
 #include <deque>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +70,14 @@ class Compositor {
   // Draws the frame at time_s: snaps[i] is panel i's sample shown (its first at or after
   // time_s); ended[i] whether its run ended before time_s. The Mat is reused by the next call.
   const cv::Mat& draw(double time_s, const std::vector<const Snapshot*>& snaps, const std::vector<bool>& ended);
+  // draw() in a pipeline: starts the frame at time_s (its arena views are drawn on a thread of
+  // their own, frames taking turns between two such threads, each with its own renderer) and
+  // returns the frame pushed before it, finished, or nullptr for the first. The snapshots are
+  // copied: the caller may change them after the call. flush() returns the last frame pushed
+  // (nullptr when none is waiting). Frames come out in order and equal draw()'s, byte for byte:
+  // draw() is push() and flush(). The Mat returned is reused by the next call.
+  const cv::Mat* push(double time_s, const std::vector<const Snapshot*>& snaps, const std::vector<bool>& ended);
+  const cv::Mat* flush();
 
   const Layout& layout() const { return layout_; }
   // One line per panel whose robots are smaller than kMinRobotPixels on screen ("" when none).
@@ -79,18 +89,39 @@ class Compositor {
     std::deque<std::pair<double, std::vector<Eigen::Vector2f>>> samples;  // (time, robot xy)
     std::deque<std::vector<RobotState>> states;
   };
-  void draw_view(size_t i, const Snapshot& snap, bool ended);
+  enum class View : uint8_t { Draw, Frozen, Kept };
+  // A frame on its way: what push() decided and copied, what its drawing thread made.
+  struct Job {
+    double time_s = 0;
+    std::vector<Snapshot> snaps;
+    std::vector<bool> ended;
+    std::vector<View> views;
+    std::vector<cv::Mat> images;     // per panel, its arena view (View::Draw)
+    std::vector<Camera> cameras;     // per panel, the camera it was drawn with
+    int64_t frame = -1;              // the frame it holds, -1 = none
+    bool drawn = false;
+    std::exception_ptr error;
+  };
+  // One drawing thread: a renderer of its own, one job at a time.
+  struct Drawer;
+  void draw_views(Job& job, std::unique_ptr<GlRenderer>& gl, Scene& scene) const;
+  const cv::Mat& finish_frame(int64_t k);  // waits for frame k's views, then finish()
+  void finish(Job& job);
+  void finish_view(size_t i, Job& job);
 
   std::vector<PanelSpec> panels_;
   ComposeOptions opt_;
   std::unique_ptr<ChartStrip> strip_;
   Layout layout_;
-  std::unique_ptr<GlRenderer> gl_;
-  Scene scene_;
+  std::unique_ptr<Drawer> drawers_[2];  // frame k is drawn by drawers_[k % 2]
+  Job jobs_[2];
+  int64_t pushed_ = 0;        // frames pushed so far
+  bool waiting_ = false;      // frame pushed_ - 1 is not yet returned
+  std::vector<bool> will_freeze_;    // push(): a view drawn ended, to be kept as frozen_
+  std::vector<double> will_keep_;    // push(): the sample time kept_ will hold
   std::vector<Trail> trails_;
   std::vector<cv::Mat> frozen_;  // a panel's last view, kept once its run has ended
-  std::vector<cv::Mat> kept_;    // reuse_views: the view of the sample at kept_time_
-  std::vector<double> kept_time_;
+  std::vector<cv::Mat> kept_;    // reuse_views: the view of the sample at will_keep_
   std::vector<double> robot_px_;
   cv::Mat frame_, strip_img_;
 };

@@ -236,12 +236,27 @@ void LiveRenderer::add(const Snapshot& snap) {
     o.msaa = cfg_.render.msaa;
     compositor_ = std::make_unique<Compositor>(std::vector<PanelSpec>{p}, o);
   }
-  add_frame(compositor_->draw(t, {&snap}, {false}), t, vid);
+  // the frame is drawn on the compositor's drawing threads while the one before it is finished
+  // and encoded: what it is due for is claimed now, in order, and written when it comes back
+  Claim c = claim(t, vid);
+  if (const cv::Mat* done = compositor_->push(t, {&snap}, {false})) emit(*done, pending_);
+  pending_ = std::move(c);
 }
 
 void LiveRenderer::add_frame(const cv::Mat& frame, double t, bool video_frame) {
-  const bool vid = video_frame && cfg_.render.video;
-  if (vid) {
+  emit(frame, claim(t, video_frame && cfg_.render.video));
+}
+
+LiveRenderer::Claim LiveRenderer::claim(double t, bool vid) {
+  Claim c;
+  c.video = vid;
+  if (vid) next_k_ = std::max(next_k_ + 1, int64_t(std::floor(t / cfg_.render.stride_s + 1e-9)) + 1);
+  while (still_due(t)) c.stills.push_back(stills_at_[next_still_++]);
+  return c;
+}
+
+void LiveRenderer::emit(const cv::Mat& frame, const Claim& c) {
+  if (c.video) {
     std::unique_lock<std::mutex> lock(mutex_);
     cond_.wait(lock, [&] { return queued_ < kSlots; });
     if (encode_error_) std::rethrow_exception(encode_error_);
@@ -250,18 +265,19 @@ void LiveRenderer::add_frame(const cv::Mat& frame, double t, bool video_frame) {
     cond_.notify_all();
     lock.unlock();
     ++frames_;
-    next_k_ = std::max(next_k_ + 1, int64_t(std::floor(t / cfg_.render.stride_s + 1e-9)) + 1);
   }
-  while (still_due(t)) {
-    const std::filesystem::path png = stills_dir_ / (stills_prefix_ + still_name(stills_at_[next_still_]));
+  for (double at : c.stills) {
+    const std::filesystem::path png = stills_dir_ / (stills_prefix_ + still_name(at));
     staged_.push_back(png);  // before writing: a partial file goes too
     write_png(staged(png), png, frame);
     ++stills_;
-    ++next_still_;
   }
 }
 
 void LiveRenderer::finish() {
+  // the last frame add() pushed
+  if (compositor_)
+    if (const cv::Mat* done = compositor_->flush()) emit(*done, std::exchange(pending_, {}));
   if (encoder_.joinable()) {
     {
       std::lock_guard<std::mutex> lock(mutex_);

@@ -58,7 +58,8 @@ class LiveRenderer {
   // k * stride_s (video), or at or after the next still time.
   bool due(double time_s) const;
   // Renders the snapshot once (one panel, its numbers in a band above the arena) and writes
-  // whatever is due (a video frame, stills).
+  // whatever is due (a video frame, stills). Frames are pipelined: a frame is written by the
+  // next add() or by finish(), while the one after it is being drawn.
   void add(const Snapshot& snap);
   // Writes a frame drawn elsewhere (a comparison, a chart strip: render/compose.h) at simulated
   // time_s: a video frame when `video_frame` (the caller keeps the clock), and the stills due.
@@ -90,6 +91,15 @@ class LiveRenderer {
   bool video_due(double t) const;
   bool still_due(double t) const;
   void encode_loop();
+  // What a frame at time t is due for, taken from the clock in frame order (the video frame,
+  // the stills), and the writing of it once drawn.
+  struct Claim {
+    bool video = false;
+    std::vector<double> stills;
+  };
+  Claim claim(double t, bool video);
+  void emit(const cv::Mat& frame, const Claim& c);
+  Claim pending_;  // the frame add() pushed last, until the compositor gives it back
 
   RunConfig cfg_;
   std::filesystem::path out_dir_;

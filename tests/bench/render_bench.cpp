@@ -67,7 +67,8 @@ void BM_RenderFrame(benchmark::State& state) {
   state.counters["supersample"] = gl.supersample();
 }
 
-// The whole live path: LiveRenderer::add, i.e. scene + GL + read-back + overlay + H.264 encode.
+// The whole live path: LiveRenderer::add, i.e. scene + GL + read-back + overlay + H.264 encode
+// (two frames at once: one drawn while the one before it is finished and encoded).
 void BM_RenderEncode(benchmark::State& state) {
   RunConfig cfg = bench_config(state);
   cfg.render.video = true;
@@ -170,12 +171,17 @@ void BM_RenderCompare(benchmark::State& state) {
   const double cpu0 = process_cpu_s();
   {
     LiveRenderer live(cfg, out, VideoOutput{out / "cmp.mp4", true, -1, {}, {}});
+    // pipelined as `render` does: frame k drawn while frame k-1 is finished and encoded
+    double pushed_t = 0;
     for (auto _ : state) {
       step(a, frame);
       step(b, frame + 1);
       ++frame;
-      live.add_frame(comp.draw(std::fmod(a.time_s, 1000.0), {&a, &b}, {false, false}), a.time_s);
+      if (const cv::Mat* done = comp.push(std::fmod(a.time_s, 1000.0), {&a, &b}, {false, false}))
+        live.add_frame(*done, pushed_t);
+      pushed_t = a.time_s;
     }
+    if (const cv::Mat* done = comp.flush()) live.add_frame(*done, pushed_t);
     live.finish();
   }
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
