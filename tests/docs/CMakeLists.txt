@@ -10,3 +10,7 @@ set_tests_properties(DocNumbers.CommittedDocsMatchResults DocNumbers.CheckCatche
 add_test(NAME DocNumbers.StudyReportsComeFromTheCommittedRuns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_from_results_test.sh $<TARGET_FILE:battswarm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(DocNumbers.StudyReportsComeFromTheCommittedRuns PROPERTIES TIMEOUT 1800 LABELS docs)
+# scripts/compare-argos.sh's bad input (no ARGoS is built: stand-in checkouts)
+add_test(NAME CompareArgos.BadInput
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_argos_args_test.sh $<TARGET_FILE:battswarm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(CompareArgos.BadInput PROPERTIES TIMEOUT 120 LABELS docs)
