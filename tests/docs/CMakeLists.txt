@@ -14,3 +14,7 @@ set_tests_properties(DocNumbers.StudyReportsComeFromTheCommittedRuns PROPERTIES 
 add_test(NAME CompareArgos.BadInput
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_argos_args_test.sh $<TARGET_FILE:battswarm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(CompareArgos.BadInput PROPERTIES TIMEOUT 120 LABELS docs)
+# the speed tables are what docs/bench/ gives, and their prose has no hand-typed number
+add_test(NAME DocNumbers.SpeedTablesComeFromTheBenchJson
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_table_test.sh $<TARGET_FILE:docgen> ${PROJECT_SOURCE_DIR})
+set_tests_properties(DocNumbers.SpeedTablesComeFromTheBenchJson PROPERTIES TIMEOUT 1800 LABELS docs)

@@ -9,7 +9,7 @@ trap 'rm -rf "$T"' EXIT
 copy() {  # a fresh copy of what docgen reads
   rm -rf "$T/r" && mkdir -p "$T/r/docs"
   cp "$ROOT/README.md" "$T/r/"
-  cp "$ROOT/docs/reproduction.md" "$ROOT/docs/analysis.md" "$ROOT/docs/render.md" "$T/r/docs/"
+  cp "$ROOT/docs/reproduction.md" "$ROOT/docs/analysis.md" "$ROOT/docs/render.md" "$ROOT/docs/method.md" "$T/r/docs/"
   cp -r "$ROOT/docs/results" "$ROOT/docs/bench" "$T/r/docs/"
   cp -r "$ROOT/configs" "$T/r/"
 }
@@ -62,12 +62,12 @@ copy
 printf '\nAt 256 robots Null gains 9.99x.\n' >> "$T/r/docs/reproduction.md"
 expect_fail --lint "a hand-typed number in reproduction.md" "reproduction.md:.*a number typed by hand"
 
-# the same in the README's results section, but not elsewhere in the README
+# the same in the README's results section, but not in its sections without generated numbers
 copy
 perl -0pi -e 's/(## Results[^\n]*\n)/$1\nNull wins at 7 of 8 sizes.\n/' "$T/r/README.md"
 expect_fail --lint "a hand-typed number in the README's results" "README.md:.*a number typed by hand"
 copy
-perl -0pi -e 's/(## Speed[^\n]*\n)/$1\nRuns 7 times faster.\n/' "$T/r/README.md"
-"$DOCGEN" "$T/r" --lint || fail "a number outside the README's results section was refused"
-echo "ok: numbers outside the README's results section are not checked"
+perl -0pi -e 's/(## Determinism[^\n]*\n)/$1\nRuns 7 times faster.\n/' "$T/r/README.md"
+"$DOCGEN" "$T/r" --lint || fail "a number outside the README's results and speed sections was refused"
+echo "ok: numbers outside the README's results and speed sections are not checked"
 echo "all doc-number checks behave"

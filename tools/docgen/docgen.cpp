@@ -2,7 +2,7 @@
 // that no number is typed by hand there (docs/reproduction.md, "How this page is made").
 //
 //   docgen ROOT            rewrite every region of README.md, docs/reproduction.md, docs/analysis.md,
-//                          docs/render.md
+//                          docs/render.md, docs/method.md
 //   docgen ROOT --check    exit 1 (naming each region and line) when a committed doc differs from
 //                          what the results give, or when a digit stands outside a region
 //   docgen ROOT --lint     only the digit check (no results are read)
@@ -986,6 +986,205 @@ std::string render_table(const fs::path& file, const std::string& name) {
   return s.str();
 }
 
+// ---------------------------------------------------------------- the speed tables (README.md, docs/method.md)
+
+// a Google Benchmark JSON of arena_bench: robot_ticks_per_s of each `BM_KIND/N` (median over its
+// repetitions), with the file's date and CPU count for the table's source line
+struct Rates {
+  std::map<std::string, double> at;  // "BM_ForagingPlanar/16" -> robot-ticks/s
+  std::string date, cpus;
+};
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+Rates bench_rates(const fs::path& root, const std::string& name) {
+  const std::string text = read_file(root / "docs" / "bench" / name);
+  static const std::regex name_re(R"re("name": "(BM_\w+/\d+)[^"]*")re"), rate_re(R"re("robot_ticks_per_s": ([-0-9.e+]+))re"),
+      date_re(R"re("date": "([^"]+)")re"), cpus_re(R"re("num_cpus": (\d+))re");
+  std::map<std::string, std::vector<double>> all;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), name_re); it != std::sregex_iterator(); ++it) {
+    const size_t at = size_t(it->position(0));
+    const std::string block = text.substr(at, text.find('}', at) - at);
+    if (block.find("\"run_type\": \"iteration\"") == std::string::npos) continue;
+    std::smatch m;
+    if (!std::regex_search(block, m, rate_re)) throw GenError(name + ": benchmark " + (*it)[1].str() + " has no robot_ticks_per_s");
+    all[(*it)[1]].push_back(std::stod(m[1]));
+  }
+  if (all.empty()) throw GenError(name + ": no benchmark runs with robot_ticks_per_s");
+  Rates r;
+  for (const auto& [k, v] : all) r.at[k] = median_of(v);
+  std::smatch m;
+  r.date = std::regex_search(text, m, date_re) ? m[1].str().substr(0, 10) : "?";
+  r.cpus = std::regex_search(text, m, cpus_re) ? m[1].str() : "?";
+  return r;
+}
+
+// the robot counts of one benchmark kind, ascending
+std::vector<long long> bench_sizes(const Rates& r, const std::string& kind) {
+  std::vector<long long> out;
+  for (const auto& [k, v] : r.at)
+    if (k.rfind(kind + "/", 0) == 0) out.push_back(to_ll(k.substr(kind.size() + 1)));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+double rate_at(const Rates& r, const std::string& kind, long long n) {
+  const auto it = r.at.find(kind + "/" + std::to_string(n));
+  return it == r.at.end() ? NAN : it->second;
+}
+
+// digits in threes: "10000" -> "10,000"
+std::string grouped(const std::string& d) {
+  std::string out;
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (i > 0 && (d.size() - i) % 3 == 0) out += ',';
+    out += d[i];
+  }
+  return out;
+}
+
+// 42.6k below 100k, 1,053k above (the hand-made tables' style)
+std::string rate_text(double v) {
+  if (!std::isfinite(v)) return "";
+  if (v < 1e5) return fixed(v / 1000, 1) + "k";
+  return grouped(fixed(v / 1000, 0)) + "k";
+}
+
+std::string count_text(long long n) {
+  const std::string d = std::to_string(n);
+  return d.size() > 4 ? grouped(d) : d;
+}
+
+// docs/bench/.../argos_reference.json: ARGoS's examples measured by hand on the machine, one row per case
+struct ArgosRow {
+  std::string arena;  // "paper" (its area_m2) or "density" (robots_per_m2)
+  double area_m2 = NAN, per_m2 = NAN, foraging = NAN, diffusion = NAN;
+  long long robots = 0;
+};
+struct ArgosRef {
+  std::vector<ArgosRow> rows;
+  std::string how;
+};
+
+ArgosRef argos_reference(const fs::path& root, const std::string& name) {
+  const std::string text = read_file(root / "docs" / "bench" / name);
+  ArgosRef ref;
+  std::smatch m;
+  static const std::regex how_re(R"re("how": "([^"]+)")re"), row_re(R"(\{[^{}]*"robots"[^{}]*\})");
+  if (!std::regex_search(text, m, how_re)) throw GenError(name + ": no \"how\" (how the numbers were measured)");
+  ref.how = m[1];
+  auto num = [&](const std::string& row, const std::string& key) {
+    std::smatch k;
+    return std::regex_search(row, k, std::regex("\"" + key + "\": ([-0-9.e+]+)")) ? std::stod(k[1]) : NAN;
+  };
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), row_re); it != std::sregex_iterator(); ++it) {
+    const std::string row = (*it)[0];
+    ArgosRow a;
+    std::smatch k;
+    if (std::regex_search(row, k, std::regex(R"re("arena": "(\w+)")re"))) a.arena = k[1];
+    a.area_m2 = num(row, "area_m2"), a.per_m2 = num(row, "robots_per_m2");
+    a.robots = (long long)num(row, "robots"), a.foraging = num(row, "foraging"), a.diffusion = num(row, "diffusion");
+    if ((a.arena != "paper" && a.arena != "density") || a.robots <= 0 || !std::isfinite(a.foraging) || !std::isfinite(a.diffusion) ||
+        (a.arena == "paper" && !std::isfinite(a.area_m2)) || (a.arena == "density" && !std::isfinite(a.per_m2)))
+      throw GenError(name + ": a row needs arena (paper with area_m2, or density with robots_per_m2), robots, foraging and diffusion: " + row);
+    ref.rows.push_back(a);
+  }
+  if (ref.rows.empty()) throw GenError(name + ": no rows");
+  return ref;
+}
+
+// the one speed table: battswarm's arena_bench cases (planar from PLANAR, the 3D s-bot from FULL) beside
+// ARGoS's examples (ARGOS) at the same arena and N, with battswarm / ARGoS. The cases are the ones
+// tests/bench/arena_bench.cpp builds: BM_Foraging* the paper's task in its arena, BM_ScalingFull random
+// walkers at 0.25 robots/m2, BM_ScalingPlanar random walkers at the density of 64 robots in the paper's arena
+std::string speed_table(const fs::path& root, const std::string& planar_file, const std::string& full_file, const std::string& argos_file) {
+  const Rates planar = bench_rates(root, planar_file), full = bench_rates(root, full_file);
+  const ArgosRef ref = argos_reference(root, argos_file);
+  const double paper_area = 12.0 * 6.0, full_density = 0.25, planar_density = 64 / paper_area;
+  struct Group {
+    std::string label, planar_kind, full_kind;
+    std::function<bool(const ArgosRow&)> is;
+  };
+  const std::vector<Group> groups = {
+      {"paper arena, " + fixed(paper_area, 0) + " m2 (battswarm: foraging)", "BM_ForagingPlanar", "BM_ForagingFull",
+       [&](const ArgosRow& a) { return a.arena == "paper" && std::fabs(a.area_m2 - paper_area) < 1e-9; }},
+      {fixed(full_density, 2) + " robots/m2 (battswarm: random walkers)", "", "BM_ScalingFull",
+       [&](const ArgosRow& a) { return a.arena == "density" && std::fabs(a.per_m2 - full_density) < 1e-9; }},
+      {fixed(planar_density, 2) + " robots/m2 (battswarm: random walkers)", "BM_ScalingPlanar", "",
+       [&](const ArgosRow& a) { return a.arena == "density" && std::fabs(a.per_m2 - planar_density) < 1e-9; }},
+  };
+  auto ratio = [](double a, double b) {
+    if (!std::isfinite(a) || !std::isfinite(b)) return std::string();
+    return fixed(a / b, a / b < 10 ? 1 : 0) + "x";
+  };
+  auto pair = [&](double v, const ArgosRow* a) {
+    if (!a || !std::isfinite(v)) return std::string();
+    return ratio(v, a->foraging) + ", " + ratio(v, a->diffusion);
+  };
+  std::ostringstream s;
+  s << "| arena | N | ARGoS foraging | ARGoS diffusion | battswarm planar | battswarm 3D s-bot |"
+       " planar / ARGoS (foraging, diffusion) | 3D s-bot / ARGoS (foraging, diffusion) |\n"
+       "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  size_t used = 0;
+  for (const auto& g : groups) {
+    std::set<long long> sizes;
+    for (const auto& a : ref.rows)
+      if (g.is(a)) sizes.insert(a.robots);
+    if (!g.planar_kind.empty())
+      for (long long n : bench_sizes(planar, g.planar_kind)) sizes.insert(n);
+    if (!g.full_kind.empty())
+      for (long long n : bench_sizes(full, g.full_kind)) sizes.insert(n);
+    bool first = true;
+    for (long long n : sizes) {
+      const ArgosRow* a = nullptr;
+      for (const auto& r : ref.rows)
+        if (g.is(r) && r.robots == n) a = &r, ++used;
+      const double p = g.planar_kind.empty() ? NAN : rate_at(planar, g.planar_kind, n);
+      const double f = g.full_kind.empty() ? NAN : rate_at(full, g.full_kind, n);
+      s << "| " << (first ? g.label : "") << " | " << count_text(n) << " | " << (a ? rate_text(a->foraging) : "") << " | "
+        << (a ? rate_text(a->diffusion) : "") << " | " << rate_text(p) << " | " << rate_text(f) << " | " << pair(p, a) << " | "
+        << pair(f, a) << " |\n";
+      first = false;
+    }
+  }
+  if (used != ref.rows.size()) throw GenError(argos_file + ": a row matches no arena of the table (paper arena, or a benchmarked density)");
+  s << "\n(robot-ticks/s. battswarm: Google Benchmark `arena_bench`, `docs/bench/" << planar_file << "` (" << planar.date << ", "
+    << planar.cpus << " CPUs) and `docs/bench/" << full_file << "` (" << full.date << ", " << full.cpus << " CPUs). ARGoS: `docs/bench/"
+    << argos_file << "`, " << ref.how << ".)";
+  return s.str();
+}
+
+// before and after of the 3D s-bot (BEFORE, AFTER): each BM_*Full case both files have, and the speed-up
+std::string speedup_table(const fs::path& root, const std::string& before_file, const std::string& after_file) {
+  const Rates before = bench_rates(root, before_file), after = bench_rates(root, after_file);
+  std::ostringstream s;
+  s << "| scenario | robots | before, robot-ticks/s | now, robot-ticks/s | speed-up |\n| --- | --- | --- | --- | --- |\n";
+  int rows = 0;
+  for (const auto& [kind, label] : std::vector<std::pair<std::string, std::string>>{
+           {"BM_ForagingFull", "foraging, paper arena"}, {"BM_ScalingFull", "random walkers, " + fixed(0.25, 2) + " robots/m2"}})
+    for (long long n : bench_sizes(after, kind)) {
+      const double b = rate_at(before, kind, n), a = rate_at(after, kind, n);
+      if (!std::isfinite(b)) continue;
+      s << "| " << label << " | " << count_text(n) << " | " << rate_text(b) << " | " << rate_text(a) << " | " << fixed(a / b, 1) << "x |\n";
+      ++rows;
+    }
+  if (!rows) throw GenError(before_file + " and " + after_file + ": no BM_*Full case in both");
+  s << "\n(`docs/bench/" << before_file << "`, " << before.date << ", and `docs/bench/" << after_file << "`, " << after.date << ")";
+  return s.str();
+}
+
+// how cost per robot grows over one benchmark kind's sizes: "1.73x from 64 to 10,000 robots"
+std::string cost_growth(const fs::path& root, const std::string& file, const std::string& kind) {
+  const Rates r = bench_rates(root, file);
+  const auto sizes = bench_sizes(r, kind);
+  if (sizes.size() < 2) throw GenError(file + ": fewer than two sizes of " + kind);
+  const double first = rate_at(r, kind, sizes.front()), last = rate_at(r, kind, sizes.back());
+  return times(first / last) + " from " + count_text(sizes.front()) + " to " + count_text(sizes.back()) + " robots";
+}
+
 // ---------------------------------------------------------------- the rank tests' floor (docs/analysis.md)
 
 // the exact signed-rank p of n pairs all of one sign, and with the smallest |difference| of the other sign
@@ -1276,6 +1475,20 @@ class Generator {
       return m[1].str();
     }
     if (fn == "render_table") return need(1), render_table(R.root() / "docs" / "bench" / w[1], w[1]);
+    if (fn == "speed_table") return need(3), speed_table(R.root(), w[1], w[2], w[3]);  // speed_table PLANAR FULL ARGOS
+    if (fn == "speedup_table") return need(2), speedup_table(R.root(), w[1], w[2]);    // speedup_table BEFORE AFTER
+    if (fn == "cost_growth") return need(2), cost_growth(R.root(), w[1], w[2]);        // cost_growth FILE BM_KIND
+    if (fn == "speedup_range") {  // speedup_range BEFORE AFTER BM_KIND: the smallest and largest after/before
+      need(3);
+      const Rates b = bench_rates(R.root(), w[1]), a = bench_rates(R.root(), w[2]);
+      double lo = INFINITY, hi = -INFINITY;
+      for (long long n : bench_sizes(a, w[3])) {
+        const double x = rate_at(a, w[3], n) / rate_at(b, w[3], n);
+        if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+      }
+      if (!std::isfinite(lo)) throw GenError(w[1] + " and " + w[2] + ": no " + w[3] + " in both");
+      return fixed(lo, 0) + "-" + fixed(hi, 0) + "x";
+    }
     if (fn == "minutes") {  // minutes FILE NAME: wall_time_s in minutes
       need(2);
       return fixed(std::stod(call("bench " + w[1] + " " + w[2] + " wall_time_s")) / 60, 0);
@@ -1655,6 +1868,7 @@ std::vector<std::string> hand_numbers(const std::string& text, int first_line, i
       std::regex(R"(Table [0-9]+)"),
       std::regex(R"(Eqs?\. [0-9]+(-[0-9]+)?)"),
       std::regex(R"(Debian 12)"),
+      std::regex(R"(H\.264)"),                                   // the codec's name
       std::regex(R"(95 ?%)"),                                     // the CIs' level, a name here
   };
   for (int n = 1; std::getline(in, line); ++n) {
@@ -1672,19 +1886,21 @@ std::vector<std::string> hand_numbers(const std::string& text, int first_line, i
   return out;
 }
 
-// the README's results section: from its heading to the next
-std::pair<int, int> section_lines(const std::string& text, const std::string& heading) {
+// one section of a doc: from its heading to the next `## ` heading, or to the first line starting with
+// `until` when that comes first (the speed part of a section that goes on about other costs)
+std::pair<int, int> section_lines(const std::string& text, const std::string& heading, const std::string& file,
+                                  const std::string& until = "") {
   std::istringstream in(text);
   std::string line;
   int first = -1, last = 1 << 30;
   for (int n = 1; std::getline(in, line); ++n) {
     if (first < 0 && line.rfind(heading, 0) == 0) first = n;
-    else if (first > 0 && line.rfind("## ", 0) == 0) {
+    else if (first > 0 && (line.rfind("## ", 0) == 0 || (!until.empty() && line.rfind(until, 0) == 0))) {
       last = n - 1;
       break;
     }
   }
-  if (first < 0) throw GenError("README.md has no section '" + heading + "'");
+  if (first < 0) throw GenError(file + " has no section '" + heading + "'");
   return {first, last};
 }
 
@@ -1729,8 +1945,9 @@ void rebuild_batches(const fs::path& root, const fs::path& out) {
   }
 }
 
-// docs/render.md has one region (its speed table) and numbers of its own elsewhere: no digit check there
-const std::vector<std::string> kDocs = {"README.md", "docs/reproduction.md", "docs/analysis.md", "docs/render.md"};
+// docs/render.md has one region (its speed table) and numbers of its own elsewhere: no digit check there;
+// docs/method.md is checked in its speed part only (the rest records one-off measurements)
+const std::vector<std::string> kDocs = {"README.md", "docs/reproduction.md", "docs/analysis.md", "docs/render.md", "docs/method.md"};
 
 }  // namespace
 
@@ -1759,7 +1976,14 @@ int main(int argc, char** argv) {
       std::vector<std::string> hand;
       if (doc == "docs/reproduction.md") hand = hand_numbers(text, 1, 1 << 30, doc);
       if (doc == "README.md") {
-        const auto [a, z] = section_lines(text, "## Results");
+        for (const std::string h : {"## Results", "## Speed"}) {
+          const auto [a, z] = section_lines(text, h, doc);
+          const auto more = hand_numbers(text, a, z, doc);
+          hand.insert(hand.end(), more.begin(), more.end());
+        }
+      }
+      if (doc == "docs/method.md") {  // the speed part of "What we measured"
+        const auto [a, z] = section_lines(text, "## What we measured", doc, "**The method registry**");
         hand = hand_numbers(text, a, z, doc);
       }
       for (const auto& h : hand) std::cerr << h << "\n";
