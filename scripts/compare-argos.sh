@@ -20,8 +20,8 @@
 # that is 64 m2; both 2:1 like the paper's 12 m x 6 m): ARGoS's foraging example (foraging loop
 # functions, footbot_foraging) and diffusion example (footbot_diffusion), dynamics2d, 10 ticks/s,
 # one thread, no visualisation, random_seed 1; battswarm `run configs/paper.yaml` at
-# swarm.fidelity=planar and =full (the 3D s-bot), seed 1, timeseries and rounds off (no video, no
-# trajectory: the defaults). Each is run for L and 2L ticks, and (CPU time of 2L) - (CPU time of L)
+# swarm.fidelity=planar and =full (the 3D s-bot), seed 1, resources respawning without end (so the run
+# lasts its time limit), timeseries and rounds off (no video, no trajectory: the defaults). Each is run for L and 2L ticks, and (CPU time of 2L) - (CPU time of L)
 # is the stepping time of L ticks, start-up and loading removed; the table gives N * L / that, the
 # best of the repetitions, in robot-ticks/s. Lengths: L = 100000 X / N ticks for ARGoS, 2000000 X / N
 # for battswarm planar, 400000 X / N for the 3D s-bot (rounded up to 10), so every pair takes seconds.
@@ -72,7 +72,7 @@ grep -qs 'project(argos3_examples)' "$esrc/CMakeLists.txt" && [ -d "$esrc/contro
   [ -d "$esrc/controllers/footbot_diffusion" ] && [ -d "$esrc/loop_functions/foraging_loop_functions" ] ||
   bad "EXAMPLES_SRC '$esrc': not an argos3-examples checkout (no CMakeLists.txt declaring project(argos3_examples) with the foraging and diffusion examples)"
 [ -x "$BIN" ] || bad "no battswarm binary at '$BIN' (build first with scripts/build.sh, or set BATTSWARM)"
-asrc=$(realpath "$asrc") esrc=$(realpath "$esrc") BIN=$(realpath "$BIN")
+asrc=$(realpath "$asrc") aroot=$(realpath "${args[0]}") esrc=$(realpath "$esrc") BIN=$(realpath "$BIN")
 mkdir -p "$out" 2>/dev/null || fail "--out '$out': cannot create the folder"
 out=$(realpath "$out")
 
@@ -96,13 +96,13 @@ echo "compare-argos: building ARGoS from $asrc (log: $out/argos3-build.log)" >&2
       plugins/simulator/physics_engines/pointmass3d plugins/robots plugins/robots/generic plugins/robots/foot-bot; do
       cmake -DCMAKE_INSTALL_LOCAL_ONLY=1 -DCMAKE_INSTALL_PREFIX="$P" -P "$B/$d/cmake_install.cmake" || exit 1
     done
-} >"$out/argos3-build.log" 2>&1 || fail "building ARGoS failed (log: $out/argos3-build.log)"
+} >"$out/argos3-build.log" 2>&1 || fail "building ARGoS from '$asrc' failed (log: $out/argos3-build.log)"
 echo "compare-argos: building argos3-examples from $esrc (log: $out/examples-build.log)" >&2
 {
   CMAKE_PREFIX_PATH=$P cmake -S "$esrc" -B "$X" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$P" \
     -DARGOS_FORCE_NO_QTOPENGL=ON &&
     nice -n 19 make -C "$X" -j"$JOBS" footbot_foraging footbot_diffusion foraging_loop_functions
-} >"$out/examples-build.log" 2>&1 || fail "building argos3-examples failed (log: $out/examples-build.log)"
+} >"$out/examples-build.log" 2>&1 || fail "building argos3-examples from '$esrc' failed (log: $out/examples-build.log)"
 ARGOS=$P/bin/argos3
 [ -x "$ARGOS" ] || fail "no $ARGOS after the build (log: $out/argos3-build.log)"
 export LD_LIBRARY_PATH=$P/lib/argos3${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
@@ -123,7 +123,7 @@ ticks() {  # SIM N: L, rounded up to 10
 argos_file() {  # SIM N AREA TICKS FILE: one .argos experiment
   local sim=$1 n=$2 area=$3 t=$4 f=$5
   local sx sy
-  read -r sx sy < <(awk -v a="$area" 'BEGIN{printf "%.4f %.4f", sqrt(2*a), sqrt(a/2)}')
+  read -r sx sy < <(awk -v a="$area" 'BEGIN{printf "%.4f %.4f\n", sqrt(2*a), sqrt(a/2)}')
   # the arena spans x in [-2, sx-2] (the foraging loop functions draw the nest at x < -1 and the food
   # in x in [-0.9, 1.7], y in [-1.7, 1.7]), y in [-sy/2, sy/2]; robots uniform over it (nest
   # placement does not fit 256 foot-bots in its 1 m strip)
@@ -200,11 +200,16 @@ run_one() {  # SIM N AREA TICKS DIR: CPU seconds (user + sys) and wall seconds o
       mapfile -t ov < <(battswarm_args "$area")
       cmd=("$BIN" run "$ROOT/configs/paper.yaml" swarm.size="$n" swarm.fidelity="$sim" seed=1
         stop.time_limit_s="$(awk -v t="$t" 'BEGIN{print t/5}')" physics.control_hz=5
-        output.timeseries=false output.rounds=false "${ov[@]}" -o "$d/out" --quiet) ;;
+        resources.respawn_until=100000000 output.timeseries=false output.rounds=false "${ov[@]}" -o "$d/out" --quiet) ;;
   esac
   (cd "$d" && /usr/bin/time -f "%U %S %e" -o "$d/time" "${cmd[@]}" >"$d/log" 2>&1) ||
     fail "$sim at N=$n, $area m2 failed (log: $d/log)"
-  awk '{printf "%.3f %.3f", $1+$2, $3}' "$d/time"
+  # a run that ends before its time limit (all collected, all dead) would time fewer ticks than asked
+  if [ "$sim" = planar ] || [ "$sim" = full ]; then
+    grep -q '"stop_reason": "time_limit"' "$d/out/summary.json" ||
+      fail "$sim at N=$n, $area m2 stopped before its $t ticks ($d/out/summary.json)"
+  fi
+  awk '{printf "%.3f %.3f\n", $1+$2, $3}' "$d/time"
 }
 
 # ---- interleaved repetitions: every case, every simulator, L then 2L, then the next repetition
@@ -215,8 +220,11 @@ for ((r = 1; r <= reps; ++r)); do
     IFS='|' read -r label n area <<<"$c"
     for s in "${sims[@]}"; do
       L=$(ticks "$s" "$n")
-      read -r c1 w1 < <(run_one "$s" "$n" "$area" "$L" "$R/$s-$n-$area-r$r-L")
-      read -r c2 w2 < <(run_one "$s" "$n" "$area" $((2 * L)) "$R/$s-$n-$area-r$r-2L")
+      # not `read < <(...)`: a failed run must stop the script, and it would only end the subshell
+      t1=$(run_one "$s" "$n" "$area" "$L" "$R/$s-$n-$area-r$r-L")
+      t2=$(run_one "$s" "$n" "$area" $((2 * L)) "$R/$s-$n-$area-r$r-2L")
+      read -r c1 w1 <<<"$t1"
+      read -r c2 w2 <<<"$t2"
       printf '%s,%s,%s,%s,%s,%s,%s\n%s,%s,%s,%s,%s,%s,%s\n' "$s" "$n" "$area" "$r" "$L" "$c1" "$w1" \
         "$s" "$n" "$area" "$r" $((2 * L)) "$c2" "$w2" >>"$out/times.csv"
       rate=$(awk -v a="$c1" -v b="$c2" -v n="$n" -v l="$L" 'BEGIN{d=b-a; print (d>0 ? n*l/d : 0)}')
@@ -242,7 +250,7 @@ dirty() { [ -z "$(git -C "$1" status --porcelain --untracked-files=no 2>/dev/nul
   echo
   echo "- machine: $(nproc) CPUs, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
   echo "- date: $(date -u +%Y-%m-%dT%H:%M:%SZ), load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "- ARGoS3: $(commit "$asrc")$(dirty "$asrc") ($asrc), argos3-examples: $(commit "$esrc")$(dirty "$esrc")"
+  echo "- ARGoS3: $(commit "$aroot")$(dirty "$aroot") ($aroot), argos3-examples: $(commit "$esrc")$(dirty "$esrc") ($esrc)"
   echo "- battswarm: $(commit "$ROOT")$(dirty "$ROOT") ($BIN)"
   echo "- method: CPU time (user + sys) of a 2L-tick run less that of an L-tick run, best of $reps interleaved repetitions, --work $work (every timing: times.csv)"
   echo

@@ -50,7 +50,7 @@ bash "$S" --out "$T/o" "$T/argos3/src" "$T/examples" >"$T/out" 2>"$T/err"
 rc=$?
 set -e
 [ "$rc" = 1 ] || { cat "$T/err" >&2; fail "a failing build: exit $rc, expected 1"; }
-grep -qF "compare-argos: building ARGoS failed (log: $T/o/argos3-build.log)" "$T/err" || { cat "$T/err" >&2; fail "a failing build: wrong message"; }
+grep -qF "compare-argos: building ARGoS from '$T/argos3/src' failed (log: $T/o/argos3-build.log)" "$T/err" || { cat "$T/err" >&2; fail "a failing build: wrong message"; }
 grep -q "stand-in" "$T/o/argos3-build.log" || fail "a failing build: the log does not hold cmake's error"
 echo "ok: a failing build"
 echo "all compare-argos input checks behave"
