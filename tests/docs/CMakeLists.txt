@@ -18,3 +18,7 @@ set_tests_properties(CompareArgos.BadInput PROPERTIES TIMEOUT 120 LABELS docs)
 add_test(NAME DocNumbers.SpeedTablesComeFromTheBenchJson
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_table_test.sh $<TARGET_FILE:docgen> ${PROJECT_SOURCE_DIR})
 set_tests_properties(DocNumbers.SpeedTablesComeFromTheBenchJson PROPERTIES TIMEOUT 1800 LABELS docs)
+# scripts/batch-efficiency.sh: its bad input, and a small batch measured for real
+add_test(NAME BatchEfficiency.BadInputAndASmallMeasurement
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_efficiency_test.sh $<TARGET_FILE:battswarm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(BatchEfficiency.BadInputAndASmallMeasurement PROPERTIES TIMEOUT 300 LABELS docs)
