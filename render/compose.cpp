@@ -235,7 +235,6 @@ const cv::Mat* Compositor::push(double time_s, const std::vector<const Snapshot*
   Job& job = jobs_[k % 2];  // its frame k - 2 was finished by the push of frame k - 1
   const size_t n = panels_.size();
   job.time_s = time_s;
-  job.frame = k;
   job.error = nullptr;
   job.snaps.resize(n);
   job.ended.assign(ended.begin(), ended.end());

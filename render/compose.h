@@ -98,7 +98,6 @@ class Compositor {
     std::vector<View> views;
     std::vector<cv::Mat> images;     // per panel, its arena view (View::Draw)
     std::vector<Camera> cameras;     // per panel, the camera it was drawn with
-    int64_t frame = -1;              // the frame it holds, -1 = none
     bool drawn = false;
     std::exception_ptr error;
   };
