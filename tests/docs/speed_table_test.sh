@@ -7,13 +7,7 @@ set -euo pipefail
 DOCGEN=$1 ROOT=$2
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-copy() {  # a fresh copy of what docgen reads
-  rm -rf "$T/r" && mkdir -p "$T/r/docs"
-  cp "$ROOT/README.md" "$T/r/"
-  cp "$ROOT/docs/reproduction.md" "$ROOT/docs/analysis.md" "$ROOT/docs/render.md" "$ROOT/docs/method.md" "$T/r/docs/"
-  cp -r "$ROOT/docs/results" "$ROOT/docs/bench" "$T/r/docs/"
-  cp -r "$ROOT/configs" "$T/r/"
-}
+. "$(dirname "$0")/docgen_copy.sh"  # copy(): a fresh copy of what docgen reads
 fail() { echo "FAIL: $*" >&2; exit 1; }
 expect_fail() {  # RC MODE WHAT PATTERN...
   local want=$1 mode=$2 what=$3 rc
