@@ -1,6 +1,7 @@
 #include "sim/motion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -12,16 +13,34 @@ bool ObstacleVector::ahead() const {
   return length() > 1e-9 && std::abs(bearing()) < std::numbers::pi / 2;
 }
 
+namespace {
+
+// Unit vectors of an n-sensor ring, sensor i at 2 pi i / n: one table per ring size, built once
+struct SensorDirections {
+  std::array<std::array<double, kMaxProximitySensors>, kMaxProximitySensors + 1> cos{}, sin{};
+  SensorDirections() {
+    for (int n = 1; n <= kMaxProximitySensors; ++n)
+      for (int i = 0; i < n; ++i) {
+        const double b = 2.0 * std::numbers::pi * i / n;
+        cos[n][i] = std::cos(b);
+        sin[n][i] = std::sin(b);
+      }
+  }
+};
+
+}  // namespace
+
 ObstacleVector obstacle_vector(const ControllerParams& params, const Readings& readings) {
+  static const SensorDirections directions;
   ObstacleVector o;
   const int n = std::clamp(readings.proximity_count, 0, kMaxProximitySensors);
   for (int i = 0; i < n; ++i) {
     // closeness: 0 at the edge of the IR range, 1 touching
     const double closeness =
         std::clamp(1.0 - double(readings.proximity[i]) / params.proximity_range, 0.0, 1.0);
-    const double b = 2.0 * std::numbers::pi * i / n;
-    o.x += closeness * std::cos(b);
-    o.y += closeness * std::sin(b);
+    if (closeness == 0) continue;  // adds nothing: the sum is the same without it
+    o.x += closeness * directions.cos[n][i];
+    o.y += closeness * directions.sin[n][i];
   }
   return o;
 }
@@ -51,10 +70,14 @@ namespace {
 // nothing is ahead.
 bool avoid(const ControllerParams& params, const ObstacleVector& o, double& forward,
            double& heading_change) {
-  if (!o.ahead()) return false;
-  const double strength = std::min(1.0, o.length());
+  // ahead(), with the length and bearing computed once
+  const double length = o.length();
+  if (!(length > 1e-9)) return false;
+  const double bearing = o.bearing();
+  if (!(std::abs(bearing) < std::numbers::pi / 2)) return false;
+  const double strength = std::min(1.0, length);
   // obstacle on the left (bearing >= 0) -> turn right (clockwise, negative)
-  const double side = o.bearing() >= 0.0 ? 1.0 : -1.0;
+  const double side = bearing >= 0.0 ? 1.0 : -1.0;
   heading_change = -side * params.avoid_gain * strength * max_turn_per_tick(params);
   forward = params.speed * (1.0 - strength);
   return true;

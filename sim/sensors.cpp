@@ -86,14 +86,17 @@ void sense(const Model& model, World& w) {
     // resource detector: nearest free resource within sensor range
     rd.resource_seen = rd.resource_in_reach = false;
     double best = c.robot.resource_sensor_range;
+    const Free* nearest = nullptr;
     for (const Free& res : free) {
       const double dx = res.x - p.x, dy = res.y - p.y;
       if (dx * dx + dy * dy >= best * best) continue;
-      const double d = std::sqrt(dx * dx + dy * dy);
-      best = d;
+      best = std::sqrt(dx * dx + dy * dy);
+      nearest = &res;
+    }
+    if (nearest) {
       rd.resource_seen = true;
-      rd.resource_distance = d;
-      rd.resource_bearing = wrap_angle(std::atan2(res.y - p.y, res.x - p.x) - p.yaw);
+      rd.resource_distance = best;
+      rd.resource_bearing = wrap_angle(std::atan2(nearest->y - p.y, nearest->x - p.x) - p.yaw);
     }
     rd.resource_in_reach = rd.resource_seen && rd.resource_distance <= model.reach_centre;
   }

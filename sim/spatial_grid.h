@@ -12,14 +12,16 @@ namespace battswarm {
 class SpatialGrid {
  public:
   // Cells over [0, size_x] x [0, size_y] (points outside are clamped in): at least `min_cell`
-  // metres (the query radius), and no finer than about one point per cell for `points` points,
-  // so that clearing and scanning cells never costs more than the points themselves.
-  void reset(double size_x, double size_y, double min_cell, int points) {
-    const double sparse = std::sqrt(size_x * size_y / std::max(1, points));
-    const double cell = std::max(min_cell, sparse);
-    cell_ = cell;
-    nx_ = std::max(1, int(std::ceil(size_x / cell)));
-    ny_ = std::max(1, int(std::ceil(size_y / cell)));
+  // metres (the query radius), and no more than `cells_per_point` cells per point for `points`
+  // points, so that clearing and scanning cells never costs much more than the points themselves.
+  // Short queries among crowded points (the planar contacts) want several cells per point: cells
+  // sized to the mean density would make a robot in a packed nest visit far more robots than it
+  // can touch.
+  void reset(double size_x, double size_y, double min_cell, int points, int cells_per_point = 1) {
+    const double sparse = std::sqrt(size_x * size_y / (double(std::max(1, points)) * cells_per_point));
+    cell_ = std::max(min_cell, sparse);
+    nx_ = std::max(1, int(std::ceil(size_x / cell_)));
+    ny_ = std::max(1, int(std::ceil(size_y / cell_)));
     start_.assign(size_t(nx_) * ny_ + 1, 0);
   }
   // Rebuilds from point coordinates (x[i], y[i]) for i in [0, n).

@@ -51,9 +51,10 @@ World make_world(const Model& model, StopPoll stop) {
     w.xs[i] = w.pose[i].x;
     w.ys[i] = w.pose[i].y;
   }
-  // grid cells span the longer of the two neighbour queries (IR sensing, encounter onset)
+  // grid cells span the longer of the two neighbour queries (IR sensing, encounter onset), with
+  // up to 16 cells per robot so that a robot in a crowded nest scans few robots out of range
   const double query = std::max(model.proximity_centre, model.encounter_centre);
-  w.grid.reset(c.arena.size_x, c.arena.size_y, std::max(query, 0.1), n);
+  w.grid.reset(c.arena.size_x, c.arena.size_y, std::max(query, 0.1), n, 16);
   w.grid.build(w.xs.data(), w.ys.data(), n);
   Rng ode_rng(c.seed, kOdeSeedStream);
   w.physics = make_physics(model, w.pose, static_cast<unsigned long>(ode_rng.next() >> 1));
