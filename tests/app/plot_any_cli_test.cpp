@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <regex>
+#include <utility>
+#include <vector>
 
 #include "app_test_util.h"
 
@@ -79,9 +81,16 @@ TEST_F(PlotAnyCli, CompletionAgainstAZippedKeyByMethod) {
   // the SVG keeps its labels as text, the axis's zip partner named, and a series per method
   const std::string svg = read_file(at(base + ".svg"));
   // in the drawing: Null's error bars (its green, 0.6 pt) reach no higher than the tick at 1
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(svg, m, std::regex("translate\\([0-9.]+,([0-9.]+)\\)\" font-size=\"7\" text-anchor=\"end\"><tspan>1(\\.0+)?</tspan>")));
-  const double y_of_one = std::stod(m[1].str()) - 7 * 0.35;  // the label's baseline sits 0.35 em below its tick
+  // where 1 is on the y axis: from its tick labels (right-aligned, 7 pt), whether or not 1 has one
+  const std::regex tick("translate\\([0-9.]+,([0-9.]+)\\)\" font-size=\"7\" text-anchor=\"end\"><tspan>([0-9.]+)</tspan>");
+  std::vector<std::pair<double, double>> ticks;  // (value, y of the tick)
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tick); it != std::sregex_iterator(); ++it)
+    ticks.emplace_back(std::stod((*it)[2].str()), std::stod((*it)[1].str()) - 7 * 0.35);  // baseline 0.35 em below
+  ASSERT_GE(ticks.size(), 2u);
+  const auto [v0, y0] = ticks.front();
+  const auto [v1, y1] = ticks.back();
+  ASSERT_NE(v0, v1);
+  const double y_of_one = y0 + (1.0 - v0) * (y1 - y0) / (v1 - v0);
   const std::regex bar("<path style=\"fill:none;stroke-width:0.6;[^\"]*stroke:rgb\\(0%,61.960784%,45.098039%\\);[^\"]*\" d=\"([^\"]*)\"");
   int bars = 0;
   for (auto it = std::sregex_iterator(svg.begin(), svg.end(), bar); it != std::sregex_iterator(); ++it, ++bars) {

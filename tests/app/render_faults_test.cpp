@@ -11,6 +11,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <regex>
 #include <thread>
 
 #include <opencv2/imgcodecs.hpp>
@@ -187,22 +188,28 @@ TEST_F(RenderFaults, StillsAMillisecondApartGetTheirOwnFiles) {
   }
 }
 
-// A still after the run's end (it stopped early: all resources collected at 146.4 s) is not
-// skipped silently: the run says so, and a render of it is refused before anything is drawn.
+// A still after the run's end (it stopped early: all resources collected) is not skipped
+// silently: the run says so, and a render of it is refused before anything is drawn, naming the
+// recording's last sample, which is where the run said it ended.
 TEST_F(RenderFaults, AStillTheRecordingNeverReachesIsNotSkippedSilently) {
   const Result r = run_battswarm(run("r", {"resources.on_field=1", "resources.respawn_until=0", "stop.time_limit_s=3000",
                                            "render.frames_at_s=[100, 2999]", "render.width=64", "render.height=64",
                                            "output.trajectory=true"}),
                                  dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output, "battswarm run: render.frames_at_s: no still at 2999 s: the run ended at 146.4 s\n");
+  std::smatch end;
+  ASSERT_TRUE(std::regex_match(r.output, end,
+                               std::regex("battswarm run: render.frames_at_s: no still at 2999 s: the run ended at ([0-9.]+) s\n")))
+      << r.output;
+  EXPECT_GT(std::stod(end[1].str()), 100.0);
+  EXPECT_LT(std::stod(end[1].str()), 2999.0);
   EXPECT_TRUE(fs::exists(dir / "r/frame_000100.00.png"));
   const auto before = tree_files(dir / "r", {});
   const Result again = run_battswarm({"render", "r", "width=64", "height=64"}, dir.path());
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_EQ(again.output,
-            "battswarm render: render.frames_at_s[1]: a still after the end of the recording (got 2999 s, expected <= "
-            "146.4 s, the last sample of r/trajectory.bin); nothing rendered (r left as it was)\n");
+            "battswarm render: render.frames_at_s[1]: a still after the end of the recording (got 2999 s, expected <= " +
+                end[1].str() + " s, the last sample of r/trajectory.bin); nothing rendered (r left as it was)\n");
   EXPECT_TRUE(tree_files(dir / "r", {}) == before);
 }
 

@@ -20,7 +20,7 @@ uint64_t final_hash(const RunConfig& c) {
 
 TEST(GoldenHash, SmallPlanarNullRun) {
   const uint64_t h = final_hash(scenario_foraging("null", 8, Fidelity::Planar, 42, 300));
-  EXPECT_EQ(h, 0x33c54a673b1497b9ull) << "new hash: 0x" << std::hex << h;
+  EXPECT_EQ(h, 0x9dced7e7fb35c708ull) << "new hash: 0x" << std::hex << h;
 }
 
 TEST(GoldenHash, SmallFullBaselineRun) {

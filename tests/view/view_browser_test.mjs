@@ -195,7 +195,11 @@ test('the page in Chromium: offline, no errors, robots drawn where trajectory.bi
     // the top view at one key
     await page.keyboard.press('t');
     const capZ = await page.evaluate(() => battswarmView.capHeight);
-    const rr = meta.robot_radius, rs = meta.resource_size;
+    const rr = meta.robot_radius, rs = meta.resource_size, ar = meta.arena;
+    // the nest lamp (a sphere of 0.08 m above the nest centre) hides what is under it in perspective
+    const lamp = await page.evaluate((x, y, z) => battswarmView.project(x, y, z), ar.nest_x, ar.nest_y, ar.light_height);
+    const lampEdge = await page.evaluate((x, y, z) => battswarmView.project(x, y, z), ar.nest_x + 0.08, ar.nest_y, ar.light_height);
+    const lampPx = Math.hypot(lampEdge[0] - lamp[0], lampEdge[1] - lamp[1]) + 2;
     let checked = 0;
     for (const f of [0, Math.floor(traj.length / 2), traj.length - 1]) {
       await page.evaluate((f) => { battswarmView.seek(f); battswarmView.render(); }, f);
@@ -208,6 +212,7 @@ test('the page in Chromium: offline, no errors, robots drawn where trajectory.bi
         // a carried or nearby cube may cover the disc's centre: those robots are not judged
         if (b.carrying || rec.resources.some((q) => Math.hypot(q.x - b.x, q.y - b.y) < rr + rs)) continue;
         const [px, py] = await page.evaluate((x, y, z) => battswarmView.project(x, y, z), b.x, b.y, capZ);
+        if (Math.hypot(px - lamp[0], py - lamp[1]) <= lampPx) continue;
         const got = img.at(px, py);
         assert.ok(colourDistance(got, palette[b.state]) <= 12,
                   `t=${rec.time} s robot ${id} at (${b.x.toFixed(3)}, ${b.y.toFixed(3)}) -> pixel (${px.toFixed(1)}, ${py.toFixed(1)}): ` +
