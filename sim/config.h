@@ -148,7 +148,7 @@ struct PhysicsConfig {
   int full_substeps = 2;    // physics steps per control tick, full 3D s-bot fidelity (SbotStability test)
   double friction = 0.8;    // Coulomb friction (full fidelity, treel-floor)
   double hull_friction = 0.3;  // Coulomb friction (full fidelity, hull-hull and hull-wall)
-  int quickstep_iterations = 10;
+  int quickstep_iterations = 10;  // Gauss-Seidel sweeps of the planar contact solver
 };
 
 struct OutputConfig {
