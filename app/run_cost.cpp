@@ -11,13 +11,13 @@ namespace battswarm {
 
 namespace {
 
-// The speeds --time is derived from, per core, in one place. Planar: scripts/bench.sh measures
-// 0.8-1.05M robot-ticks/s on this 2-core machine (docs/method.md), rounded down to 600k for
-// slower cluster cores. Full: whole runs of the full-fidelity Fig. 1 batch went at 53k-208k
+// The speeds --time is derived from, per core, in one place. Planar: whole runs of the paper's
+// Fig. 1 and Fig. 2 batches went at 1.85-1.94M robot-ticks/s per worker on this 2-core machine
+// (docs/method.md, "The planar solver"), rounded down to 1.2M for slower cluster cores. Full: whole runs of the full-fidelity Fig. 1 batch went at 53k-208k
 // robot-ticks/s per worker (docs/method.md, "The 3D s-bot"; the slowest, 256 Null-informed robots
 // ending in a packed nest), rounded down to 40k. Both are at the default substeps; more substeps
 // cost proportionally more.
-constexpr double kPlanarRobotTicksPerS = 600'000;
+constexpr double kPlanarRobotTicksPerS = 1'200'000;
 constexpr double kFullRobotTicksPerS = 40'000;
 // Video: rendered and H.264-encoded pixels per s (41 frames/s at 1280x720 measured, 38M px/s).
 constexpr double kVideoPixelsPerS = 30e6;

@@ -36,7 +36,7 @@ batch_plot_report() {  # BATCH [batch flags...]: one batch, then its figures and
   $BIN report "$OUT/$name"
 }
 case "${1:-quick}" in
-  paper)  # the paper's Fig. 1 and Fig. 2 (planar): 1280 runs, about 7 minutes on 2 cores
+  paper)  # the paper's Fig. 1 and Fig. 2 (planar): 1280 runs, about 2 minutes on 2 cores
     batch_plot_report paper_fig1
     batch_plot_report paper_fig2 ;;
   paper-full)  # the same on the full 3D s-bot, then Fig. 1 under both fidelities (its full runs
