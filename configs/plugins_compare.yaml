@@ -3,7 +3,7 @@
 #   cmake -S examples/plugins -B examples/plugins/build && cmake --build examples/plugins/build
 #   battswarm batch configs/plugins_compare.yaml -o out/plugins_compare && battswarm report out/plugins_compare
 # fixed_threshold holds the adaptive methods' starting thresholds (E^L 0.3, C 0.5) for the whole
-# run: what Eqs. 4-6 add over no adaptation. 5 x 2 x 5 = 50 runs of 8000 s, about two minutes on 2 cores.
+# run: what Eqs. 4-6 add over no adaptation. 5 x 2 x 5 = 50 runs of 8000 s, a few seconds on 2 cores.
 name: plugins_compare
 base: paper.yaml
 run:
