@@ -560,30 +560,39 @@ FidelityCheck fidelity_check(Results& R, Batch& b) {
   return out;
 }
 
-// how many of batch `a`'s runs at `key=value` equal `b`'s run of the same method, size and seed, cell for cell
+// how many of batch `a`'s runs at `key=value` equal `b`'s run of the same method, size and seed,
+// output for output: every column from `ticks` on, matched by name (older runs.csv files carry an
+// extra swarm_size column and print numbers with more digits), equal as text or as the same number
 std::pair<int, int> copied_runs(Results& R, const std::string& a, const std::string& value, const std::string& b) {
   auto rows = [&](const std::string& name) {
-    const CsvTable t = CsvTable::read((R.root() / "docs" / "results" / (name + "_runs.csv")).string(), true);
-    return t;
+    return CsvTable::read((R.root() / "docs" / "results" / (name + "_runs.csv")).string(), true);
   };
   R.batch(a);
   const CsvTable ta = rows(a), tb = rows(b);
-  const size_t first_a = ta.col("swarm_size"), first_b = tb.col("swarm_size");
-  std::map<std::string, std::vector<std::string>> index;
-  for (size_t i = 0; i < tb.rows(); ++i) {
-    std::vector<std::string> cells;
-    for (size_t c = first_b; c < tb.header().size(); ++c) cells.push_back(tb.str(i, c));
-    index[tb.str(i, tb.col("method")) + "|" + tb.str(i, first_b) + "|" + tb.str(i, tb.col("seed"))] = cells;
-  }
+  std::vector<std::pair<size_t, size_t>> outputs;  // (column in a, column in b)
+  for (size_t c = tb.col("ticks"); c < tb.header().size(); ++c) outputs.emplace_back(ta.col(tb.header()[c]), c);
+  auto same_cell = [](const std::string& x, const std::string& y) {
+    if (x == y) return true;
+    char* ex = nullptr;
+    char* ey = nullptr;
+    const double dx = std::strtod(x.c_str(), &ex), dy = std::strtod(y.c_str(), &ey);
+    return !x.empty() && !y.empty() && *ex == '\0' && *ey == '\0' && dx == dy;
+  };
+  auto key = [](const CsvTable& t, size_t r) {
+    return t.str(r, t.col("method")) + "|" + t.str(r, t.col("swarm.size")) + "|" + t.str(r, t.col("seed"));
+  };
+  std::map<std::string, size_t> index;
+  for (size_t i = 0; i < tb.rows(); ++i) index[key(tb, i)] = i;
   int n = 0, same = 0;
   const size_t fid = ta.col("swarm.fidelity");
   for (size_t i = 0; i < ta.rows(); ++i) {
     if (ta.str(i, fid) != value) continue;
     ++n;
-    std::vector<std::string> cells;
-    for (size_t c = first_a; c < ta.header().size(); ++c) cells.push_back(ta.str(i, c));
-    const auto it = index.find(ta.str(i, ta.col("method")) + "|" + ta.str(i, first_a) + "|" + ta.str(i, ta.col("seed")));
-    same += it != index.end() && it->second == cells;
+    const auto it = index.find(key(ta, i));
+    if (it == index.end()) continue;
+    same += std::all_of(outputs.begin(), outputs.end(), [&](const std::pair<size_t, size_t>& c) {
+      return same_cell(ta.str(i, c.first), tb.str(it->second, c.second));
+    });
   }
   return {same, n};
 }
