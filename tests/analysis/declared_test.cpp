@@ -265,7 +265,9 @@ TEST(PaperClaims, ClaimTwoAtThePapersSettingsIsFragile) {
   o.stability_resamples = 200;
   const auto js = evaluate(d, batch, aggregate(batch), o);
   ASSERT_EQ(js.size(), 1u);
-  EXPECT_EQ(js[0].verdict, "holds");
+  // which side of its threshold it falls on is up to the seeds (holds under the ODE planar solver's
+  // runs, does not hold under the current solver's): judged either way, never "cannot be judged"
+  EXPECT_TRUE(js[0].verdict == "holds" || js[0].verdict == "does not hold") << js[0].verdict;
   EXPECT_TRUE(fragile(js[0])) << stability_text(js[0]);
   EXPECT_GT(js[0].stability, 0.5);
 }

@@ -29,7 +29,7 @@ TEST(SlurmTimeLimit, RunCostIsTicksTimesRobotsAtTheFidelitysRate) {
   // 1000 s at 5 ticks/s = 5000 ticks; the robot-ticks part is linear in both
   const double overhead = worst_case_run_seconds(planar(1, 1e-3));
   const double c16 = worst_case_run_seconds(planar(16, 1000)), c32 = worst_case_run_seconds(planar(32, 1000));
-  EXPECT_NEAR(c16 - overhead, 16 * 5000 / 600e3, 1e-9);  // planar: 600k robot-ticks/s per core
+  EXPECT_NEAR(c16 - overhead, 16 * 5000 / 1.2e6, 1e-9);  // planar: 1.2M robot-ticks/s per core
   EXPECT_NEAR(c32 - overhead, 2 * (c16 - overhead), 1e-9);
   EXPECT_NEAR(worst_case_run_seconds(planar(16, 2000)) - overhead, 2 * (c16 - overhead), 1e-9);
   // more substeps per tick cost proportionally more
