@@ -22,3 +22,7 @@ set_tests_properties(DocNumbers.SpeedTablesComeFromTheBenchJson PROPERTIES TIMEO
 add_test(NAME BatchEfficiency.BadInputAndASmallMeasurement
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_efficiency_test.sh $<TARGET_FILE:battswarm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(BatchEfficiency.BadInputAndASmallMeasurement PROPERTIES TIMEOUT 300 LABELS docs)
+# scripts/compare-batches.py: Welch and Holm on hand-checked cells, a batch against itself, bad input
+add_test(NAME CompareBatches.WelchHolmAndBadInput
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_batches_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(CompareBatches.WelchHolmAndBadInput PROPERTIES TIMEOUT 120 LABELS docs)
