@@ -9,9 +9,13 @@ namespace battswarm {
 
 double ObstacleVector::length() const { return std::hypot(x, y); }
 double ObstacleVector::bearing() const { return std::atan2(y, x); }
-bool ObstacleVector::ahead() const {
-  return length() > 1e-9 && std::abs(bearing()) < std::numbers::pi / 2;
-}
+namespace {
+// ahead()'s two tests, shared with avoid(), which has the length and bearing at hand
+bool seen(double length) { return length > 1e-9; }
+bool in_front(double bearing) { return std::abs(bearing) < std::numbers::pi / 2; }
+}  // namespace
+
+bool ObstacleVector::ahead() const { return seen(length()) && in_front(bearing()); }
 
 namespace {
 
@@ -70,11 +74,11 @@ namespace {
 // nothing is ahead.
 bool avoid(const ControllerParams& params, const ObstacleVector& o, double& forward,
            double& heading_change) {
-  // ahead(), with the length and bearing computed once
+  // o.ahead(), keeping the length and bearing it computes
   const double length = o.length();
-  if (!(length > 1e-9)) return false;
+  if (!seen(length)) return false;
   const double bearing = o.bearing();
-  if (!(std::abs(bearing) < std::numbers::pi / 2)) return false;
+  if (!in_front(bearing)) return false;
   const double strength = std::min(1.0, length);
   // obstacle on the left (bearing >= 0) -> turn right (clockwise, negative)
   const double side = bearing >= 0.0 ? 1.0 : -1.0;
