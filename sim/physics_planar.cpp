@@ -5,7 +5,7 @@
 // over-relaxation 1.3, physics.quickstep_iterations sweeps) restricted to what a disc in the
 // plane needs. Hulls are frictionless and contacts act through the centres, so no contact makes
 // a torque and a robot's heading is its own drive's integral. ODE itself is not used here: per
-// body it cost more than all of this (docs/method.md, "The planar disc").
+// body it cost more than all of this (docs/method.md, "The planar solver").
 #include <cmath>
 #include <numbers>
 
@@ -141,6 +141,10 @@ class PlanarPhysics final : public Physics {
     // actuate: velocity from the differential-drive command, along the current heading
     for (int i = 0; i < n; ++i) {
       const double v = drive_v_[i];
+      if (v == 0) {  // frozen, or turning on the spot: no heading to resolve
+        vx_[i] = vy_[i] = 0;
+        continue;
+      }
       vx_[i] = v * std::cos(yaw_[i]);
       vy_[i] = v * std::sin(yaw_[i]);
     }
