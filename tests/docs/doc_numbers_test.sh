@@ -32,11 +32,14 @@ cmp -s "$ROOT/README.md" "$T/r/README.md" && fail "the README edit changed nothi
 expect_fail --check "a changed number and an edited verdict" \
   "docs/reproduction.md:.*differs from what the committed results give" "README.md:.*differs from what the committed results give"
 
-# the starting-charge study's per-level pair edited in the README (the own-vs-same reading)
+# the starting-charge study's per-level pair edited in the README (the own-vs-same reading); the
+# pair is read from the committed README, so running the study again does not break the test
+pair=$(grep -o '\*\*The starting charge\.\*\*.*' "$ROOT/README.md" | grep -oE '[0-9]\.[0-9]{2}x against [0-9]\.[0-9]{2}x' | head -1)
+[ -n "$pair" ] || fail "no own-against-same pair in the README's starting-charge sentence"
 copy
-perl -0pi -e 's/(\*\*The starting charge\.\*\*[^\n]*?)1\.40x against 1\.16x/${1}1.40x against 1.61x/' "$T/r/README.md"
+perl -0pi -e 's/(\*\*The starting charge\.\*\*[^\n]*?\d\.\d\dx against )(\d)\.(\d\d)x/$1 . (($2 + 1) % 10) . ".$3x"/e' "$T/r/README.md"
 cmp -s "$ROOT/README.md" "$T/r/README.md" && fail "the starting-charge edit changed nothing"
-expect_fail --check "an edited starting-charge gain" "README.md:.*differs from what the committed results give" "generated:.*1.40x against 1.16x"
+expect_fail --check "an edited starting-charge gain" "README.md:.*differs from what the committed results give" "generated:.*$pair"
 
 # a fidelity margin the batch does not declare is refused, not computed (the typed margin is checked)
 copy
