@@ -8,11 +8,11 @@ run:
 objective: {measure: eta_prime, statistic: ratio, method: null, reference: baseline, reference_run: {baseline: {retreat_below: 0.166667}}, swarm_size: 256}
 search:                        # starts: the best of null_256.yaml
   adaptive.EL_init: {range: [0.1, 0.4], start: 0.1}
-  adaptive.C_init: {range: [0.05, 0.6], start: 0.377948}
-  adaptive.w1: {range: [0, 1], start: 0.474575}
-  adaptive.w2: {range: [0, 0.5], start: 0.122459}
-  adaptive.w3: {range: [0, 0.05], start: 0.00651486}
-  adaptive.w1C: {range: [0, 1], start: 0.0726513}
+  adaptive.C_init: {range: [0.05, 0.6], start: 0.495899}
+  adaptive.w1: {range: [0, 1], start: 0}
+  adaptive.w2: {range: [0, 0.5], start: 0.0976536}
+  adaptive.w3: {range: [0, 0.05], start: 0.00817651}
+  adaptive.w1C: {range: [0, 1], start: 0.120355}
 search_seeds: 10
 validation_seeds: {first: 1000, count: 20}
 algorithm: LN_BOBYQA
