@@ -50,6 +50,14 @@ void BM_ForagingFull(benchmark::State& state) {
 BENCHMARK(BM_ForagingFull)->Arg(16)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
+// The 3D s-bot's slowest corner (issue 23): 256 Null-informed robots after 2500 ticks (500 s), when
+// most have retired and wait packed in the nest, wandering on its floor, as the last minutes of a
+// paper batch's Null runs spend them. The stop rule is not applied: the packed nest goes on.
+void BM_PackedNestFull(benchmark::State& state) {
+  time_ticks(state, scenario_foraging("null", int(state.range(0)), Fidelity::Full, 1, 1e9), 2500);
+}
+BENCHMARK(BM_PackedNestFull)->Arg(256)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 // Arena only (random walk): physics and sensing without the foragers' nest crowding.
 void BM_ArenaPlanar(benchmark::State& state) {
   time_ticks(state, scenario_arena(int(state.range(0)), Fidelity::Planar, 1), 100);
@@ -74,7 +82,7 @@ BENCHMARK(BM_ScalingPlanar)->Arg(64)->Arg(256)->Arg(1024)->Arg(4096)->Arg(10000)
 void BM_ScalingFull(benchmark::State& state) {
   time_ticks(state, scenario_density(int(state.range(0)), Fidelity::Full, 1, 0.25), 20);
 }
-BENCHMARK(BM_ScalingFull)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ScalingFull)->Arg(256)->Arg(1024)->Arg(4096)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace battswarm
