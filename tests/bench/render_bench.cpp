@@ -126,15 +126,15 @@ void BM_EncodeOnly(benchmark::State& state) {
   std::filesystem::remove(out);
 }
 
-// A two-run comparison with its chart strip: two panels of `robots` each, the strip over 1000 s
-// of curves, composed and encoded (Compositor + LiveRenderer::add_frame), as `render A B -o`.
-void BM_RenderCompare(benchmark::State& state) {
+// `panels` runs composed and encoded (Compositor + LiveRenderer::add_frame), as `render` does:
+// each panel of `robots` with trails and the followed robot, the chart strip over 1000 s of curves.
+void compose_encode(benchmark::State& state, int n_panels) {
   RunConfig cfg = bench_config(state);
   cfg.render.video = true;
-  Snapshot a = demo_snapshot(cfg, int(state.range(2))), b = a;
-  std::vector<RunSeries> series(2);
-  std::vector<PanelSpec> panels(2);
-  for (int i = 0; i < 2; ++i) {
+  std::vector<Snapshot> snaps(size_t(n_panels), demo_snapshot(cfg, int(state.range(2))));
+  std::vector<RunSeries> series(static_cast<size_t>(n_panels));
+  std::vector<PanelSpec> panels(static_cast<size_t>(n_panels));
+  for (int i = 0; i < n_panels; ++i) {
     RunSeries& s = series[size_t(i)];
     s.label = panels[size_t(i)].label = i ? "null, 256 robots, seed 0" : "baseline, 256 robots, seed 0";
     s.color = panels[size_t(i)].color = panel_color(i);
@@ -163,7 +163,7 @@ void BM_RenderCompare(benchmark::State& state) {
   opt.msaa = cfg.render.msaa;
   opt.trail_s = 5;
   opt.highlight = true;
-  const Layout lay = make_layout(2, opt.width, opt.height, true, true);
+  const Layout lay = make_layout(n_panels, opt.width, opt.height, true, true);
   Compositor comp(panels, opt, std::make_unique<ChartStrip>(series, 0, 1000, lay.strip.width, lay.strip.height));
   const char* dir = std::getenv("BATTSWARM_BENCH_DIR");
   const std::filesystem::path out = std::filesystem::path(dir ? dir : ".") / "render_bench_out";
@@ -173,13 +173,15 @@ void BM_RenderCompare(benchmark::State& state) {
     LiveRenderer live(cfg, out, VideoOutput{out / "cmp.mp4", true, -1, {}, {}});
     // pipelined as `render` does: frame k drawn while frame k-1 is finished and encoded
     double pushed_t = 0;
+    std::vector<const Snapshot*> shown;
+    for (const Snapshot& s : snaps) shown.push_back(&s);
+    const std::vector<bool> ended(size_t(n_panels), false);
     for (auto _ : state) {
-      step(a, frame);
-      step(b, frame + 1);
+      for (int i = 0; i < n_panels; ++i) step(snaps[size_t(i)], frame + i);
       ++frame;
-      if (const cv::Mat* done = comp.push(std::fmod(a.time_s, 1000.0), {&a, &b}, {false, false}))
+      if (const cv::Mat* done = comp.push(std::fmod(snaps[0].time_s, 1000.0), shown, ended))
         live.add_frame(*done, pushed_t);
-      pushed_t = a.time_s;
+      pushed_t = snaps[0].time_s;
     }
     if (const cv::Mat* done = comp.flush()) live.add_frame(*done, pushed_t);
     live.finish();
@@ -188,6 +190,12 @@ void BM_RenderCompare(benchmark::State& state) {
   state.counters["cpu_ms_per_frame"] = 1000.0 * (process_cpu_s() - cpu0) / double(std::max(1, frame));
   std::filesystem::remove_all(out);
 }
+
+// A two-run comparison with its chart strip, as `render A B -o`.
+void BM_RenderCompare(benchmark::State& state) { compose_encode(state, 2); }
+// One run as `battswarm render RUN` draws it (trails, the followed robot, its header and the
+// strip): the end-to-end render's like-for-like benchmark, where BM_RenderEncode is `run`'s video.
+void BM_RenderOne(benchmark::State& state) { compose_encode(state, 1); }
 
 // msaa 4 (the default) for every size; 2 and 1 at 256 robots to show what anti-aliasing costs.
 void sizes(benchmark::internal::Benchmark* b) {
@@ -215,6 +223,13 @@ BENCHMARK(BM_EncodeOnly)
     ->UseRealTime()
     ->MinTime(3.0);
 BENCHMARK(BM_RenderCompare)
+    ->ArgNames({"w", "h", "robots", "msaa"})
+    ->Args({1280, 720, 256, 4})
+    ->Args({1920, 1080, 256, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+BENCHMARK(BM_RenderOne)
     ->ArgNames({"w", "h", "robots", "msaa"})
     ->Args({1280, 720, 256, 4})
     ->Args({1920, 1080, 256, 4})
