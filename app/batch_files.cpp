@@ -86,7 +86,11 @@ bool read_text_if_exists(const fs::path& file, std::string& out) {
 void write_text_atomic(const fs::path& file, const std::string& text, bool sync) {
   // write a sibling, fsync, rename: a reader never sees half a file, even after kill -9
   const fs::path tmp = file.string() + ".tmp-" + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // created new or not at all: a file or link already under that name is a user's, never written through
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == EEXIST)
+    throw TemporaryTaken("cannot write " + path_text(file.string()) + ": its temporary " + path_text(tmp.string()) +
+                         " already exists and is not battswarm's; it is left as it is (remove it yourself)");
   if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
   size_t done = 0;
   while (done < text.size()) {
@@ -178,8 +182,12 @@ FolderKind folder_kind(const fs::path& dir) {
   if (ec || !fs::exists(st)) return FolderKind::Absent;
   if (!fs::is_directory(fs::status(dir, ec))) return FolderKind::NotFolder;
   bool empty = true;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().filename() != FolderLock::kFileName) empty = false;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::error_code st_ec;
+    // the lock file counts as nothing only when it can be one: a link or a FIFO there is a user's
+    if (e.path().filename() != FolderLock::kFileName || !e.is_regular_file(st_ec) || e.is_symlink(st_ec))
+      empty = false;
+  }
   if (ec) return FolderKind::Other;  // unreadable: never taken for a batch
   if (empty) return FolderKind::Empty;
   // the marker: a regular version.yaml whose first line is the one this program writes
@@ -266,7 +274,8 @@ bool holds_only_an_unfinished_marker(const fs::path& dir) {
     const std::string name = e.path().filename().string();
     if (name == FolderLock::kFileName) continue;
     const auto base = without_tmp(name);
-    if (!base || *base != "version.yaml" || !e.is_regular_file()) return false;
+    std::error_code st_ec;  // lstat: a link named like the marker is a user's, never taken as ours
+    if (!base || *base != "version.yaml" || !fs::is_regular_file(fs::symlink_status(e.path(), st_ec))) return false;
     marker = true;
   }
   return marker && !ec;

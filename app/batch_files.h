@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/batch_spec.h"
+#include "sim/config_yaml.h"
 
 namespace battswarm {
 
@@ -18,7 +19,13 @@ std::vector<std::string> csv_split(const std::string& line);  // one line, RFC 4
 // Whole-file helpers; throw std::runtime_error naming the file and the OS reason.
 std::string read_text(const std::filesystem::path& file);
 bool read_text_if_exists(const std::filesystem::path& file, std::string& out);
-// Writes a sibling then renames it over `file`; sync=true also fsyncs (survives power loss).
+// The temporary name a write needs (FILE.tmp-PID) is taken by something this process did not create:
+// bad input, exit 2; it is left untouched.
+struct TemporaryTaken : ConfigError {
+  using ConfigError::ConfigError;
+};
+// Writes a sibling then renames it over `file`; sync=true also fsyncs (survives power loss). The
+// sibling is created exclusively (never through a link); throws TemporaryTaken when its name is taken.
 void write_text_atomic(const std::filesystem::path& file, const std::string& text, bool sync = true);
 
 // version.yaml: the build that started a batch folder (battswarm version, git commit and dirty

@@ -192,7 +192,7 @@ class Runner {
     const fs::path tmp = o_.out / "runs" / (run.id + tmp_tag_);
     const fs::path log = tmp.string() + ".log";
     const fs::path config = config_file(o_.out, run);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);  // never through a link
     if (fd < 0) return fail(run, tmp, log, "cannot create " + log.string() + ": " + std::strerror(errno), "");
     const std::vector<std::string> argv_s = {self_.string(), "run", config.string(), "-o", tmp.string(), "--quiet"};
     std::vector<char*> argv;
@@ -547,6 +547,9 @@ int run_batch(const BatchOptions& o, const Args& args) {
   std::optional<FolderLock> lock;
   try {
     lock.emplace(o.out, "batch");
+  } catch (const LockRefused& e) {  // a user's file under the lock's name: bad input
+    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "battswarm batch: %s\n", e.what());
     return 1;

@@ -8,18 +8,22 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <set>
+#include <sstream>
 
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "analysis/figures.h"
 #include "app/batch_files.h"
 #include "app/batch_spec.h"
 #include "app/commands.h"
 #include "app/provenance.h"
 #include "app/run_simulation.h"
 #include "app/stop_signals.h"
+#include "render/outputs.h"
 #include "sim/config_yaml.h"
 #include "sim/sha256.h"
 #include "sim/count_text.h"
@@ -54,13 +58,36 @@ std::string foreign_file(const fs::path& dir) {
   static const char* const kRunFiles[] = {"config.yaml", "provenance.json", "summary.csv", "summary.json",
                                           "timeseries.csv", "rounds.csv", "robots.csv", "trajectory.bin",
                                           "video.mp4", "report.md", "view.html", "worker.log", ".battswarm.lock"};
+  // exact names only: figures plot draws for a run (or lists in its record), stills the recorded config renders
+  std::set<std::string> figures = {analysis::kFiguresListName}, stills;
+  for (const std::string& f : analysis::figure_names(analysis::DirKind::Run)) {
+    figures.insert(f + ".csv");
+    for (const std::string& ext : analysis::figure_formats()) figures.insert(f + "." + ext);
+  }
+  std::string text;
+  std::error_code st_ec;
+  try {
+    if (fs::is_regular_file(fs::symlink_status(dir / "figures" / analysis::kFiguresListName, st_ec)) &&
+        read_text_if_exists(dir / "figures" / analysis::kFiguresListName, text)) {
+      std::stringstream ss(text);
+      for (std::string l; std::getline(ss, l);) figures.insert(l);
+    }
+  } catch (const std::exception&) {
+  }
+  try {
+    if (fs::is_regular_file(fs::symlink_status(dir / "config.yaml", st_ec))) {
+      const RunConfig recorded = load_run_config((dir / "config.yaml").string());
+      if (render_output_dir(recorded, dir) == dir)
+        for (const double t : still_times(recorded)) stills.insert(still_name(t));
+    }
+  } catch (const std::exception&) {  // an unreadable record: no still is provably ours
+  }
   const auto ours = [&](const fs::path& p, bool in_figures) {
     const std::string n = p.filename().string();
-    if (in_figures)
-      return n.ends_with(".png") || n.ends_with(".svg") || n.ends_with(".pdf") || n.ends_with(".csv");
+    if (in_figures) return figures.count(n) > 0;
     for (const char* k : kRunFiles)
       if (n == k) return true;
-    if (n.starts_with("frame_") && n.ends_with(".png")) return true;
+    if (stills.count(n)) return true;
     // what a render killed outright left staged: video.tmp-PID.mp4, .write-check.tmp-PID
     const size_t at = n.find(".tmp-");
     return at != std::string::npos && (n.starts_with("video.tmp-") || n.starts_with(".write-check.tmp-")) &&
@@ -103,8 +130,21 @@ void check_out_dir(const fs::path& dir, bool force) {
                         "and this one holds " + foreign + "; remove it yourself or give another folder");
 }
 
+// The file a run writes first into every temporary folder it makes, and removes last before the
+// rename: what proves a DIR.tmp-PID folder is battswarm's, so that a user's folder so named is never
+// removed.
+constexpr const char* kTempMarker = ".battswarm-run-temporary";
+
+// Whether `tmp` is a folder this program made (not a link, holding the marker as a regular file).
+bool is_our_temp_dir(const fs::path& tmp) {
+  struct stat st {};
+  return ::lstat(tmp.c_str(), &st) == 0 && S_ISDIR(st.st_mode) &&
+         ::lstat((tmp / kTempMarker).c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
 // Removes DIR.tmp-PID folders of earlier runs into DIR that died without cleaning up (kill -9):
-// only that exact name, and only when no process PID is alive (kill(PID, 0) says ESRCH).
+// only that exact name, only when no process PID is alive (kill(PID, 0) says ESRCH), and only when
+// it holds the marker; anything else so named is a user's, left as it is and reported.
 void remove_stale_temp_dirs(const fs::path& dir) {
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
   const std::string prefix = dir.filename().string() + ".tmp-";
@@ -117,24 +157,39 @@ void remove_stale_temp_dirs(const fs::path& dir) {
     if (!std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) continue;
     const long pid = std::stol(digits);
     if (pid <= 0 || pid == ::getpid() || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
-    std::error_code st_ec;
-    if (!fs::is_directory(fs::symlink_status(it->path(), st_ec))) continue;  // only folders a run made
+    if (!is_our_temp_dir(it->path())) {
+      std::fprintf(stderr, "battswarm run: left %s as it is: named like a run's temporary folder, but battswarm did "
+                           "not make it\n", path_text((dir.parent_path() / name).string()).c_str());
+      continue;
+    }
     std::error_code rm_ec;
     fs::remove_all(it->path(), rm_ec);
   }
 }
 
-// The temporary sibling, created empty; on the same file system as DIR, so the final rename
-// is atomic.
+// The temporary sibling, created new with the marker in it; on the same file system as DIR, so the
+// final rename is atomic. A name taken by something battswarm did not make is refused, never removed.
 fs::path make_temp_dir(const fs::path& dir) {
   const fs::path tmp = dir.string() + ".tmp-" + std::to_string(::getpid());
   std::error_code ec;
   if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path(), ec);
   if (ec) throw std::runtime_error("cannot create " + dir.parent_path().string() + ": " + ec.message());
   remove_stale_temp_dirs(dir);
-  fs::remove_all(tmp, ec);
-  if (::mkdir(tmp.c_str(), 0755) != 0)
-    throw std::runtime_error("cannot create " + tmp.string() + ": " + std::strerror(errno));
+  const auto cannot = [&] { return std::runtime_error("cannot create " + tmp.string() + ": " + std::strerror(errno)); };
+  if (::mkdir(tmp.c_str(), 0755) != 0) {
+    if (errno != EEXIST) throw cannot();
+    if (!is_our_temp_dir(tmp))
+      throw FolderRefused(path_text(tmp.string()) + ": the run's temporary folder name is taken by something "
+                                                    "battswarm did not make; it is left as it is (remove or rename it yourself)");
+    fs::remove_all(tmp, ec);  // an earlier run's, whose pid this process now has
+    if (::mkdir(tmp.c_str(), 0755) != 0) throw cannot();
+  }
+  const int fd = ::open((tmp / kTempMarker).c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0 || ::close(fd) != 0) {
+    const int err = errno;
+    fs::remove_all(tmp, ec);
+    throw std::runtime_error("cannot create " + (tmp / kTempMarker).string() + ": " + std::strerror(err));
+  }
   struct stat a {}, b {};
   if (::stat(dir.c_str(), &a) == 0 && ::stat(tmp.c_str(), &b) == 0 && a.st_dev != b.st_dev) {
     fs::remove_all(tmp, ec);
@@ -154,7 +209,8 @@ void commit(const fs::path& tmp, const fs::path& dir, bool force) {
   if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0) {
     // a file system without RENAME_EXCHANGE: move the old run aside first
     const fs::path old = dir.string() + ".old-" + std::to_string(::getpid());
-    if (std::rename(dir.c_str(), old.c_str()) != 0 || std::rename(tmp.c_str(), dir.c_str()) != 0)
+    if (::renameat2(AT_FDCWD, dir.c_str(), AT_FDCWD, old.c_str(), RENAME_NOREPLACE) != 0 ||  // never onto a user's
+        std::rename(tmp.c_str(), dir.c_str()) != 0)
       throw std::runtime_error("cannot replace " + dir.string() + " with " + tmp.string() + ": " + std::strerror(errno));
     std::error_code ec;
     fs::remove_all(old, ec);
@@ -305,6 +361,8 @@ int cmd_run(const Args& args) {
   try {
     const RunSummary s = run_simulation(config, tmp, options);
     if (const int sig = stop_signal()) throw RunInterrupted(sig);  // the last moment DIR is still as it was
+    if (::unlink((tmp / kTempMarker).c_str()) != 0)  // the run's folder holds only the run's files
+      throw std::runtime_error("cannot remove " + (tmp / kTempMarker).string() + ": " + std::strerror(errno));
     commit(tmp, dir, force);
     if (!quiet)
       std::printf("%s: %s, %s, seed %llu: %s after %.1f s, %s, eta' %.4g -> %s\n",

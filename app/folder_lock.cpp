@@ -5,8 +5,12 @@
 #include <ctime>
 #include <string>
 
+#include "sim/config_yaml.h"
+#include "sim/message_text.h"
+
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace battswarm {
@@ -31,8 +35,26 @@ std::string holder_of(int fd) {
 
 FolderLock::FolderLock(const fs::path& dir, const std::string& verb) {
   const fs::path file = dir / kFileName;
-  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  const auto refuse = [&](const std::string& what) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    throw LockRefused(path_text(file.string()) + ": " + what +
+                      ", not battswarm's lock file; it is left as it is (remove it yourself, or give another folder)");
+  };
+  // never through a link, never a FIFO's open that blocks: the lock file is written, and a link would
+  // make that write land in the user's file it points to
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (fd_ < 0 && errno == ELOOP) refuse("a symbolic link");
   if (fd_ < 0) throw std::runtime_error("cannot lock " + dir.string() + ": " + file.string() + ": " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error("cannot lock " + dir.string() + ": " + file.string() + ": " + std::strerror(err));
+  }
+  if (!S_ISREG(st.st_mode)) refuse("not a regular file");
+  if (st.st_nlink != 1) refuse("a hard link to another file");  // truncating it would empty the other name too
   int rc;
   do rc = ::flock(fd_, LOCK_EX | LOCK_NB);
   while (rc != 0 && errno == EINTR);
@@ -45,6 +67,13 @@ FolderLock::FolderLock(const fs::path& dir, const std::string& verb) {
       throw FolderBusy(dir.string() + " is being written by " + holder +
                        "; wait for it to end or stop it, then run this again");
     throw std::runtime_error("cannot lock " + dir.string() + ": " + file.string() + ": " + std::strerror(err));
+  }
+  // a lock file holds nothing (released) or its holder's line; anything else is a user's file
+  {
+    char head[10] = {};
+    const ssize_t n = ::pread(fd_, head, sizeof head, 0);
+    if (n > 0 && (n < ssize_t(sizeof head) || std::memcmp(head, "battswarm ", sizeof head) != 0))
+      refuse("a file holding other text");
   }
   // who holds it, for the message a second writer gets (best effort: the lock itself is the flock)
   char host[256] = "unknown host";

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/config_yaml.h"
+
 namespace battswarm {
 
 // Another process holds the folder: bad timing, not bad input (exit 1 by convention).
@@ -15,12 +17,19 @@ struct FolderBusy : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// DIR/.battswarm.lock is something this program never wrote (a symbolic link, not a regular file, a
+// hard link, a file holding other text): bad input, exit 2; the file is left untouched.
+struct LockRefused : ConfigError {
+  using ConfigError::ConfigError;
+};
+
 class FolderLock {
  public:
   static constexpr const char* kFileName = ".battswarm.lock";
 
   // Locks `dir` (which must exist) for `verb`. Throws FolderBusy ("DIR is being written by
-  // battswarm VERB (pid P on HOST since T); ...") or std::runtime_error naming the lock file.
+  // battswarm VERB (pid P on HOST since T); ..."), LockRefused, or std::runtime_error naming the
+  // lock file.
   FolderLock(const std::filesystem::path& dir, const std::string& verb);
   ~FolderLock();
   FolderLock(const FolderLock&) = delete;
