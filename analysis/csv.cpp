@@ -351,10 +351,20 @@ void write_text_atomic(const std::string& path, const std::string& text) {
   // named by this process, so two writers of one file (two reports of a run) never share it
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
+    // created new or not at all: a file or link already under that name is a user's, never written through
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0 && errno == EEXIST)
+      throw InputError(path_text(path) + ": its temporary " + path_text(tmp) +
+                       " already exists and is not battswarm's; it is left as it is (remove it yourself)");
+    if (fd < 0) throw std::runtime_error(path + ": cannot write file: " + std::strerror(errno));
+    size_t done = 0;
+    bool ok = true;
+    while (ok && done < text.size()) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      ok = n > 0;
+      if (ok) done += size_t(n);
+    }
+    if (::close(fd) != 0 || !ok) {
       std::error_code ec;
       fs::remove(tmp, ec);
       throw std::runtime_error(path + ": cannot write file (disk full or no permission?)");

@@ -103,7 +103,7 @@ BatchOptions parse_options(const Args& args) {
 }
 
 void append_line(const fs::path& file, const std::string& line) {
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);  // never through a link
   if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
   const std::string text = line + "\n";
   const ssize_t n = ::write(fd, text.data(), text.size());
