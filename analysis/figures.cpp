@@ -63,7 +63,7 @@ void emit_figure(const FigureData& given, const std::string& dir, const std::str
   write_csv(base + ".csv", fig.csv_header, fig.csv_rows);
   files.push_back(base + ".csv");
   // listed as each figure is done, so a later failure leaves a folder the next -o still takes
-  if (!out_dir.empty()) record_figures(out_dir, files);
+  record_figures(out.string(), files);
   res.written.insert(res.written.end(), files.begin(), files.end());
   res.series_drawn += series;
   res.legend_entries += legend;
@@ -72,12 +72,15 @@ void emit_figure(const FigureData& given, const std::string& dir, const std::str
                       where);
 }
 
-std::string figures_dir_refusal(const std::string& out_dir) {
+std::string figures_dir_refusal(const std::string& out_dir, bool default_folder) {
   const fs::path out(out_dir);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(out, ec);
   if (!fs::exists(st)) return "";
-  if (!fs::is_directory(st)) return out_dir + ": exists and is not a folder; give another -o DIR";
+  if (default_folder && fs::is_symlink(st))
+    return out_dir + ": is a symlink, and plot does not write its figures through one; remove it, or give -o DIR";
+  if (!fs::is_directory(st))
+    return out_dir + (default_folder ? ": exists and is not a folder; remove it, or give -o DIR" : ": exists and is not a folder; give another -o DIR");
   std::set<std::string> ours;
   std::string list;
   if (fs::is_regular_file(fs::symlink_status(out / kFiguresListName, ec))) {
@@ -96,9 +99,11 @@ std::string figures_dir_refusal(const std::string& out_dir) {
     const std::string n = p.filename().string();
     if (n == kFiguresListName) continue;
     if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !ours.count(n))
-      return out_dir + ": holds " + p.string() +
-             ", which no earlier battswarm plot wrote; -o writes into a new or empty folder or one of earlier "
-             "battswarm figures (it never replaces a user's file), so give another -o DIR";
+      return out_dir + ": holds " + p.string() + ", which no earlier battswarm plot wrote; " +
+             (default_folder ? "plot writes DIR/figures only when it is new or holds earlier battswarm figures (it never "
+                               "replaces a user's file), so move the file, or give -o DIR"
+                             : "-o writes into a new or empty folder or one of earlier "
+             "battswarm figures (it never replaces a user's file), so give another -o DIR");
   }
   return "";
 }

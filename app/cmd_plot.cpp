@@ -128,6 +128,9 @@ int cmd_plot(const Args& args) {
         throw analysis::InputError(dir + ": --x and --figure gain draw a batch folder's runs (runs.csv), and " +
                                    dir + " has none");
       const std::unique_ptr<FolderLock> lock = out_given ? nullptr : lock_batch(dir);
+      if (!out_given)
+        if (const std::string why = analysis::figures_dir_refusal((std::filesystem::path(dir) / "figures").string(), true); !why.empty())
+          throw analysis::InputError(why);
       analysis::PlotResult res;
       if (gain) {
         gp.x = mp.x;
@@ -154,6 +157,11 @@ int cmd_plot(const Args& args) {
     if (out_given && dirs.size() > 1)
       throw analysis::InputError(dir + ": -o takes the figures of one batch or run folder, and " + dir +
                                  " holds " + std::to_string(dirs.size()) + " batches; plot each with its own -o");
+    // every batch's figures folder is checked before any is written
+    if (!out_given)
+      for (const auto& d : dirs)
+        if (const std::string why = analysis::figures_dir_refusal((std::filesystem::path(d) / "figures").string(), true); !why.empty())
+          throw analysis::InputError(why);
     for (const auto& d : dirs) {
       const std::unique_ptr<FolderLock> lock = out_given ? nullptr : lock_batch(d);
       const analysis::PlotResult res = analysis::plot_dir(d, figure, formats, out);

@@ -1,6 +1,7 @@
 // battswarm view RUN_DIR [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N],
 // or view BATCH_DIR --where KEY=VALUE,... (exactly one finished run must match): one self-contained HTML page that replays a recorded run in a browser, offline (viewer/).
-// Every input is checked before anything is written; the page replaces FILE in one rename.
+// Every input is checked before anything is written; the page is put in place in one rename, and
+// replaces only an earlier page of view's own in RUN_DIR/view.html unless --force is given.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -28,7 +29,7 @@ namespace fs = std::filesystem;
 int usage() {
   std::fprintf(stderr,
                "battswarm view: no run folder given (usage: battswarm view RUN_DIR | BATCH_DIR --where KEY=VALUE,... "
-               "[-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N])\n");
+               "[-o FILE] [--force] [--stride S] [--window A:B] [--robots LIST] [--max-mb N])\n");
   return 2;
 }
 
@@ -75,12 +76,29 @@ std::string parse_ids(const std::string& text, std::vector<int>& ids) {
   return "";
 }
 
+// "" when the page may be put at `file`, else why not: an existing file is replaced only with
+// --force, or when it is the run folder's own view.html of an earlier view (never a symlink).
+std::string not_replaceable(const fs::path& file, bool own_default, bool force) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(file, ec);
+  if (force || !fs::exists(st)) return "";
+  if (own_default && fs::is_regular_file(st)) {
+    static const std::string head = "<!DOCTYPE html>\n<!-- battswarm view:";
+    std::string got(head.size(), '\0');
+    std::FILE* f = std::fopen(file.c_str(), "rb");
+    const size_t n = f ? std::fread(got.data(), 1, got.size(), f) : 0;
+    if (f) std::fclose(f);
+    if (n == head.size() && got == head) return "";
+  }
+  return path_text(file.string()) + ": exists; view does not replace it (give -o another file, or --force)";
+}
+
 }  // namespace
 
 int cmd_view(const Args& args) {
   if (args.empty()) return usage();
   std::string run_arg, out_arg, where;
-  bool where_given = false;
+  bool where_given = false, force = false;
   viewer::Options opt;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -115,9 +133,11 @@ int cmd_view(const Args& args) {
         if (const std::string why = parse_ids(v, opt.robots); !why.empty())
           return refuse("--robots: " + why + " (got '" + message_text(v) + "', expected ids and ranges such as 0-15,40)");
       }
+    } else if (a == "--force") {
+      force = true;
     } else if (!a.empty() && a[0] == '-') {
       return refuse("unknown option '" + message_text(a) +
-                    "' (expected -o, --stride, --window, --robots, --max-mb, --where; battswarm help view)" +
+                    "' (expected -o, --force, --stride, --window, --robots, --max-mb, --where; battswarm help view)" +
                     option_hint("view", a));
     } else if (run_arg.empty()) {
       run_arg = a;
@@ -163,6 +183,7 @@ int cmd_view(const Args& args) {
   if (!fs::exists(traj_file, ec))
     return refuse(traj_file.string() + ": no such file (record it with output.trajectory=true)");
   const fs::path out = out_arg.empty() ? run_dir / "view.html" : fs::path(out_arg);
+  if (const std::string why = not_replaceable(out, out_arg.empty(), force); !why.empty()) return refuse(why + "; nothing written");
 
   RunConfig cfg;
   try {

@@ -18,7 +18,7 @@ int cmd_slurm(const Args& args);   // slurm BATCH.yaml --array N [-o DIR] [-j C]
 int cmd_plot(const Args& args);    // plot DIR [--figure NAME|all] [--format png,svg,pdf]
 int cmd_report(const Args& args);  // report DIR | report DIR... [-o FILE] (a study)
 int cmd_render(const Args& args);  // render RUN_DIR [camera=...] [key=value ...]
-int cmd_view(const Args& args);    // view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]
+int cmd_view(const Args& args);    // view RUN_DIR | BATCH_DIR --where K=V,... [-o FILE] [--force] [--stride S] [--window A:B] [--robots LIST] [--max-mb N]
 int cmd_tune(const Args& args);    // tune TUNE.yaml [-j N] [-o DIR] [--reuse DIR...]
 int cmd_completion(const Args& args);  // completion bash: the bash completion script
 

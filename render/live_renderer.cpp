@@ -24,14 +24,26 @@ namespace battswarm {
 namespace {
 
 // cv::imwrite does not report a short write (a full disk leaves a truncated PNG): encode in
-// memory, write with checks.
-void write_png(const std::filesystem::path& file, const std::filesystem::path& named, const cv::Mat& frame) {
+// memory, write with checks into `fd` (closed here).
+void write_png(int fd, const std::filesystem::path& named, const cv::Mat& frame) {
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", frame, png)) throw std::runtime_error(named.string() + ": cannot encode PNG");
-  std::FILE* f = std::fopen(file.c_str(), "wb");
-  if (!f) throw std::runtime_error(named.string() + ": cannot write PNG");
+  if (!cv::imencode(".png", frame, png)) {
+    ::close(fd);
+    throw std::runtime_error(named.string() + ": cannot encode PNG");
+  }
+  std::FILE* f = ::fdopen(fd, "wb");
+  if (!f) {
+    ::close(fd);
+    throw std::runtime_error(named.string() + ": cannot write PNG");
+  }
   const bool ok = std::fwrite(png.data(), 1, png.size(), f) == png.size();
   if (std::fclose(f) != 0 || !ok) throw std::runtime_error(named.string() + ": cannot write PNG (disk full?)");
+}
+
+// Creates `file` for this process alone: never opens a file already there, nor through a symlink
+// (a temporary name is ours only if we made it). -1 with errno on failure.
+int create_new(const std::filesystem::path& file) {
+  return ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
 }
 
 // Runs f with stderr sent to /dev/null: FFmpeg logs a codec it cannot open or a broken file
@@ -85,20 +97,24 @@ std::string foreign_in_render_dir(const std::filesystem::path& dir) {
   return "";
 }
 
-// Removes what a render killed outright (SIGKILL, a crash) left in dir: staged files, named
-// <stem>.tmp-PID.<ext>, of a process that no longer exists here. A live one's are kept.
-void remove_orphans(const std::filesystem::path& dir, const std::string& video_stem) {
+// Removes what a render killed outright (SIGKILL, a crash) left in dir: the staged files of
+// exactly the outputs `names` (<stem>.tmp-PID<ext>, regular files, not symlinks) of a process
+// that no longer exists here. A live one's are kept, and so is every other file.
+void remove_orphans(const std::filesystem::path& dir, const std::vector<std::filesystem::path>& names) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    const bool ours = name.rfind("video.tmp-", 0) == 0 || name.rfind(video_stem + ".tmp-", 0) == 0 || name.rfind("render_", 0) == 0 || name.rfind("frame_", 0) == 0 || name.rfind(".write-check.tmp-", 0) == 0;
-    const size_t at = name.rfind(".tmp-");
-    if (!ours || at == std::string::npos) continue;
-    const size_t digits = name.find_first_not_of("0123456789", at + 5);
-    const std::string pid = name.substr(at + 5, digits == std::string::npos ? std::string::npos : digits - at - 5);
-    const std::string rest = digits == std::string::npos ? "" : name.substr(digits);
-    if (pid.empty() || pid.size() > 9 || (rest != ".mp4" && rest != ".png" && !rest.empty())) continue;
-    if (::kill(pid_t(std::stol(pid)), 0) != 0 && errno == ESRCH) std::filesystem::remove(e.path(), ec);
+    for (const std::filesystem::path& out : names) {
+      const std::string head = out.stem().string() + ".tmp-", ext = out.extension().string();
+      if (name.size() <= head.size() + ext.size() || name.rfind(head, 0) != 0 ||
+          name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+        continue;
+      const std::string pid = name.substr(head.size(), name.size() - head.size() - ext.size());
+      if (pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(e.path(), ec))) continue;
+      if (::kill(pid_t(std::stol(pid)), 0) != 0 && errno == ESRCH) std::filesystem::remove(e.path(), ec);
+      break;
+    }
   }
 }
 
@@ -122,25 +138,36 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
   // OpenCV's own warnings (a codec it falls back from, a file it cannot open) come as extra
   // lines; the errors thrown here name the file
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  // every output is checked before anything is created: without replace_ none may exist yet
+  std::vector<std::filesystem::path> stills;
+  for (double at : stills_at_) stills.push_back(stills_dir_ / (stills_prefix_ + still_name(at)));
+  std::error_code ec;
+  if (!replace_) {
+    if (cfg.render.video && std::filesystem::exists(std::filesystem::symlink_status(video_file_, ec)))
+      throw OutputExists(video_file_.string() + ": exists; a render does not replace a video (give -o another file, or --force)");
+    for (const std::filesystem::path& f : stills)
+      if (std::filesystem::exists(std::filesystem::symlink_status(f, ec)))
+        throw OutputExists(f.string() + ": exists; a render does not replace a still (give another -o or render.dir, or --force)");
+  }
   check_writable(out_dir_, temp_tag_);
   std::error_code same_ec;
   if (!std::filesystem::equivalent(out_dir_, run_dir, same_ec))
     if (const std::string foreign = foreign_in_render_dir(out_dir_); !foreign.empty())
       throw std::runtime_error(out_dir_.string() + ": render.dir holds " + foreign +
                                ", which a render does not write; give render.dir a new folder or one of videos and stills only");
-  remove_orphans(out_dir_, video_file_.stem().string());
   if (!std::filesystem::equivalent(stills_dir_, out_dir_, same_ec)) check_writable(stills_dir_, temp_tag_);
+  std::vector<std::filesystem::path> still_names;
+  for (const std::filesystem::path& f : stills) still_names.push_back(f.filename());
+  remove_orphans(stills_dir_, still_names);
   if (cfg.render.video) {
     const std::filesystem::path vdir = video_file_.parent_path().empty() ? "." : video_file_.parent_path();
-    if (!std::filesystem::equivalent(vdir, out_dir_, same_ec)) {
-      check_writable(vdir, temp_tag_);
-      remove_orphans(vdir, video_file_.stem().string());
-    }
-    std::error_code ec;
-    if (!replace_ && std::filesystem::exists(std::filesystem::symlink_status(video_file_, ec)))
-      throw OutputExists(video_file_.string() + ": exists; a render does not replace a video (give -o another file, or --force)");
+    if (!std::filesystem::equivalent(vdir, out_dir_, same_ec)) check_writable(vdir, temp_tag_);
+    remove_orphans(vdir, {video_file_.filename()});
     const cv::Size size(cfg.render.width, cfg.render.height);
     const std::filesystem::path file = staged(video_path());
+    // the temporary name is made ours before any writer opens it (they would write through a symlink)
+    if (const int fd = create_new(file); fd >= 0) ::close(fd);
+    else throw std::runtime_error(file.string() + ": cannot create the video's temporary file: " + std::strerror(errno));
     // libx264 through FFmpeg's libraries (CRF and preset reach x264); OpenCV's writer only
     // where that cannot open
     try {
@@ -268,8 +295,10 @@ void LiveRenderer::emit(const cv::Mat& frame, const Claim& c) {
   }
   for (double at : c.stills) {
     const std::filesystem::path png = stills_dir_ / (stills_prefix_ + still_name(at));
+    const int fd = create_new(staged(png));
+    if (fd < 0) throw std::runtime_error(staged(png).string() + ": cannot create the still's temporary file: " + std::strerror(errno));
     staged_.push_back(png);  // before writing: a partial file goes too
-    write_png(staged(png), png, frame);
+    write_png(fd, png, frame);
     ++stills_;
   }
 }
@@ -320,22 +349,49 @@ std::vector<double> LiveRenderer::stills_missed() const {
 }
 
 void LiveRenderer::commit() {
-  // newest first, so the video (staged at construction) moves last; a rename needs no room
+  if (replace_) {
+    // newest first, so the video (staged at construction) moves last; a rename needs no room
+    while (!staged_.empty()) {
+      const std::filesystem::path f = staged_.back();
+      std::error_code ec;
+      std::filesystem::rename(staged(f), f, ec);
+      if (ec) throw std::runtime_error(f.string() + ": cannot move " + staged(f).filename().string() + " into place: " + ec.message());
+      staged_.pop_back();
+    }
+    return;
+  }
+  // no replacing, even of a file that appeared while rendering: every file is hard-linked into
+  // place (link fails if the name exists), and one refusal takes back the links already made
+  std::vector<std::filesystem::path> linked;
+  const auto undo = [&] {
+    for (const std::filesystem::path& l : linked) ::unlink(l.c_str());
+  };
+  for (const std::filesystem::path& f : staged_) {
+    if (::link(staged(f).c_str(), f.c_str()) == 0) {
+      linked.push_back(f);
+      continue;
+    }
+    const int err = errno;
+    std::error_code ec;
+    if (err == EEXIST || std::filesystem::exists(std::filesystem::symlink_status(f, ec))) {
+      undo();
+      throw OutputExists(f.string() + ": appeared while rendering; not replaced (give another -o or render.dir, or --force)");
+    }
+    if (err != EPERM && err != ENOTSUP && err != EOPNOTSUPP && err != EMLINK) {
+      undo();
+      throw std::runtime_error(f.string() + ": cannot move " + staged(f).filename().string() + " into place: " + std::strerror(err));
+    }
+  }
+  // a file system without hard links: renamed, the name checked just before
   while (!staged_.empty()) {
     const std::filesystem::path f = staged_.back();
     std::error_code ec;
-    if (!replace_ && f == video_file_) {
-      // no replacing, even of a file that appeared while rendering: link fails if it exists
-      if (::link(staged(f).c_str(), f.c_str()) != 0) {
-        if (errno == EEXIST) throw OutputExists(f.string() + ": appeared while rendering; not replaced (give -o another file, or --force)");
-        std::filesystem::rename(staged(f), f, ec);  // a file system without hard links
-      } else {
-        ::unlink(staged(f).c_str());
-      }
+    if (std::find(linked.begin(), linked.end(), f) != linked.end()) {
+      ::unlink(staged(f).c_str());
     } else {
       std::filesystem::rename(staged(f), f, ec);
+      if (ec) throw std::runtime_error(f.string() + ": cannot move " + staged(f).filename().string() + " into place: " + ec.message());
     }
-    if (ec) throw std::runtime_error(f.string() + ": cannot move " + staged(f).filename().string() + " into place: " + ec.message());
     staged_.pop_back();
   }
 }

@@ -30,13 +30,13 @@ namespace battswarm {
 // Where the video goes and whether it may replace a file already there.
 struct VideoOutput {
   std::filesystem::path file;  // "" = render.dir (or the run folder) / video.mp4
-  bool replace = true;         // false: refuse (OutputExists) when the file exists, also at commit()
+  bool replace = true;         // false: refuse (OutputExists) when the video or a still exists, also at commit()
   int crf = -1;                // H.264 constant rate factor (0-51, lower = better); -1 = the encoder's default
   std::filesystem::path stills_dir;  // "" = render.dir (or the run folder)
   std::string stills_prefix;         // put before each still's name, e.g. "cmp_"
 };
 
-// The video the render would write exists and may not be replaced (bad input: exit 2).
+// A video or still the render would write exists and may not be replaced (bad input: exit 2).
 struct OutputExists : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -47,8 +47,9 @@ class LiveRenderer {
   // opens the video (H.264 "avc1", falling back to "mp4v"). Throws std::runtime_error with one
   // line naming the folder or file on failure (OpenCV's and FFmpeg's own logging is silenced).
   // Every file is written under a temporary name (video.tmp-PID.mp4, frame_....tmp-PID.png)
-  // until commit(); the destructor removes the temporaries commit() did not move, and the
-  // constructor those of a render killed outright (a PID that no longer runs on this host).
+  // until commit(), created by this process only (never through a symlink); the destructor removes
+  // the temporaries commit() did not move, and the constructor those a render killed outright
+  // staged for exactly these outputs (a PID that no longer runs on this host), nothing else.
   LiveRenderer(const RunConfig& cfg, const std::filesystem::path& run_dir, VideoOutput out = {});
   ~LiveRenderer();
   LiveRenderer(const LiveRenderer&) = delete;
@@ -72,8 +73,9 @@ class LiveRenderer {
   // incomplete (...; disk full?)") unless it holds every frame written, since OpenCV's writer
   // reports no write errors (a full disk leaves a video without its index).
   void verify_video() const;
-  // After finish() (and verify_video()): renames the temporary files onto their final names.
-  // Throws std::runtime_error on a failed rename.
+  // After finish() (and verify_video()): moves the temporary files onto their final names; without
+  // replace, all or none (OutputExists when a name appeared meanwhile). Throws std::runtime_error
+  // on a failed move.
   void commit();
   // The still times (sorted) not reached by any add() so far.
   std::vector<double> stills_missed() const;

@@ -81,8 +81,8 @@ TEST_F(RenderFaults, SignalsStopARenderAtOnceAndKeepTheEarlierRender) {
   EXPECT_EQ(video_frames(dir / "tr/render_overview.mp4"), 21);
 }
 
-// SIGKILL leaves no chance to clean up: the next render into the folder removes what the dead
-// one staged, and keeps what a live process staged.
+// SIGKILL leaves no chance to clean up: the next render of the same outputs removes what the
+// dead one staged for them, and keeps what a live process staged and every other file.
 TEST_F(RenderFaults, TheNextRenderRemovesWhatAKilledOneLeft) {
   ASSERT_EQ(run_battswarm(run("tr", {"stop.time_limit_s=2000", "output.trajectory=true"}), dir.path()).exit_code, 0);
   Spawned killed({"render", "tr", "width=320", "height=240", "frames_at_s=[1]"}, dir.path(), dir / "killed.log");
@@ -98,9 +98,17 @@ TEST_F(RenderFaults, TheNextRenderRemovesWhatAKilledOneLeft) {
   ASSERT_EQ(temp_files(dir / "tr").size(), 2u);
   const std::string live = "video.tmp-" + std::to_string(::getpid()) + ".mp4";  // this test's: alive
   write_file(dir / "tr" / live, "in use");
-  const Result next = run_battswarm({"render", "tr", "width=64", "height=64", "stride_s=100"}, dir.path());
+  const std::string live_own = "render_overview.tmp-" + std::to_string(::getpid()) + ".mp4";
+  write_file(dir / "tr" / live_own, "in use");
+  write_file(dir / "tr/frame_000002.00.tmp-99999999.png", "not this render's");
+  const Result next = run_battswarm({"render", "tr", "width=64", "height=64", "stride_s=100", "frames_at_s=[1]"}, dir.path());
   ASSERT_EQ(next.exit_code, 0) << next.output;
-  EXPECT_EQ(temp_files(dir / "tr"), std::vector<std::string>{(dir / "tr" / live).string()});
+  std::vector<std::string> kept = {(dir / "tr" / "frame_000002.00.tmp-99999999.png").string(), (dir / "tr" / live_own).string(),
+                                   (dir / "tr" / live).string()};
+  std::vector<std::string> left = temp_files(dir / "tr");
+  std::sort(kept.begin(), kept.end());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, kept);
   EXPECT_EQ(video_frames(dir / "tr/render_overview.mp4"), 21);
 }
 
