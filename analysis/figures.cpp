@@ -63,7 +63,7 @@ void emit_figure(const FigureData& given, const std::string& dir, const std::str
   write_csv(base + ".csv", fig.csv_header, fig.csv_rows);
   files.push_back(base + ".csv");
   // listed as each figure is done, so a later failure leaves a folder the next -o still takes
-  record_figures(out.string(), files);
+  if (!out_dir.empty()) record_figures(out_dir, files);
   res.written.insert(res.written.end(), files.begin(), files.end());
   res.series_drawn += series;
   res.legend_entries += legend;
@@ -98,12 +98,15 @@ std::string figures_dir_refusal(const std::string& out_dir, bool default_folder)
   for (const auto& p : entries) {
     const std::string n = p.filename().string();
     if (n == kFiguresListName) continue;
-    if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !ours.count(n))
-      return out_dir + ": holds " + p.string() + ", which no earlier battswarm plot wrote; " +
-             (default_folder ? "plot writes DIR/figures only when it is new or holds earlier battswarm figures (it never "
-                               "replaces a user's file), so move the file, or give -o DIR"
-                             : "-o writes into a new or empty folder or one of earlier "
-             "battswarm figures (it never replaces a user's file), so give another -o DIR");
+    // DIR/figures keeps no list (`run --force` replaces a run folder holding only what it knows):
+    // there, plot's own kinds of file are taken as its figures
+    const bool figure_kind = n.ends_with(".png") || n.ends_with(".svg") || n.ends_with(".pdf") || n.ends_with(".csv");
+    if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !(ours.count(n) || (default_folder && figure_kind)))
+      return out_dir + ": holds " + p.string() +
+             (default_folder ? ", which plot does not write; DIR/figures holds only figures and their CSVs (plot never "
+                               "writes beside a user's file), so move it, or give -o DIR"
+                             : ", which no earlier battswarm plot wrote; -o writes into a new or empty folder or one of "
+                               "earlier battswarm figures (it never replaces a user's file), so give another -o DIR");
   }
   return "";
 }

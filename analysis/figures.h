@@ -43,13 +43,14 @@ struct FigureData {
 
 // Writes `fig` as OUT/NAME.{formats} and OUT/NAME.csv (OUT: out_dir, or DIR/figures when empty),
 // a chart of one x value laid out by single_level_layout; adds the files and a note to `res`.
-// The files are added to OUT's list (record_figures) as soon as they are written.
+// With an out_dir, the files are added to its list (record_figures) as soon as they are written.
 void emit_figure(const FigureData& fig, const std::string& dir, const std::string& out_dir, const std::string& name,
                  const std::vector<std::string>& formats, PlotResult& res);
 
 // plot -o OUT: "" when OUT may take figures (absent, an empty folder, or one holding only files an
 // earlier `plot` listed in OUT/.battswarm-figures), else why not, naming the first foreign file.
-// default_folder: OUT is DIR/figures (plot without -o), which may not be a symlink either.
+// default_folder: OUT is DIR/figures (plot without -o): no symlink, and besides listed files only
+// regular .png/.svg/.pdf/.csv files (the kinds plot writes; that folder keeps no list).
 std::string figures_dir_refusal(const std::string& out_dir, bool default_folder = false);
 // Adds `written` (files in OUT) to OUT/.battswarm-figures, the list figures_dir_refusal trusts.
 void record_figures(const std::string& out_dir, const std::vector<std::string>& written);

@@ -406,8 +406,9 @@ TEST_F(Faults, ABadTrajectoryFailsARenderAndLeavesTheEarlierOneAsItWas) {
     fs::copy(dir / "tr", dir / "tr2", fs::copy_options::recursive);
     write_file(dir / "tr2/trajectory.bin", b.bytes);
     const auto before = tree_files(dir / "tr2", {});
-    // another size and a second still: every file would change if anything were written
-    const Result r = run_battswarm({"render", "tr2", "width=320", "height=240", "frames_at_s=[5,10]"}, dir.path());
+    // another size and a second still: every file would change if anything were written (--force:
+    // the run's own stills may be replaced, so only the bad trajectory can stop the render)
+    const Result r = run_battswarm({"render", "tr2", "width=320", "height=240", "frames_at_s=[5,10]", "--force"}, dir.path());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_EQ(r.output.rfind("battswarm render: tr2/trajectory.bin: ", 0), 0u) << r.output;
@@ -416,9 +417,9 @@ TEST_F(Faults, ABadTrajectoryFailsARenderAndLeavesTheEarlierOneAsItWas) {
     EXPECT_TRUE(tree_files(dir / "tr2", {}) == before) << "the earlier video and still must stay as they were";
     EXPECT_EQ(temp_files(dir / "tr2"), std::vector<std::string>{});
   }
-  // a good trajectory renders beside the run's video (never replacing it) and replaces the
-  // stills: the whole video, both stills, no temporaries left
-  const Result ok = run_battswarm({"render", "tr", "width=320", "height=240", "frames_at_s=[5,10]"}, dir.path());
+  // a good trajectory renders beside the run's video (never replacing it) and, with --force,
+  // replaces the stills: the whole video, both stills, no temporaries left
+  const Result ok = run_battswarm({"render", "tr", "width=320", "height=240", "frames_at_s=[5,10]", "--force"}, dir.path());
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
   // (at 320x240 the robots are too small to read: said once, after the render)
   EXPECT_EQ(ok.output.rfind("battswarm render: warning: robots are ", 0), 0u) << ok.output;
@@ -450,7 +451,7 @@ TEST_F(Faults, ARenderCutShortByAFullDiskFailsAndLeavesTheEarlierOneAsItWas) {
       {"frames_at_s=[5]", "battswarm render: disk/tr/frame_000005.00.png: cannot write PNG (disk full?)"}};
   for (const auto& [stills, says] : cases) {
     SCOPED_TRACE(stills);
-    const Result r = run_battswarm({"render", "disk/tr", "width=640", "height=480", stills}, dir.path());
+    const Result r = run_battswarm({"render", "disk/tr", "width=640", "height=480", stills, "--force"}, dir.path());
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_EQ(r.output.rfind(says, 0), 0u) << r.output;

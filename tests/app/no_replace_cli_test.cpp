@@ -92,14 +92,22 @@ TEST_F(NoReplace, PlotDoesNotWriteThroughAFiguresSymlinkNorOverAUsersFile) {
   EXPECT_EQ(read_file(dir / "docs/eta.png"), "MINE\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir / "docs"), fs::directory_iterator()), 1);
 
-  // a real folder holding a file plot did not write is refused too, naming it
+  // a real folder holding a file plot does not write (a note, a link to a figure) is refused too
   fs::remove(dir / "P/figures");
   fs::create_directories(dir / "P/figures");
-  write_file(dir / "P/figures/eta.png", "MINE\n");
+  write_file(dir / "P/figures/notes.txt", "MINE\n");
+  fs::create_symlink("../../docs/eta.png", dir / "P/figures/eta.png");
+  const auto before = tree_files(dir / "P/figures", {});
   const Result u = run_battswarm({"plot", "P"}, dir.path());
   EXPECT_EQ(u.exit_code, 2) << u.output;
-  EXPECT_NE(u.output.find("P/figures/eta.png, which no earlier battswarm plot wrote"), std::string::npos) << u.output;
-  EXPECT_EQ(read_file(dir / "P/figures/eta.png"), "MINE\n");
+  EXPECT_NE(u.output.find("P/figures: holds P/figures/eta.png, which plot does not write"), std::string::npos) << u.output;
+  EXPECT_TRUE(tree_files(dir / "P/figures", {}) == before);
+  EXPECT_EQ(read_file(dir / "docs/eta.png"), "MINE\n");
+  fs::remove(dir / "P/figures/eta.png");
+  const Result n = run_battswarm({"plot", "P"}, dir.path());
+  EXPECT_EQ(n.exit_code, 2) << n.output;
+  EXPECT_NE(n.output.find("P/figures: holds P/figures/notes.txt, which plot does not write"), std::string::npos) << n.output;
+  EXPECT_FALSE(fs::exists(dir / "P/figures/fig1.png"));
 
   // plot's own folder: written, then written again
   fs::remove_all(dir / "P/figures");

@@ -27,9 +27,9 @@ cases:
     files:
       sweep.yaml: "base: base.yaml\nseeds: 2\nsweep:\n  method: [baseline, null]\n"
     setup: [[batch, sweep.yaml, -o, done, -j, "1"]]
-    after_setup: {done/figures/eta.png: "MINE\n"}
+    after_setup: {done/figures/eta.png: "MINE\n", done/figures/talk/notes.md: "MINE\n"}
     run: [plot, done]
-    message: "battswarm plot: done/figures: holds done/figures/eta.png, which no earlier battswarm plot wrote; plot writes DIR/figures only when it is new or holds earlier battswarm figures"
+    message: "battswarm plot: done/figures: holds done/figures/talk, which plot does not write; DIR/figures holds only figures and their CSVs"
     unchanged: [done/figures]
   - name: plot_x_default_figures_with_a_users_file
     files:
@@ -37,7 +37,7 @@ cases:
     setup: [[batch, sweep.yaml, -o, done, -j, "1"]]
     after_setup: {done/figures/notes.txt: "MINE\n"}
     run: [plot, done, --x, method, --y, eta]
-    message: "battswarm plot: done/figures: holds done/figures/notes.txt, which no earlier battswarm plot wrote"
+    message: "battswarm plot: done/figures: holds done/figures/notes.txt, which plot does not write"
     unchanged: [done/figures]
   - name: view_o_a_users_file
     after_setup: {notes.html: "MINE\n"}

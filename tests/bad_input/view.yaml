@@ -100,7 +100,7 @@ cases:
     message: "battswarm view: --max-mb: not a page size (got '0', expected megabytes from 1 to 2000)"
   - name: view_unknown_option
     run: [view, r, --fps, "30"]
-    message: "battswarm view: unknown option '--fps' (expected -o, --stride, --window, --robots, --max-mb, --where; battswarm help view)"
+    message: "battswarm view: unknown option '--fps' (expected -o, --force, --stride, --window, --robots, --max-mb, --where; battswarm help view)"
   - name: view_missing_value
     run: [view, r, -o]
     message: "battswarm view: -o: missing value"
