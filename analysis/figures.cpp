@@ -72,12 +72,15 @@ void emit_figure(const FigureData& given, const std::string& dir, const std::str
                       where);
 }
 
-std::string figures_dir_refusal(const std::string& out_dir) {
+std::string figures_dir_refusal(const std::string& out_dir, bool default_folder) {
   const fs::path out(out_dir);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(out, ec);
   if (!fs::exists(st)) return "";
-  if (!fs::is_directory(st)) return out_dir + ": exists and is not a folder; give another -o DIR";
+  if (default_folder && fs::is_symlink(st))
+    return out_dir + ": is a symlink, and plot does not write its figures through one; remove it, or give -o DIR";
+  if (!fs::is_directory(st))
+    return out_dir + (default_folder ? ": exists and is not a folder; remove it, or give -o DIR" : ": exists and is not a folder; give another -o DIR");
   std::set<std::string> ours;
   std::string list;
   if (fs::is_regular_file(fs::symlink_status(out / kFiguresListName, ec))) {
@@ -95,10 +98,15 @@ std::string figures_dir_refusal(const std::string& out_dir) {
   for (const auto& p : entries) {
     const std::string n = p.filename().string();
     if (n == kFiguresListName) continue;
-    if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !ours.count(n))
+    // DIR/figures keeps no list (`run --force` replaces a run folder holding only what it knows):
+    // there, plot's own kinds of file are taken as its figures
+    const bool figure_kind = n.ends_with(".png") || n.ends_with(".svg") || n.ends_with(".pdf") || n.ends_with(".csv");
+    if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !(ours.count(n) || (default_folder && figure_kind)))
       return out_dir + ": holds " + p.string() +
-             ", which no earlier battswarm plot wrote; -o writes into a new or empty folder or one of earlier "
-             "battswarm figures (it never replaces a user's file), so give another -o DIR";
+             (default_folder ? ", which plot does not write; DIR/figures holds only figures and their CSVs (plot never "
+                               "writes beside a user's file), so move it, or give -o DIR"
+                             : ", which no earlier battswarm plot wrote; -o writes into a new or empty folder or one of "
+                               "earlier battswarm figures (it never replaces a user's file), so give another -o DIR");
   }
   return "";
 }

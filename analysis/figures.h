@@ -48,8 +48,10 @@ void emit_figure(const FigureData& fig, const std::string& dir, const std::strin
                  const std::vector<std::string>& formats, PlotResult& res);
 
 // plot -o OUT: "" when OUT may take figures (absent, an empty folder, or one holding only files an
-// earlier `plot -o` listed in OUT/.battswarm-figures), else why not, naming the first foreign file.
-std::string figures_dir_refusal(const std::string& out_dir);
+// earlier `plot` listed in OUT/.battswarm-figures), else why not, naming the first foreign file.
+// default_folder: OUT is DIR/figures (plot without -o): no symlink, and besides listed files only
+// regular .png/.svg/.pdf/.csv files (the kinds plot writes; that folder keeps no list).
+std::string figures_dir_refusal(const std::string& out_dir, bool default_folder = false);
 // Adds `written` (files in OUT) to OUT/.battswarm-figures, the list figures_dir_refusal trusts.
 void record_figures(const std::string& out_dir, const std::vector<std::string>& written);
 inline constexpr const char* kFiguresListName = ".battswarm-figures";
