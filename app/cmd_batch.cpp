@@ -530,6 +530,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
   prov.started_at = utc_now();
   prov.base_path = spec.base_file;
   prov.base_sha256 = spec.base_sha256;
+  prov.shard = std::to_string(o.shard.k) + "/" + std::to_string(o.shard.n);
   const std::string manifest = manifest_csv(spec);
   // a batch goes on in its own folder only, known by its version.yaml: never into a run's, a
   // project's, or anything else that merely holds a configs/ or runs/

@@ -357,6 +357,110 @@ void check_output(const fs::path& out, const std::vector<fs::path>& dirs) {
   if (ec) throw std::runtime_error("cannot read " + out.string() + ": " + ec.message());
 }
 
+// The --shard K/N that folder `d`'s batch recorded in its provenance.json; nullopt for a folder a
+// merge wrote (it records none: it may hold runs of every shard).
+std::optional<Shard> recorded_shard(const fs::path& d) {
+  std::string prov;
+  if (!read_text_if_exists(d / "provenance.json", prov)) return std::nullopt;
+  const std::string key = "\n  \"shard\": \"";
+  const size_t at = prov.find(key);
+  if (at == std::string::npos) return std::nullopt;
+  const size_t end = prov.find('"', at + key.size());
+  try {
+    return parse_shard(prov.substr(at + key.size(), end == std::string::npos ? 0 : end - at - key.size()));
+  } catch (const ConfigError&) {
+    throw MergeRefused((d / "provenance.json").string() + ": bad shard record (expected \"K/N\" as battswarm batch writes it)");
+  }
+}
+
+// The manifest rows folder `d` claims: its recorded shard's, and every run it holds a config or a
+// finished result of (a folder that ran two shards, or was merged, claims them all).
+std::vector<bool> claimed_rows(const fs::path& d, const std::optional<Shard>& shard, const Manifest& manifest) {
+  std::vector<bool> claims(manifest.rows.size(), false);
+  std::error_code ec;
+  for (size_t i = 0; i < manifest.rows.size(); ++i)
+    claims[i] = (shard && shard->contains(int(i))) || fs::exists(d / "configs" / config_name(i), ec) ||
+                fs::is_directory(d / "runs" / manifest.rows[i][0], ec);
+  return claims;
+}
+
+std::string shard_text(const std::optional<Shard>& s) {
+  return s ? "shard " + std::to_string(s->k) + "/" + std::to_string(s->n) : "a merged folder";
+}
+
+// Every input once, all of one shard layout (one N, each K once), no run claimed by two inputs:
+// else a run would be taken from whichever folder came first, and jobs.log would name a shard twice.
+// An input that is OUT itself gives nothing and is checked as OUT.
+void check_layout(const std::vector<fs::path>& dirs, const fs::path& out, const Manifest& manifest) {
+  for (size_t i = 0; i < dirs.size(); ++i)
+    for (size_t j = i + 1; j < dirs.size(); ++j)
+      if (same_folder(dirs[i], dirs[j]))
+        throw MergeRefused(path_text(dirs[i].string()) + " and " + path_text(dirs[j].string()) +
+                           " are the same folder (expected each shard once)");
+  std::vector<size_t> inputs;
+  std::vector<std::optional<Shard>> shards;
+  std::vector<std::vector<bool>> claims;
+  for (size_t i = 0; i < dirs.size(); ++i)
+    if (!same_folder(dirs[i], out)) {
+      inputs.push_back(i);
+      shards.push_back(recorded_shard(dirs[i]));
+      claims.push_back(claimed_rows(dirs[i], shards.back(), manifest));
+    }
+  const auto both = [&](size_t a, size_t b) {
+    return path_text(dirs[inputs[a]].string()) + " (" + shard_text(shards[a]) + ") and " +
+           path_text(dirs[inputs[b]].string()) + " (" + shard_text(shards[b]) + ")";
+  };
+  for (size_t a = 0; a < inputs.size(); ++a)
+    for (size_t b = a + 1; b < inputs.size(); ++b) {
+      if (shards[a] && shards[b] && shards[a]->n != shards[b]->n)
+        throw MergeRefused(both(a, b) + " are shards of different --shard layouts (expected shards K/N of one N)");
+      if (shards[a] && shards[b] && shards[a]->k == shards[b]->k)
+        throw MergeRefused(both(a, b) + " are the same shard (expected each shard once; a copy of a shard folder?)");
+    }
+  // each run's first claimant, so that the check costs one pass over the manifest per input
+  std::vector<size_t> owner(manifest.rows.size(), inputs.size());
+  for (size_t b = 0; b < inputs.size(); ++b)
+    for (size_t r = 0; r < manifest.rows.size(); ++r)
+      if (claims[b][r]) {
+        if (owner[r] != inputs.size())
+          throw MergeRefused(both(owner[r], b) + " both hold run " + manifest.rows[r][0] +
+                             " (expected shards that share no run; a folder that ran another shard too?)");
+        owner[r] = b;
+      }
+}
+
+// The shards' manifest.csv and configs/ against the resolved.sha256 they carry, as `batch`
+// computed it: the run count always, the digest itself once the inputs hold every run's config.
+void check_resolved(const std::vector<fs::path>& dirs, const std::string& manifest_text, const Manifest& manifest,
+                    const std::string& digest) {
+  const fs::path record = dirs[0] / kResolvedFile;
+  const std::string suffix = "  manifest and ";
+  const size_t at = digest.find(suffix);
+  const std::string count = at == std::string::npos ? "" : digest.substr(at + suffix.size());
+  if (at != 64 || digest.find_first_not_of("0123456789abcdef") != 64 || !count.ends_with(" resolved run configs\n"))
+    throw MergeRefused(record.string() + ": not a record battswarm batch wrote (expected \"SHA256  manifest and N "
+                       "resolved run configs\")");
+  const std::string runs = count.substr(0, count.size() - 22);
+  if (runs != std::to_string(manifest.rows.size()))
+    throw MergeRefused((dirs[0] / "manifest.csv").string() + ": " + count_text(long(manifest.rows.size()), "run") +
+                       ", but " + record.string() + " records " + message_text(runs) +
+                       " resolved run configs (the manifest was cut short or edited since the batch wrote it)");
+  std::vector<std::string> configs;
+  for (size_t i = 0; i < manifest.rows.size(); ++i) {
+    std::string text;
+    bool found = false;
+    for (const fs::path& d : dirs)
+      if ((found = read_text_if_exists(d / "configs" / config_name(i), text))) break;
+    if (!found) return;  // a shard without the others: its configs alone do not make the digest
+    configs.push_back(text);
+  }
+  if (resolved_digest_text(manifest_text, configs) != digest)
+    throw MergeRefused((dirs.size() == 1 ? (dirs[0] / "manifest.csv").string() + " and " + (dirs[0] / "configs").string()
+                                         : "the manifest.csv and configs/ of the merged folders") +
+                       " do not hash to " + record.string() +
+                       " (a file cut short or edited since the batch wrote it; expected the batch's own files)");
+}
+
 // What one shard gives: its configs, finished runs, failure records.
 struct Plan {
   std::map<std::string, fs::path> configs;  // name -> source file
@@ -449,6 +553,8 @@ int cmd_merge(const Args& args) {
     }
     const std::string &version = versions[0], &batch = batches[0], &manifest = manifests[0], &digest = digests[0];
     const Manifest parsed = parse_manifest(manifest);
+    check_resolved(dirs, manifest, parsed, digest);
+    check_layout(dirs, out, parsed);
     std::map<std::string, size_t> index_of;
     for (size_t i = 0; i < parsed.rows.size(); ++i) index_of[parsed.rows[i][0]] = i;
 

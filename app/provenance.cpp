@@ -68,6 +68,7 @@ std::string provenance_json(const Provenance& p) {
          "\", \"sha256\": \"" + pl.sha256 + "\", \"version\": \"" + json_escape(pl.version) + "\"},\n";
   if (!p.base_path.empty())
     j += "  \"base\": {\"path\": \"" + json_escape(p.base_path) + "\", \"sha256\": \"" + p.base_sha256 + "\"},\n";
+  if (!p.shard.empty()) j += "  \"shard\": \"" + json_escape(p.shard) + "\",\n";
   j += "  \"host\": \"" + json_escape(host_name()) + "\",\n";
   // inside a Slurm job: which job and array task made it (a requeued task counts its restarts)
   if (const char* job = std::getenv("SLURM_JOB_ID"); job && *job) {

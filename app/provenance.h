@@ -23,6 +23,9 @@ struct Provenance {
   std::vector<Plugin> plugins;
   // a batch's `base:` file as found on the search path, and its bytes' hash ("base": {...})
   std::string base_path, base_sha256;
+  // a batch's --shard K/N as "K/N" ("0/1" unsharded; written as "shard"), which merge checks its
+  // inputs' layout by; empty for a run's or a merge's
+  std::string shard;
 };
 
 std::string utc_now();  // "2026-12-14T04:05:06Z"
