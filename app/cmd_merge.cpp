@@ -1,5 +1,6 @@
 // battswarm merge [-o OUT] DIR...: combines shard folders of one batch into OUT (by default the
-// folder that holds them), refusing folders of different batches or resolved configs, writes
+// folder that holds them), refusing folders of different batches or resolved configs, a folder
+// twice, shards of disagreeing layouts and files that no longer match resolved.sha256, writes
 // runs.csv over the union, and names the shards still unfinished with the command that runs each
 // one again. Everything is checked before anything is written; OUT is locked for the whole merge.
 #include <algorithm>
