@@ -62,8 +62,8 @@ void emit_figure(const FigureData& given, const std::string& dir, const std::str
   for (const auto& f : formats) files.push_back(base + "." + f);
   write_csv(base + ".csv", fig.csv_header, fig.csv_rows);
   files.push_back(base + ".csv");
-  // listed as each figure is done, so a later failure leaves a folder the next -o still takes
-  if (!out_dir.empty()) record_figures(out_dir, files);
+  // listed as each figure is done, so a later failure leaves a folder the next plot still takes
+  record_figures(out.string(), files);
   res.written.insert(res.written.end(), files.begin(), files.end());
   res.series_drawn += series;
   res.legend_entries += legend;
@@ -98,13 +98,12 @@ std::string figures_dir_refusal(const std::string& out_dir, bool default_folder)
   for (const auto& p : entries) {
     const std::string n = p.filename().string();
     if (n == kFiguresListName) continue;
-    // DIR/figures keeps no list (`run --force` replaces a run folder holding only what it knows):
-    // there, plot's own kinds of file are taken as its figures
-    const bool figure_kind = n.ends_with(".png") || n.ends_with(".svg") || n.ends_with(".pdf") || n.ends_with(".csv");
-    if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !(ours.count(n) || (default_folder && figure_kind)))
+    // only what an earlier plot listed is its own, in DIR/figures as in -o: a figure-named file
+    // there without a list (made by hand, or by a version before the list) is the user's
+    if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !ours.count(n))
       return out_dir + ": holds " + p.string() +
-             (default_folder ? ", which plot does not write; DIR/figures holds only figures and their CSVs (plot never "
-                               "writes beside a user's file), so move it, or give -o DIR"
+             (default_folder ? ", which plot does not write; DIR/figures holds only the figures an earlier plot listed "
+                               "(plot never writes beside a user's file), so move it, or give -o DIR"
                              : ", which no earlier battswarm plot wrote; -o writes into a new or empty folder or one of "
                                "earlier battswarm figures (it never replaces a user's file), so give another -o DIR");
   }

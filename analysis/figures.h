@@ -43,7 +43,7 @@ struct FigureData {
 
 // Writes `fig` as OUT/NAME.{formats} and OUT/NAME.csv (OUT: out_dir, or DIR/figures when empty),
 // a chart of one x value laid out by single_level_layout; adds the files and a note to `res`.
-// With an out_dir, the files are added to its list (record_figures) as soon as they are written.
+// The files are added to their folder's list (record_figures) as soon as they are written.
 void emit_figure(const FigureData& fig, const std::string& dir, const std::string& out_dir, const std::string& name,
                  const std::vector<std::string>& formats, PlotResult& res);
 

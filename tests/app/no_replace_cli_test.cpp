@@ -116,6 +116,15 @@ TEST_F(NoReplace, PlotDoesNotWriteThroughAFiguresSymlinkNorOverAUsersFile) {
   EXPECT_TRUE(fs::exists(dir / "P/figures/eta.png"));
   const Result p2 = run_battswarm({"plot", "P"}, dir.path());
   EXPECT_EQ(p2.exit_code, 0) << p2.output;
+
+  // a figure-named file of the user's, in a folder no plot listed, is not plot's to replace
+  fs::remove_all(dir / "P/figures");
+  fs::create_directories(dir / "P/figures");
+  write_file(dir / "P/figures/eta.png", "MINE\n");
+  const Result m = run_battswarm({"plot", "P"}, dir.path());
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find("P/figures: holds P/figures/eta.png, which plot does not write"), std::string::npos) << m.output;
+  EXPECT_EQ(read_file(dir / "P/figures/eta.png"), "MINE\n");
 }
 
 TEST_F(NoReplace, ViewDoesNotReplaceAUsersFile) {

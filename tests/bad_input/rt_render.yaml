@@ -29,7 +29,7 @@ cases:
     setup: [[batch, sweep.yaml, -o, done, -j, "1"]]
     after_setup: {done/figures/eta.png: "MINE\n", done/figures/talk/notes.md: "MINE\n"}
     run: [plot, done]
-    message: "battswarm plot: done/figures: holds done/figures/talk, which plot does not write; DIR/figures holds only figures and their CSVs"
+    message: "battswarm plot: done/figures: holds done/figures/eta.png, which plot does not write; DIR/figures holds only the figures an earlier plot listed"
     unchanged: [done/figures]
   - name: plot_x_default_figures_with_a_users_file
     files:
