@@ -222,20 +222,13 @@ BENCHMARK(BM_EncodeOnly)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
-BENCHMARK(BM_RenderCompare)
-    ->ArgNames({"w", "h", "robots", "msaa"})
-    ->Args({1280, 720, 256, 4})
-    ->Args({1920, 1080, 256, 4})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(3.0);
-BENCHMARK(BM_RenderOne)
-    ->ArgNames({"w", "h", "robots", "msaa"})
-    ->Args({1280, 720, 256, 4})
-    ->Args({1920, 1080, 256, 4})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(3.0);
+// the compositor's cases: 256 robots a panel at 720p and 1080p, msaa 4
+void composed_sizes(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"w", "h", "robots", "msaa"})->Args({1280, 720, 256, 4})->Args({1920, 1080, 256, 4});
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+}
+BENCHMARK(BM_RenderCompare)->Apply(composed_sizes);
+BENCHMARK(BM_RenderOne)->Apply(composed_sizes);
 
 }  // namespace
 }  // namespace battswarm
