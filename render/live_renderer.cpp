@@ -389,6 +389,10 @@ void LiveRenderer::commit() {
     if (std::find(linked.begin(), linked.end(), f) != linked.end()) {
       ::unlink(staged(f).c_str());
     } else {
+      if (std::filesystem::exists(std::filesystem::symlink_status(f, ec))) {
+        undo();
+        throw OutputExists(f.string() + ": appeared while rendering; not replaced (give another -o or render.dir, or --force)");
+      }
       std::filesystem::rename(staged(f), f, ec);
       if (ec) throw std::runtime_error(f.string() + ": cannot move " + staged(f).filename().string() + " into place: " + ec.message());
     }
