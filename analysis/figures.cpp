@@ -81,15 +81,7 @@ std::string figures_dir_refusal(const std::string& out_dir, bool default_folder)
     return out_dir + ": is a symlink, and plot does not write its figures through one; remove it, or give -o DIR";
   if (!fs::is_directory(st))
     return out_dir + (default_folder ? ": exists and is not a folder; remove it, or give -o DIR" : ": exists and is not a folder; give another -o DIR");
-  std::set<std::string> ours;
-  std::string list;
-  if (fs::is_regular_file(fs::symlink_status(out / kFiguresListName, ec))) {
-    list = read_text_bounded((out / kFiguresListName).string(), kMaxProvenanceBytes);
-    std::string line;
-    for (char ch : list)
-      if (ch == '\n') ours.insert(line), line.clear();
-      else line += ch;
-  }
+  const std::set<std::string> ours = figures_list(out_dir);
   // sorted, so the foreign file named is the same on every machine
   std::vector<fs::path> entries;
   for (const auto& e : fs::directory_iterator(out, ec)) entries.push_back(e.path());
@@ -110,20 +102,27 @@ std::string figures_dir_refusal(const std::string& out_dir, bool default_folder)
   return "";
 }
 
-void record_figures(const std::string& out_dir, const std::vector<std::string>& written) {
+std::set<std::string> figures_list(const std::string& out_dir) {
   const fs::path list = fs::path(out_dir) / kFiguresListName;
+  std::error_code ec;
   std::set<std::string> names;
-  std::string text;
-  if (fs::exists(list)) text = read_text_bounded(list.string(), kMaxProvenanceBytes);
-  std::string line;
-  for (char ch : text)
-    if (ch == '\n') names.insert(line), line.clear();
-    else line += ch;
+  if (!fs::is_regular_file(fs::symlink_status(list, ec))) return names;
+  const std::string text = read_text_bounded(list.string(), kMaxProvenanceBytes);
+  size_t from = 0;
+  while (from < text.size()) {
+    const size_t end = std::min(text.find('\n', from), text.size());
+    if (end > from) names.insert(text.substr(from, end - from));
+    from = end + 1;
+  }
+  return names;
+}
+
+void record_figures(const std::string& out_dir, const std::vector<std::string>& written) {
+  std::set<std::string> names = figures_list(out_dir);
   for (const auto& w : written) names.insert(fs::path(w).filename().string());
   std::string out;
-  for (const auto& n : names)
-    if (!n.empty()) out += n + "\n";
-  write_text_atomic(list.string(), out);
+  for (const auto& n : names) out += n + "\n";
+  write_text_atomic((fs::path(out_dir) / kFiguresListName).string(), out);
 }
 
 namespace {

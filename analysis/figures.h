@@ -3,6 +3,7 @@
 // DIR/figures/NAME.{png,svg,pdf} plus the data behind it as DIR/figures/NAME.csv.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -49,12 +50,15 @@ void emit_figure(const FigureData& fig, const std::string& dir, const std::strin
 
 // plot -o OUT: "" when OUT may take figures (absent, an empty folder, or one holding only files an
 // earlier `plot` listed in OUT/.battswarm-figures), else why not, naming the first foreign file.
-// default_folder: OUT is DIR/figures (plot without -o): no symlink, and besides listed files only
-// regular .png/.svg/.pdf/.csv files (the kinds plot writes; that folder keeps no list).
+// default_folder: OUT is DIR/figures (plot without -o): the same rule, no symlink, and the message
+// suggests -o.
 std::string figures_dir_refusal(const std::string& out_dir, bool default_folder = false);
 // Adds `written` (files in OUT) to OUT/.battswarm-figures, the list figures_dir_refusal trusts.
 void record_figures(const std::string& out_dir, const std::vector<std::string>& written);
 inline constexpr const char* kFiguresListName = ".battswarm-figures";
+// The file names OUT/.battswarm-figures lists: empty when there is none or it is not a regular file
+// (a link is never followed). Throws when the list cannot be read or is implausibly large.
+std::set<std::string> figures_list(const std::string& out_dir);
 
 // Display name, colour and dash of a method, shared by every figure and the report.
 std::string method_label(const std::string& method);

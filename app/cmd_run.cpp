@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -64,15 +63,10 @@ std::string foreign_file(const fs::path& dir) {
     figures.insert(f + ".csv");
     for (const std::string& ext : analysis::figure_formats()) figures.insert(f + "." + ext);
   }
-  std::string text;
   std::error_code st_ec;
   try {
-    if (fs::is_regular_file(fs::symlink_status(dir / "figures" / analysis::kFiguresListName, st_ec)) &&
-        read_text_if_exists(dir / "figures" / analysis::kFiguresListName, text)) {
-      std::stringstream ss(text);
-      for (std::string l; std::getline(ss, l);) figures.insert(l);
-    }
-  } catch (const std::exception&) {
+    figures.merge(analysis::figures_list((dir / "figures").string()));
+  } catch (const std::exception&) {  // an unreadable list: only the names plot draws are ours
   }
   try {
     if (fs::is_regular_file(fs::symlink_status(dir / "config.yaml", st_ec))) {
