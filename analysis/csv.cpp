@@ -347,35 +347,35 @@ void CsvTable::require_ascending(size_t c) const {
   }
 }
 
-void write_text_atomic(const std::string& path, const std::string& text) {
+void write_text_atomic(const std::string& path, const std::string& text, bool sync) {
   // named by this process, so two writers of one file (two reports of a run) never share it
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    // created new or not at all: a file or link already under that name is a user's, never written through
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd < 0 && errno == EEXIST)
-      throw InputError(path_text(path) + ": its temporary " + path_text(tmp) +
-                       " already exists and is not battswarm's; it is left as it is (remove it yourself)");
-    if (fd < 0) throw std::runtime_error(path + ": cannot write file: " + std::strerror(errno));
-    size_t done = 0;
-    bool ok = true;
-    while (ok && done < text.size()) {
-      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-      ok = n > 0;
-      if (ok) done += size_t(n);
+  // created new or not at all: a file or link already under that name is a user's, never written through
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == EEXIST)
+    throw TemporaryTaken(path_text(path) + ": its temporary " + path_text(tmp) +
+                         " already exists and is not battswarm's; it is left as it is (remove it yourself)");
+  if (fd < 0) throw std::runtime_error(path + ": cannot write file: " + std::strerror(errno));
+  const auto fail = [&](int err) {
+    ::unlink(tmp.c_str());  // ours: created exclusively above
+    return std::runtime_error(path + ": cannot write file: " + std::strerror(err));
+  };
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw fail(err);
     }
-    if (::close(fd) != 0 || !ok) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error(path + ": cannot write file (disk full or no permission?)");
-    }
+    done += size_t(n);
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot write file: " + ec.message());
-  }
+  // a full disk may only show at fsync or close (delayed allocation)
+  const bool synced = !sync || ::fsync(fd) == 0;
+  int err = synced ? 0 : errno;
+  if (::close(fd) != 0 && !err) err = errno;
+  if (err) throw fail(err);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw fail(errno);
 }
 
 void write_csv(const std::string& path, const std::vector<std::string>& header,

@@ -93,10 +93,17 @@ class CsvTable {
   std::vector<int> lines_;
 };
 
-// Writes `text` to `path` through a temporary file (path.tmp) renamed over it, so a failed write
-// (a full disk) leaves any earlier file whole and no part-written one; throws std::runtime_error
-// naming the file.
-void write_text_atomic(const std::string& path, const std::string& text);
+// The temporary name a write needs (FILE.tmp-PID) is taken by something this process did not create:
+// bad input; it is left untouched.
+struct TemporaryTaken : InputError {
+  using InputError::InputError;
+};
+// Writes `text` to `path` through a temporary file (path.tmp-PID, created exclusively, never through
+// a link) renamed over it, so a failed write (a full disk) leaves any earlier file whole and no
+// part-written one; sync=true also fsyncs before the rename (survives power loss). Throws
+// TemporaryTaken when the temporary's name is taken, else std::runtime_error naming the file and the
+// OS reason. The one atomic writer: app's batch files use it too.
+void write_text_atomic(const std::string& path, const std::string& text, bool sync = false);
 
 // Writes rows of cells as CSV, quoting cells that need it, atomically (write_text_atomic).
 void write_csv(const std::string& path, const std::vector<std::string>& header,

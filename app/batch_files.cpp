@@ -18,6 +18,7 @@
 
 #include "battswarm_libs.h"
 #include "battswarm_version.h"
+#include "analysis/csv.h"
 #include "app/folder_lock.h"
 #include "app/sha256.h"
 #include "sim/config_yaml.h"
@@ -84,31 +85,10 @@ bool read_text_if_exists(const fs::path& file, std::string& out) {
 }
 
 void write_text_atomic(const fs::path& file, const std::string& text, bool sync) {
-  // write a sibling, fsync, rename: a reader never sees half a file, even after kill -9
-  const fs::path tmp = file.string() + ".tmp-" + std::to_string(::getpid());
-  // created new or not at all: a file or link already under that name is a user's, never written through
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd < 0 && errno == EEXIST)
-    throw TemporaryTaken("cannot write " + path_text(file.string()) + ": its temporary " + path_text(tmp.string()) +
-                         " already exists and is not battswarm's; it is left as it is (remove it yourself)");
-  if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
-  size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(err));
-    }
-    done += static_cast<size_t>(n);
-  }
-  const bool synced = !sync || ::fsync(fd) == 0;
-  const bool closed = ::close(fd) == 0;
-  if (!synced || !closed || std::rename(tmp.c_str(), file.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(err));
+  try {
+    analysis::write_text_atomic(file.string(), text, sync);
+  } catch (const analysis::TemporaryTaken& e) {
+    throw TemporaryTaken(e.what());  // the verbs that write batch files report bad input as ConfigError
   }
 }
 

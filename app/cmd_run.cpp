@@ -136,9 +136,18 @@ bool is_our_temp_dir(const fs::path& tmp) {
          ::lstat((tmp / kTempMarker).c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+// Whether `p` is a folder (not a link to one) with nothing in it.
+bool is_empty_real_dir(const fs::path& p) {
+  struct stat st {};
+  std::error_code ec;
+  return ::lstat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode) && fs::is_empty(p, ec) && !ec;
+}
+
 // Removes DIR.tmp-PID folders of earlier runs into DIR that died without cleaning up (kill -9):
 // only that exact name, only when no process PID is alive (kill(PID, 0) says ESRCH), and only when
-// it holds the marker; anything else so named is a user's, left as it is and reported.
+// it holds the marker or is empty (a run killed between its mkdir and its marker; rmdir removes
+// nothing but an empty folder, so no file is lost); anything else so named is a user's, left as it
+// is and reported.
 void remove_stale_temp_dirs(const fs::path& dir) {
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
   const std::string prefix = dir.filename().string() + ".tmp-";
@@ -151,6 +160,7 @@ void remove_stale_temp_dirs(const fs::path& dir) {
     if (!std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) continue;
     const long pid = std::stol(digits);
     if (pid <= 0 || pid == ::getpid() || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
+    if (is_empty_real_dir(it->path()) && ::rmdir(it->path().c_str()) == 0) continue;
     if (!is_our_temp_dir(it->path())) {
       std::fprintf(stderr, "battswarm run: left %s as it is: named like a run's temporary folder, but battswarm did "
                            "not make it\n", path_text((dir.parent_path() / name).string()).c_str());
@@ -172,10 +182,12 @@ fs::path make_temp_dir(const fs::path& dir) {
   const auto cannot = [&] { return std::runtime_error("cannot create " + tmp.string() + ": " + std::strerror(errno)); };
   if (::mkdir(tmp.c_str(), 0755) != 0) {
     if (errno != EEXIST) throw cannot();
-    if (!is_our_temp_dir(tmp))
+    // an earlier run's, whose pid this process now has: marked, or empty (killed before its marker)
+    if (is_our_temp_dir(tmp))
+      fs::remove_all(tmp, ec);
+    else if (!is_empty_real_dir(tmp) || ::rmdir(tmp.c_str()) != 0)
       throw FolderRefused(path_text(tmp.string()) + ": the run's temporary folder name is taken by something "
                                                     "battswarm did not make; it is left as it is (remove or rename it yourself)");
-    fs::remove_all(tmp, ec);  // an earlier run's, whose pid this process now has
     if (::mkdir(tmp.c_str(), 0755) != 0) throw cannot();
   }
   const int fd = ::open((tmp / kTempMarker).c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);

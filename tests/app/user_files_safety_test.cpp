@@ -96,6 +96,24 @@ TEST_F(UserFilesSafety, RunRemovesADeadRunsOwnTemporary) {
   EXPECT_FALSE(fs::exists(dir / "exp.tmp-99998"));
 }
 
+// What a run killed between its mkdir and its marker leaves (the window SIGKILL can hit under load):
+// an empty folder, which the next run removes with rmdir, so no file can go with it. A link to an
+// empty folder under such a name is not a folder and stays, as does the folder it points to.
+TEST_F(UserFilesSafety, RunRemovesADeadRunsEmptyTemporaryButNotALinkToOne) {
+  if (!pid_is_free(99998) || !pid_is_free(99997)) GTEST_SKIP() << "pid 99998 or 99997 is in use";
+  fs::create_directory(dir / "exp.tmp-99998");
+  fs::create_directory(dir / "empty");
+  fs::create_directory_symlink("empty", dir / "exp.tmp-99997");
+  const Result r = run("exp");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "exp.tmp-99998")));
+  EXPECT_TRUE(fs::is_symlink(dir / "exp.tmp-99997"));
+  EXPECT_TRUE(fs::is_directory(dir / "empty"));
+  EXPECT_EQ(r.output.find("left exp.tmp-99998"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("left exp.tmp-99997 as it is"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "exp" / "summary.csv"));
+}
+
 TEST_F(UserFilesSafety, RunRefusesAUsersFolderNamedLikeItsOwnTemporary) {
   const Result r = run("r", {}, shell_first("mkdir r.tmp-$$ && echo x > r.tmp-$$/notes"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
