@@ -611,7 +611,15 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 
 double mean_of(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
 
-double diff_of_means(const Samples& s) { return mean_of(s[0]) - mean_of(s[1]); }
+// ratio_of_means or diff_of_means of (a, b) without copying them into a Samples: the statistics
+// below run it for every bootstrap replicate (the same arithmetic, so the same bits)
+double gain_of(const std::vector<double>& a, const std::vector<double>& b, bool ratio) {
+  const double mb = mean_of(b);
+  if (!ratio) return mean_of(a) - mb;
+  return mb == 0 ? kNaN : mean_of(a) / mb;
+}
+
+double diff_of_means(const Samples& s) { return gain_of(s[0], s[1], false); }
 
 Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOptions& o) {
   Judgement j;
@@ -667,7 +675,8 @@ Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOpt
   const bool ratio = d.ratio;
   const auto gains = [ratio](const Samples& s) {
     std::vector<double> g;
-    for (size_t k = 0; k + 1 < s.size(); k += 2) g.push_back(ratio ? ratio_of_means({s[k], s[k + 1]}) : diff_of_means({s[k], s[k + 1]}));
+    g.reserve(s.size() / 2);
+    for (size_t k = 0; k + 1 < s.size(); k += 2) g.push_back(gain_of(s[k], s[k + 1], ratio));
     return g;
   };
   const auto gain_slope = [x, gains](const Samples& s) { return slope(x, gains(s)); };
@@ -749,8 +758,7 @@ Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOpt
       for (size_t b = a + 1; b < points.size(); ++b) {
         const Samples s = {samples[2 * a], samples[2 * a + 1], samples[2 * b], samples[2 * b + 1]};
         const auto change = [ratio](const Samples& q) {
-          return ratio ? ratio_of_means({q[2], q[3]}) - ratio_of_means({q[0], q[1]})
-                       : diff_of_means({q[2], q[3]}) - diff_of_means({q[0], q[1]});
+          return gain_of(q[2], q[3], ratio) - gain_of(q[0], q[1], ratio);
         };
         const Interval i = bootstrap_bca(s, change);
         ev << "| " << points[a].level << " → " << points[b].level << " | " << f4(change(s)) << " [" << f4(i.low) << ", "
