@@ -3,12 +3,15 @@
 #include "analysis/study.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "analysis/claims.h"
 #include "analysis/csv.h"
@@ -158,12 +161,82 @@ BatchCost batch_cost(const std::string& dir) {
   return c;
 }
 
+namespace {
+
+// f(i) for i in [0, n) on up to one thread per core; each i's exception is kept and the first in
+// index order is rethrown once all are done, so the error named does not depend on the timing.
+template <class F> void parallel_for(size_t n, F&& f) {
+  std::vector<std::exception_ptr> failed(n);
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    for (size_t i; (i = next++) < n;) {
+      try {
+        f(i);
+      } catch (...) {
+        failed[i] = std::current_exception();
+      }
+    }
+  };
+  const size_t threads = std::min<size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+}
+
+// A step callback that may be called from several threads: one at a time, counting in order.
+struct SharedSteps {
+  SharedSteps(const StepDone& s, int n) : step(s), steps(n) {}
+  const StepDone& step;
+  int steps, done = 0;
+  std::mutex mutex;
+  void operator()() {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    if (step) step(done, steps);
+  }
+};
+
+// What a study says of one batch folder, computed before any of it is written.
+struct FolderResult {
+  std::vector<Group> groups;
+  BatchCost cost;
+  std::string not_one_factor;  // why the folder is not a one-factor batch ("" when it is)
+  Factor factor;
+  std::vector<Gain> gains;
+  std::vector<std::vector<Claim>> per_level;  // the claims at each level
+};
+
+FolderResult study_folder(const std::string& dir) {
+  FolderResult r;
+  const BatchData batch = load_batch(dir);
+  r.groups = aggregate(batch);
+  r.cost = batch_cost(dir);
+  try {
+    r.factor = sensitivity_factor(batch);
+  } catch (const InputError& e) {
+    r.not_one_factor = e.what();
+    return r;
+  }
+  r.gains = gains_over_baseline(r.groups, r.factor);
+  for (size_t l = 0; l < r.factor.levels.size(); ++l) {
+    std::vector<Group> sub;
+    for (const auto& g : r.groups)
+      if (r.factor.level_index(g.key.extra) == int(l)) sub.push_back(g);
+    r.per_level.push_back(evaluate_claims(sub, "eta_prime", paper_claims_declaration().stability_resamples));
+  }
+  return r;
+}
+
+}  // namespace
+
 std::string study_report(const std::vector<std::string>& dirs, const std::string& out_dir, const StepDone& step) {
   if (dirs.empty()) throw InputError("study: no batch folders given");
   std::ostringstream md, factors_md;
   md << "# battswarm study: " << out_dir << "\n\n";
   const int steps = int(dirs.size());
-  int done = 0;
   md << "One batch folder per factor. For each, every method's gain over the baseline (ratio of mean η′, 95% "
         "BCa bootstrap CI) at each level and swarm size, Welch's t-test Holm-corrected across the folder's "
         "gains: ▲ significantly above 1, ▼ significantly below, no mark not detectably different. The claims "
@@ -172,11 +245,14 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
      << paper_claims_declaration().stability_resamples
      << " seed resamples (the seeds drawn with replacement) that give the same verdict; under 0.8 it is "
         "fragile.\n\n";
-  std::vector<Reach> reaches;
-  std::vector<std::vector<Gain>> all_gains;  // kept alive for `reaches`
-  std::vector<std::vector<Group>> all_groups;
-  all_gains.reserve(dirs.size());
-  all_groups.reserve(dirs.size());
+  // the folders' statistics (the costly part) in parallel, then the text in the order given
+  std::vector<FolderResult> results(dirs.size());
+  SharedSteps shared{step, steps};
+  parallel_for(dirs.size(), [&](size_t i) {
+    results[i] = study_folder(dirs[i]);
+    shared();
+  });
+  std::vector<Reach> reaches;  // points into results' gains, which no longer move
   double best = -1;
   std::string best_where;
   BatchCost total;
@@ -184,14 +260,13 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
   bool wall_known = true;
   std::ostringstream cost;
   cost << "| folder | runs | ok | failed | missing | robot-ticks | wall time | note |\n|---|---|---|---|---|---|---|---|\n";
-  for (const auto& dir : dirs) {
-    const BatchData batch = load_batch(dir);
-    all_groups.push_back(aggregate(batch));
-    const std::vector<Group>& groups = all_groups.back();
+  for (size_t di = 0; di < dirs.size(); ++di) {
+    const std::string& dir = dirs[di];
+    const FolderResult& res = results[di];
     const std::string folder = fs::path(dir).filename().string();
     // links from the study file to the folder's files
     const std::string link = fs::relative(fs::absolute(dir), fs::absolute(out_dir)).string();
-    const BatchCost c = batch_cost(dir);
+    const BatchCost& c = res.cost;
     total.runs += c.runs, total.ok += c.ok, total.failed += c.failed, total.missing += c.missing, total.copied += c.copied;
     total.robot_ticks += c.robot_ticks;
     std::string note;
@@ -205,17 +280,12 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
          << sci(c.robot_ticks) << " | " << duration(c.wall_s) << " | " << note << " |\n";
 
     factors_md << "## " << folder << "\n\n";
-    Factor f;
-    try {
-      f = sensitivity_factor(batch);
-    } catch (const InputError& e) {
-      factors_md << "Not a one-factor batch: " << e.what() << ".\n\n";
-      all_gains.emplace_back();
-      if (step) step(++done, steps);
+    if (!res.not_one_factor.empty()) {
+      factors_md << "Not a one-factor batch: " << res.not_one_factor << ".\n\n";
       continue;
     }
-    all_gains.push_back(gains_over_baseline(groups, f));
-    const std::vector<Gain>& gains = all_gains.back();
+    const Factor& f = res.factor;
+    const std::vector<Gain>& gains = res.gains;
     factors_md << "Factor: " << f.name() << "; levels " ;
     for (size_t i = 0; i < f.levels.size(); ++i) factors_md << (i ? ", " : "") << f.levels[i];
     factors_md << ". ";
@@ -256,20 +326,12 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
     factors_md << "\n|---|";
     for (size_t i = 0; i < f.levels.size(); ++i) factors_md << "---|";
     factors_md << "\n";
-    std::vector<std::vector<Claim>> per_level;
-    for (size_t l = 0; l < f.levels.size(); ++l) {
-      std::vector<Group> sub;
-      for (const auto& g : groups)
-        if (f.level_index(g.key.extra) == int(l)) sub.push_back(g);
-      per_level.push_back(evaluate_claims(sub, "eta_prime", paper_claims_declaration().stability_resamples));
-    }
     for (size_t k = 0; k < 4; ++k) {
       factors_md << "| " << k + 1 << " |";
-      for (const auto& cl : per_level) factors_md << " " << verdict_cell(cl[k]) << " |";
+      for (const auto& cl : res.per_level) factors_md << " " << verdict_cell(cl[k]) << " |";
       factors_md << "\n";
     }
     factors_md << "\n";
-    if (step) step(++done, steps);
   }
   md << "## Where the gain reaches 2x\n\n";
   if (reaches.empty()) {
@@ -305,16 +367,14 @@ std::string write_study_report(const std::vector<std::string>& dirs, const std::
   for (const auto& d : dirs)
     if (!fs::exists(fs::path(d) / "runs.csv"))
       throw InputError(d + ": not a batch folder (no runs.csv); a study is made of batch folders");
-  const int steps = 2 * int(dirs.size());
-  int done = 0;
-  for (const auto& d : dirs) {
-    write_report(d);
-    if (step) step(++done, steps);
-  }
-  const std::string parent = fs::path(out).parent_path().string();
-  const std::string text = study_report(dirs, parent.empty() ? "." : parent, [&](int, int) {
-    if (step) step(++done, steps);
+  SharedSteps shared{step, 2 * int(dirs.size())};
+  // each folder's report.md is its own file: written in parallel, one folder per core
+  parallel_for(dirs.size(), [&](size_t i) {
+    write_report(dirs[i]);
+    shared();
   });
+  const std::string parent = fs::path(out).parent_path().string();
+  const std::string text = study_report(dirs, parent.empty() ? "." : parent, [&](int, int) { shared(); });
   write_text_atomic(out, text);
   return out;
 }

@@ -134,5 +134,30 @@ TEST(Study, NowhereTwoXAndUnrecordedTimes) {
             std::string::npos);
 }
 
+// Folders are worked on in parallel; the error named is still the first damaged folder in the
+// order given, whichever finished first, and the text is the same as for the folders one by one.
+TEST(Study, ParallelFoldersKeepTheirOrderAndTheFirstError) {
+  const std::string parent = testing::temp_dir("order");
+  std::vector<std::string> dirs;
+  for (const std::string name : {"a", "b", "c"}) {
+    dirs.push_back(parent + "/" + name);
+    fs::create_directories(dirs.back());
+    write_batch(dirs.back(), factor_spec("energy.p", {"0.01", "0.02"}));
+  }
+  std::string each;
+  for (const auto& d : dirs) {
+    const std::string one = study_report({d}, parent);
+    const size_t at = one.find("## " + fs::path(d).filename().string() + "\n");
+    ASSERT_NE(at, std::string::npos) << one;
+    each += one.substr(at);
+  }
+  const std::string all = study_report(dirs, parent);
+  EXPECT_EQ(all.substr(all.find("## a\n")), each);
+  for (const std::string name : {"b", "c"}) testing::write_file(parent + "/" + name + "/runs.csv", "not,a,runs,table\n");
+  const std::string why = testing::error_of([&] { study_report(dirs, parent); });
+  EXPECT_NE(why.find(parent + "/b/runs.csv"), std::string::npos) << why;
+  EXPECT_EQ(why.find(parent + "/c/"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace battswarm::analysis
