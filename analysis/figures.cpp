@@ -73,12 +73,15 @@ void emit_figure(const FigureData& given, const std::string& dir, const std::str
 }
 
 std::string figures_dir_refusal(const std::string& out_dir, bool default_folder) {
-  const fs::path out(out_dir);
+  std::string bare = out_dir;  // "link/" would make lstat follow the link
+  while (bare.size() > 1 && bare.back() == '/') bare.pop_back();
+  const fs::path out(bare);
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(out, ec);
-  if (!fs::exists(st)) return "";
-  if (default_folder && fs::is_symlink(st))
-    return out_dir + ": is a symlink, and plot does not write its figures through one; remove it, or give -o DIR";
+  if (!fs::exists(st) && !fs::is_symlink(st)) return "";
+  if (fs::is_symlink(st))  // a dangling one too: the figures would be written wherever it points
+    return out_dir + (default_folder ? ": is a symlink, and plot does not write its figures through one; remove it, or give -o DIR"
+                                     : ": is a symlink, and plot does not write its figures through one; give the folder itself");
   if (!fs::is_directory(st))
     return out_dir + (default_folder ? ": exists and is not a folder; remove it, or give -o DIR" : ": exists and is not a folder; give another -o DIR");
   const std::set<std::string> ours = figures_list(out_dir);
@@ -90,6 +93,8 @@ std::string figures_dir_refusal(const std::string& out_dir, bool default_folder)
   for (const auto& p : entries) {
     const std::string n = p.filename().string();
     if (n == kFiguresListName) continue;
+    // the lock `plot -o` holds there (a link or a user's text is refused by the lock itself)
+    if (n == ".battswarm.lock" && fs::is_regular_file(fs::symlink_status(p, ec))) continue;
     // only what an earlier plot listed is its own, in DIR/figures as in -o: a figure-named file
     // there without a list (made by hand, or by a version before the list) is the user's
     if (!fs::is_regular_file(fs::symlink_status(p, ec)) || !ours.count(n))

@@ -156,6 +156,13 @@ void ensure_version_record(const fs::path& dir) {
   write_text_atomic(file, expected);
 }
 
+bool is_link_path(const fs::path& path) {
+  std::string s = path.string();
+  while (s.size() > 1 && s.back() == '/') s.pop_back();
+  std::error_code ec;
+  return fs::is_symlink(fs::symlink_status(s, ec));
+}
+
 FolderKind folder_kind(const fs::path& dir) {
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(dir, ec);

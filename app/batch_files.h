@@ -53,6 +53,9 @@ enum class FolderKind {
   NotFolder,  // a file or anything but a folder
 };
 FolderKind folder_kind(const std::filesystem::path& dir);
+// Whether the output path itself is a symbolic link (a trailing '/' does not hide it): a batch or
+// tune writes into the folder named, never through a link to somewhere else.
+bool is_link_path(const std::filesystem::path& path);
 // Whether `dir` holds nothing but the lock file and version.yaml.tmp-N: a batch killed while it
 // wrote its marker, the first thing it writes, which `batch` takes as an empty folder.
 bool holds_only_an_unfinished_marker(const std::filesystem::path& dir);

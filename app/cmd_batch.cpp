@@ -24,6 +24,7 @@
 #include "app/batch_reuse.h"
 #include "app/batch_spec.h"
 #include "app/commands.h"
+#include "sim/message_text.h"
 #include "app/folder_lock.h"
 #include "app/progress.h"
 #include "app/provenance.h"
@@ -223,7 +224,7 @@ class Runner {
         try {
           code = cmd_run(Args(argv_s.begin() + 2, argv_s.end()));  // after "battswarm run"
         } catch (const std::exception& e) {
-          std::fprintf(stderr, "battswarm run: %s\n", e.what());
+          std::fprintf(stderr, "battswarm run: %s\n", message_line(e.what()).c_str());
         }
         std::fflush(nullptr);
         ::_exit(code);  // no parent's atexit handlers or destructors in the child
@@ -475,10 +476,12 @@ std::vector<const BatchRun*> prepare_folder(const BatchOptions& o, const BatchSp
 // Why `batch` refuses -o folder `out` ("" when it takes it: absent, empty or a batch's, or one whose
 // batch was killed while it wrote its marker).
 std::string refusal(const fs::path& out) {
+  if (is_link_path(out))
+    return path_text(out.string()) + ": is a symbolic link, and batch does not write through one; give the folder itself";
   const FolderKind kind = folder_kind(out);
-  if (kind == FolderKind::NotFolder) return out.string() + ": not a folder; give a folder for -o";
+  if (kind == FolderKind::NotFolder) return path_text(out.string()) + ": not a folder; give a folder for -o";
   if (kind == FolderKind::Other && !holds_only_an_unfinished_marker(out))
-    return out.string() + ": the folder is not empty and holds no batch (no version.yaml written by battswarm); "
+    return path_text(out.string()) + ": the folder is not empty and holds no batch (no version.yaml written by battswarm); "
                           "give a new or empty folder";
   return "";
 }
@@ -512,7 +515,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
   try {
     if (!o.reuse.empty()) reuse.emplace(o.reuse, o.out, [] { return stop_signal() != 0; });
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    std::fprintf(stderr, "battswarm batch: %s\n", message_line(e.what()).c_str());
     return 2;
   }
   if (stop_signal()) return stopped_before_writing(spec.name, "it read the --reuse folders", args);
@@ -535,7 +538,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
   // a batch goes on in its own folder only, known by its version.yaml: never into a run's, a
   // project's, or anything else that merely holds a configs/ or runs/
   if (const std::string why = refusal(o.out); !why.empty()) {
-    std::fprintf(stderr, "battswarm batch: %s\n", why.c_str());
+    std::fprintf(stderr, "battswarm batch: %s\n", message_line(why).c_str());
     return 2;
   }
   std::error_code ec;
@@ -549,10 +552,10 @@ int run_batch(const BatchOptions& o, const Args& args) {
   try {
     lock.emplace(o.out, "batch");
   } catch (const LockRefused& e) {  // a user's file under the lock's name: bad input
-    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    std::fprintf(stderr, "battswarm batch: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    std::fprintf(stderr, "battswarm batch: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   std::vector<const BatchRun*> todo;
@@ -570,13 +573,13 @@ int run_batch(const BatchOptions& o, const Args& args) {
                  spec.name.c_str(), signal_name(sig), o.out.c_str(), resume_command(args).c_str());
     return stopped_exit_code(sig);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    std::fprintf(stderr, "battswarm batch: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const ConfigError& e) {  // a folder of another build (version.yaml)
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    std::fprintf(stderr, "battswarm batch: %s\n", message_line(e.what()).c_str());
     return 1;
   }
 
@@ -667,7 +670,7 @@ int run_batch(const BatchOptions& o, const Args& args) {
     // the batch itself cannot go on (its own files unwritable, a full disk): stop cleanly
     runner.abandon_workers();
     runner.remove_all_temps();
-    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    std::fprintf(stderr, "battswarm batch: %s\n", message_line(e.what()).c_str());
     report_stop("stopped by an error", spec, mine.size(), already, runner, todo.size() - next, args);
     return 1;
   }
@@ -681,7 +684,7 @@ int run_multirun(const Args& args, const Args& batch_options, const std::string&
   try {
     o = parse_options(batch_options);  // "<run -m>" then -j, --resume, --shard, --reuse
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "battswarm run: %s\n", e.what());
+    std::fprintf(stderr, "battswarm run: %s\n", message_line(e.what()).c_str());
     return 2;
   }
   o.text = text;
@@ -695,7 +698,7 @@ int cmd_batch(const Args& args) {
   try {
     o = parse_options(args);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "battswarm batch: %s\n", e.what());
+    std::fprintf(stderr, "battswarm batch: %s\n", message_line(e.what()).c_str());
     return 2;
   }
   return run_batch(o, args);

@@ -11,6 +11,7 @@
 #include "analysis/plot_any.h"
 #include "analysis/study.h"
 #include "app/commands.h"
+#include "sim/message_text.h"
 #include "app/folder_lock.h"
 
 namespace battswarm {
@@ -115,10 +116,26 @@ int cmd_plot(const Args& args) {
     return bad("--figure gain needs --of METHOD --over METHOD --x KEY");
   if (any && !gain && (mp.x.empty() || mp.y.empty())) return bad(mp.x.empty() ? "--y needs --x KEY" : "--x needs --y MEASURE");
   if (out_given && out.empty()) return bad("-o needs a folder");
+  // -o OUTDIR: one plot writes it at a time, so that two plots' figure lists never lose each other's
+  std::unique_ptr<FolderLock> out_lock;
   try {
     if (out_given) {
       if (const std::string why = analysis::figures_dir_refusal(out); !why.empty()) {
-        std::fprintf(stderr, "battswarm plot: %s\n", why.c_str());
+        std::fprintf(stderr, "battswarm plot: %s\n", message_line(why).c_str());
+        return 2;
+      }
+      std::error_code ec;
+      std::filesystem::create_directories(out, ec);
+      if (ec) throw std::runtime_error("cannot create " + path_text(out) + ": " + ec.message());
+      try {
+        out_lock = std::make_unique<FolderLock>(out, "plot");
+      } catch (const LockRefused& e) {
+        std::fprintf(stderr, "battswarm plot: %s\n", message_line(e.what()).c_str());
+        return 2;
+      }
+      // another plot may have written there before this one took the lock
+      if (const std::string why = analysis::figures_dir_refusal(out); !why.empty()) {
+        std::fprintf(stderr, "battswarm plot: %s\n", message_line(why).c_str());
         return 2;
       }
     }
@@ -171,10 +188,10 @@ int cmd_plot(const Args& args) {
     return 0;
   } catch (const analysis::InputError& e) {
     // bad data, not bad usage: the one located line, without the usage text
-    std::fprintf(stderr, "battswarm plot: %s\n", e.what());
+    std::fprintf(stderr, "battswarm plot: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::runtime_error& e) {  // the environment, or a folder being written (FolderBusy)
-    std::fprintf(stderr, "battswarm plot: %s\n", e.what());
+    std::fprintf(stderr, "battswarm plot: %s\n", message_line(e.what()).c_str());
     return 1;
   }
 }

@@ -23,6 +23,7 @@
 #include "app/batch_select.h"
 #include "sim/nearest_name.h"
 #include "app/commands.h"
+#include "sim/message_text.h"
 #include "app/stop_signals.h"
 #include "render/chart_strip.h"
 #include "render/compose.h"
@@ -306,7 +307,7 @@ int cmd_render(const Args& args) {
     if (ctl.from && ctl.to && *ctl.to <= *ctl.from)
       throw RenderRefused("to: not after from= (got from=" + format_double(*ctl.from) + ", to=" + format_double(*ctl.to) + ")");
   } catch (const RenderRefused& e) {
-    std::fprintf(stderr, "battswarm render: %s\n", e.what());
+    std::fprintf(stderr, "battswarm render: %s\n", message_line(e.what()).c_str());
     return 2;
   }
   // a video unless render.video=false is given; added last, so that errors number the user's
@@ -334,7 +335,7 @@ int cmd_render(const Args& args) {
       r.cfg = load_run_config(config_file.string(), own);
       parse_camera(r.cfg.render.camera);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "battswarm render: %s\n", e.what());
+      std::fprintf(stderr, "battswarm render: %s\n", message_line(e.what()).c_str());
       return 2;
     }
   }
@@ -495,7 +496,7 @@ int cmd_render(const Args& args) {
     std::fprintf(stderr, "battswarm render: %s; nothing rendered (%s left as it was)\n", e.what(), left_as_is.c_str());
     return 2;
   } catch (const OutputExists& e) {
-    std::fprintf(stderr, "battswarm render: %s\n", e.what());
+    std::fprintf(stderr, "battswarm render: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
     // a write cut by the signal fails as such: the signal is what happened

@@ -9,6 +9,7 @@
 #include "analysis/report.h"
 #include "analysis/study.h"
 #include "app/commands.h"
+#include "sim/message_text.h"
 #include "app/folder_lock.h"
 #include "app/progress.h"
 
@@ -52,7 +53,7 @@ bool is_batch_or_run(const std::string& d) {
 }
 
 int refuse(const std::string& why) {
-  std::fprintf(stderr, "battswarm report: %s\n", why.c_str());
+  std::fprintf(stderr, "battswarm report: %s\n", message_line(why).c_str());
   return 2;
 }
 
@@ -137,10 +138,10 @@ int cmd_report(const Args& args) {
     return 0;
   } catch (const analysis::InputError& e) {
     // bad data, not bad usage: the one located line, without the usage text
-    std::fprintf(stderr, "battswarm report: %s\n", e.what());
+    std::fprintf(stderr, "battswarm report: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::runtime_error& e) {  // the environment, or a folder being written (FolderBusy)
-    std::fprintf(stderr, "battswarm report: %s\n", e.what());
+    std::fprintf(stderr, "battswarm report: %s\n", message_line(e.what()).c_str());
     return 1;
   }
 }

@@ -6,12 +6,14 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <optional>
 #include <set>
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -19,6 +21,8 @@
 #include "app/batch_files.h"
 #include "app/batch_spec.h"
 #include "app/commands.h"
+#include "sim/message_text.h"
+#include "app/folder_lock.h"
 #include "app/provenance.h"
 #include "app/run_simulation.h"
 #include "app/stop_signals.h"
@@ -136,6 +140,55 @@ bool is_our_temp_dir(const fs::path& tmp) {
          ::lstat((tmp / kTempMarker).c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+// Whether `tmp`'s marker is flocked, that is, a live run (on any host sharing the folder) writes
+// into it; its first line then names that run ("battswarm run (pid P on HOST since T)").
+std::optional<std::string> live_holder(const fs::path& tmp) {
+  const int fd = ::open((tmp / kTempMarker).c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  std::optional<std::string> holder;
+  if (::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
+    char buf[512];
+    const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+    std::string s = n > 0 ? std::string(buf, size_t(n)) : std::string();
+    if (const size_t nl = s.find('\n'); nl != std::string::npos) s.resize(nl);
+    for (char& c : s)
+      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+    holder = s.rfind("battswarm run ", 0) == 0 ? s : "another battswarm run";
+  }
+  ::close(fd);
+  return holder;
+}
+
+// DIR.tmp-PID siblings of `dir` (exact names: digits after the dot-tmp-dash), this process's excluded.
+std::vector<fs::path> temp_siblings(const fs::path& dir) {
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  const std::string prefix = dir.filename().string() + ".tmp-";
+  const std::string own = std::to_string(::getpid());
+  std::vector<fs::path> found;
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.size() > prefix.size() + 9 || name.compare(0, prefix.size(), prefix) != 0)
+      continue;
+    const std::string digits = name.substr(prefix.size());
+    if (!std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) continue;
+    if (digits == own) continue;
+    found.push_back(dir.parent_path() / name);  // named as the user named DIR, without a "./"
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// A second run into the same DIR while one writes it is refused with the holder's pid and host
+// (exit 1, bad timing); a killed run's flock is gone with it, so its leftovers never block.
+void refuse_if_busy(const fs::path& dir) {
+  for (const fs::path& tmp : temp_siblings(dir))
+    if (is_our_temp_dir(tmp))
+      if (const auto holder = live_holder(tmp))
+        throw FolderBusy(path_text(dir.string()) + " is being written by " + *holder + " (into " +
+                         path_text(tmp.string()) + "); wait for it to end or stop it, then run this again");
+}
+
 // Whether `p` is a folder (not a link to one) with nothing in it.
 bool is_empty_real_dir(const fs::path& p) {
   struct stat st {};
@@ -161,6 +214,7 @@ void remove_stale_temp_dirs(const fs::path& dir) {
     const long pid = std::stol(digits);
     if (pid <= 0 || pid == ::getpid() || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
     if (is_empty_real_dir(it->path()) && ::rmdir(it->path().c_str()) == 0) continue;
+    if (live_holder(it->path())) continue;  // a live run of another host sharing the folder (same pid number)
     if (!is_our_temp_dir(it->path())) {
       std::fprintf(stderr, "battswarm run: left %s as it is: named like a run's temporary folder, but battswarm did "
                            "not make it\n", path_text((dir.parent_path() / name).string()).c_str());
@@ -170,6 +224,9 @@ void remove_stale_temp_dirs(const fs::path& dir) {
     fs::remove_all(it->path(), rm_ec);
   }
 }
+
+// The marker of this process's temporary folder, held open (and flocked) until the run is in place.
+int g_marker_fd = -1;
 
 // The temporary sibling, created new with the marker in it; on the same file system as DIR, so the
 // final rename is atomic. A name taken by something battswarm did not make is refused, never removed.
@@ -190,12 +247,25 @@ fs::path make_temp_dir(const fs::path& dir) {
                                                     "battswarm did not make; it is left as it is (remove or rename it yourself)");
     if (::mkdir(tmp.c_str(), 0755) != 0) throw cannot();
   }
-  const int fd = ::open((tmp / kTempMarker).c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd < 0 || ::close(fd) != 0) {
+  // the marker stays open and flocked for the run's life: what tells a second run (any host) it is busy
+  const int fd = ::open((tmp / kTempMarker).c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
+    if (fd >= 0) ::close(fd);
     fs::remove_all(tmp, ec);
     throw std::runtime_error("cannot create " + (tmp / kTempMarker).string() + ": " + std::strerror(err));
   }
+  g_marker_fd = fd;
+  char host[256] = "unknown host";
+  ::gethostname(host, sizeof host - 1);
+  host[sizeof host - 1] = '\0';
+  char since[32] = "";
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  ::gmtime_r(&now, &tm);
+  std::strftime(since, sizeof since, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  const std::string who = "battswarm run (pid " + std::to_string(::getpid()) + " on " + host + " since " + since + ")\n";
+  [[maybe_unused]] const ssize_t n = ::pwrite(fd, who.data(), who.size(), 0);  // best effort: the flock is the lock
   struct stat a {}, b {};
   if (::stat(dir.c_str(), &a) == 0 && ::stat(tmp.c_str(), &b) == 0 && a.st_dev != b.st_dev) {
     fs::remove_all(tmp, ec);
@@ -351,12 +421,21 @@ int cmd_run(const Args& args) {
   fs::path tmp;
   try {
     check_out_dir(dir, force);
+    refuse_if_busy(dir);
     tmp = make_temp_dir(dir);
+    refuse_if_busy(dir);  // two runs that started together: both see the other's marker, both are refused
   } catch (const FolderRefused& e) {
-    std::fprintf(stderr, "battswarm run: %s\n", e.what());
+    std::fprintf(stderr, "battswarm run: %s\n", message_line(e.what()).c_str());
     return 2;
+  } catch (const FolderBusy& e) {
+    if (!tmp.empty()) {
+      std::error_code ec;
+      fs::remove_all(tmp, ec);
+    }
+    std::fprintf(stderr, "battswarm run: %s\n", message_line(e.what()).c_str());
+    return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm run: %s\n", e.what());
+    std::fprintf(stderr, "battswarm run: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   // on any failure the partial run goes with its temporary folder; DIR is as it was

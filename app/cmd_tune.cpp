@@ -28,6 +28,7 @@
 #include "analysis/data.h"
 #include "app/batch_files.h"
 #include "app/commands.h"
+#include "sim/message_text.h"
 #include "app/folder_lock.h"
 #include "app/progress.h"
 #include "app/provenance.h"
@@ -480,6 +481,11 @@ int run_tune(const TuneOptions& o, const Args& args) {
   std::error_code ec;
   // a tune goes on in its own folder only: one that holds this tune file, or a new or empty one
   std::string old;
+  if (is_link_path(o.out)) {
+    std::fprintf(stderr, "battswarm tune: %s: is a symbolic link, and tune does not write through one; give the folder itself\n",
+                 path_text(o.out.string()).c_str());
+    return 2;
+  }
   if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec)) {
     std::fprintf(stderr, "battswarm tune: %s: not a folder; give a folder for -o\n", path_text(o.out.string()).c_str());
     return 2;
@@ -518,7 +524,7 @@ int run_tune(const TuneOptions& o, const Args& args) {
     if (spec.statistic == TuneStatistic::Ratio) write_text_atomic(o.out / "reference.yaml", dump_run_config(spec.reference), false);
     write_text_atomic(o.out / "provenance.json", provenance_text(prov, nlopt_version), false);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm tune: %s\n", e.what());
+    std::fprintf(stderr, "battswarm tune: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
@@ -615,12 +621,12 @@ int run_tune(const TuneOptions& o, const Args& args) {
   } catch (const UsageError& e) {
     if (opt) nlopt_destroy(opt);
     search.progress.reset();
-    std::fprintf(stderr, "battswarm tune: %s\n", e.what());
+    std::fprintf(stderr, "battswarm tune: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
     if (opt) nlopt_destroy(opt);
     search.progress.reset();
-    std::fprintf(stderr, "battswarm tune: %s\n", e.what());
+    std::fprintf(stderr, "battswarm tune: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   return 0;
@@ -633,7 +639,7 @@ int cmd_tune(const Args& args) {
   try {
     o = parse_options(args);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "battswarm tune: %s\n", e.what());
+    std::fprintf(stderr, "battswarm tune: %s\n", message_line(e.what()).c_str());
     return 2;
   }
   return run_tune(o, args);

@@ -73,4 +73,8 @@ inline std::string message_text(const std::string& text, size_t max_bytes = 60) 
 // path cut in the middle names no file. PATH_MAX (4096) bounds what the system accepts anyway.
 inline std::string path_text(const std::string& path) { return message_text(path, 4096); }
 
+// A whole message on one line, whatever names it quotes: the last guard of the one-line rule for
+// messages built from raw paths (path_text's escapes pass through unchanged).
+inline std::string message_line(const std::string& message) { return message_text(message, message.size() * 6 + 1); }
+
 }  // namespace battswarm

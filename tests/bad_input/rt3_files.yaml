@@ -1,0 +1,40 @@
+# A file or folder name holding a newline is quoted escaped, so the refusal stays on one line
+# whichever verb gives it (batch, run, report, plot, render), and the user's file is left as it is.
+defaults:
+  files:
+    base.yaml: "swarm: {size: 2}\nstop: {time_limit_s: 2}\noutput: {trajectory: false}\n"
+    tiny.yaml: "base: base.yaml\nsweep:\n  method: [null, baseline]\nseeds: 1\n"
+    "a\nb": "a user's file\n"
+    "c\nd/mine.txt": "a user's file\n"
+cases:
+  - name: batch_out_a_file_named_with_a_newline
+    run: [batch, tiny.yaml, -o, "a\nb", -j, "1"]
+    message: "battswarm batch: a\\nb: not a folder; give a folder for -o"
+    unchanged: ["a\nb"]
+  - name: batch_out_a_users_folder_named_with_a_newline
+    run: [batch, tiny.yaml, -o, "c\nd", -j, "1"]
+    message: "battswarm batch: c\\nd: the folder is not empty and holds no batch"
+    unchanged: ["c\nd"]
+  - name: run_out_a_file_named_with_a_newline
+    run: [run, base.yaml, -o, "a\nb", -q]
+    message: "battswarm run: a\\nb: exists and is not a folder"
+    unchanged: ["a\nb"]
+  - name: run_force_over_a_users_folder_named_with_a_newline
+    run: [run, base.yaml, -o, "c\nd", -q, --force]
+    message: "and this one holds c\\nd/mine.txt; remove it yourself"
+    unchanged: ["c\nd"]
+  - name: report_out_a_users_file_named_with_a_newline
+    setup: [[run, base.yaml, -o, r, -q]]
+    run: [report, r, -o, "a\nb"]
+    message: "battswarm report: a\\nb: exists and is not a battswarm report"
+    unchanged: ["a\nb"]
+  - name: plot_out_a_file_named_with_a_newline
+    setup: [[run, base.yaml, -o, r, -q]]
+    run: [plot, r, -o, "a\nb"]
+    message: "battswarm plot: a\\nb: exists and is not a folder"
+    unchanged: ["a\nb"]
+  - name: render_out_not_an_mp4_named_with_a_newline
+    setup: [[run, base.yaml, -o, r, -q]]
+    run: [render, r, -o, "a\nb"]
+    message: "battswarm render: -o a\\nb: expected a file name ending in .mp4"
+    unchanged: ["a\nb"]
