@@ -6,13 +6,15 @@
 #include <memory>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "analysis/csv.h"
 #include "analysis/figures.h"
 #include "analysis/plot_any.h"
 #include "analysis/study.h"
 #include "app/commands.h"
-#include "sim/message_text.h"
 #include "app/folder_lock.h"
+#include "sim/message_text.h"
 
 namespace battswarm {
 
@@ -117,7 +119,20 @@ int cmd_plot(const Args& args) {
   if (any && !gain && (mp.x.empty() || mp.y.empty())) return bad(mp.x.empty() ? "--y needs --x KEY" : "--x needs --y MEASURE");
   if (out_given && out.empty()) return bad("-o needs a folder");
   // -o OUTDIR: one plot writes it at a time, so that two plots' figure lists never lose each other's
-  std::unique_ptr<FolderLock> out_lock;
+  struct OutLock {
+    std::unique_ptr<FolderLock> lock;
+    std::string dir;  // set when this plot created OUTDIR: a plot that then fails leaves no folder
+    bool ok = false;
+    ~OutLock() {
+      lock.reset();
+      if (ok || dir.empty()) return;
+      std::error_code ec;
+      const std::filesystem::path f = std::filesystem::path(dir) / FolderLock::kFileName;
+      if (std::filesystem::is_regular_file(std::filesystem::symlink_status(f, ec)) && std::filesystem::file_size(f, ec) == 0)
+        std::filesystem::remove(f, ec);
+      ::rmdir(dir.c_str());  // only an empty folder: nothing written is lost
+    }
+  } out_lock;
   try {
     if (out_given) {
       if (const std::string why = analysis::figures_dir_refusal(out); !why.empty()) {
@@ -125,10 +140,11 @@ int cmd_plot(const Args& args) {
         return 2;
       }
       std::error_code ec;
+      if (!std::filesystem::exists(std::filesystem::symlink_status(out, ec))) out_lock.dir = out;
       std::filesystem::create_directories(out, ec);
       if (ec) throw std::runtime_error("cannot create " + path_text(out) + ": " + ec.message());
       try {
-        out_lock = std::make_unique<FolderLock>(out, "plot");
+        out_lock.lock = std::make_unique<FolderLock>(out, "plot");
       } catch (const LockRefused& e) {
         std::fprintf(stderr, "battswarm plot: %s\n", message_line(e.what()).c_str());
         return 2;
@@ -163,6 +179,7 @@ int cmd_plot(const Args& args) {
       }
       for (const auto& n : res.notes) std::printf("note: %s\n", n.c_str());
       for (const auto& w : res.written) std::printf("wrote %s\n", w.c_str());
+      out_lock.ok = true;
       return 0;
     }
     // a folder of batch folders (a study): each batch's figures
@@ -185,6 +202,7 @@ int cmd_plot(const Args& args) {
       for (const auto& n : res.notes) std::printf("note: %s\n", n.c_str());
       for (const auto& w : res.written) std::printf("wrote %s\n", w.c_str());
     }
+    out_lock.ok = true;
     return 0;
   } catch (const analysis::InputError& e) {
     // bad data, not bad usage: the one located line, without the usage text

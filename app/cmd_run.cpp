@@ -36,7 +36,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A new folder under ./out/ named after the config and the seed; never an existing one.
+std::vector<fs::path> temp_siblings(const fs::path& dir);
+
+// A new folder under ./out/ named after the config and the seed; never an existing one, nor one
+// that another run started in the same second is writing (its DIR.tmp-PID is there).
 fs::path default_out_dir(const std::string& config_path, uint64_t seed) {
   const std::string stem = fs::path(config_path).stem().string();
   std::string when = utc_now();
@@ -44,7 +47,7 @@ fs::path default_out_dir(const std::string& config_path, uint64_t seed) {
     if (c == ':') c = '-';
   fs::path base = fs::path("out") / (stem + "_seed" + std::to_string(seed) + "_" + when);
   fs::path dir = base;
-  for (int k = 2; fs::exists(dir); ++k) dir = base.string() + "_" + std::to_string(k);
+  for (int k = 2; fs::exists(dir) || !temp_siblings(dir).empty(); ++k) dir = base.string() + "_" + std::to_string(k);
   return dir;
 }
 

@@ -3,6 +3,7 @@
 // (`battswarm batch`, so parallel, resumable and byte-deterministic), then the best and the start
 // validated on fresh seeds with a BCa interval (docs/tune.md).
 #include <algorithm>
+#include <set>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -467,6 +468,30 @@ std::string provenance_text(const Provenance& p, const std::string& nlopt_versio
   return j;
 }
 
+// The first entry of an earlier tune's folder `dir` that tune did not write ("" when none): exact
+// names only, and their temporaries (NAME.tmp-PID).
+std::string foreign_tune_entry(const fs::path& dir) {
+  static const std::set<std::string> kFiles = {"tune.yaml", "method.yaml", "reference.yaml", "provenance.json",
+                                               "tune.csv", "tune.md", "tune.log", FolderLock::kFileName};
+  static const std::set<std::string> kFolders = {"evals", "reference", "start", "validation"};
+  std::vector<fs::path> entries;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) entries.push_back(e.path());
+  if (ec) return dir.string();
+  std::sort(entries.begin(), entries.end());
+  for (const fs::path& p : entries) {
+    std::string name = p.filename().string();
+    if (const size_t t = name.rfind(".tmp-"); t != std::string::npos && t + 5 < name.size() &&
+                                              name.find_first_not_of("0123456789", t + 5) == std::string::npos)
+      name.resize(t);
+    const fs::file_status st = fs::symlink_status(p, ec);
+    if (kFiles.count(name) && fs::is_regular_file(st)) continue;
+    if (kFolders.count(name) && fs::is_directory(st) && name == p.filename().string()) continue;
+    return p.string();
+  }
+  return "";
+}
+
 int run_tune(const TuneOptions& o, const Args& args) {
   install_stop_handlers();
   TuneSpec spec;
@@ -501,6 +526,12 @@ int run_tune(const TuneOptions& o, const Args& args) {
   } else if (old != spec.text) {
     std::fprintf(stderr, "battswarm tune: %s: the folder holds a different tune (tune.yaml differs from %s; use another -o folder)\n",
                  path_text(o.out.string()).c_str(), path_text(o.path).c_str());
+    return 2;
+  } else if (const std::string foreign = foreign_tune_entry(o.out); !foreign.empty()) {
+    // the same tune.yaml is no proof: `tune tune.yaml -o .` in a project folder finds the user's own
+    std::fprintf(stderr, "battswarm tune: %s: holds %s, which tune does not write, so it is not a tune's folder (its "
+                         "tune.yaml may be your tune file itself); give a new or empty folder\n",
+                 path_text(o.out.string()).c_str(), path_text(foreign).c_str());
     return 2;
   }
   fs::create_directories(o.out, ec);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <thread>
 #include <algorithm>
 
@@ -82,6 +83,40 @@ TEST(Rt3Files, ALiveRunsTemporaryIsNeverRemovedEvenWhenItsPidIsDeadHere) {
   const Result again = run_battswarm({"run", "tiny.yaml", "-o", "out", "-q"}, dir.path());
   EXPECT_EQ(again.exit_code, 0) << again.output;
   EXPECT_FALSE(fs::exists(tmp));
+}
+
+TEST(Rt3Files, TheDefaultRunFolderSkipsANameThatALiveRunIsWriting) {
+  // a run started in the same second (here: another host's, whose flock the test holds) is writing
+  // out/tiny_seed0_<now>.tmp-PID; a second run without -o takes the next name and leaves it alone
+  TempDir dir;
+  write_file(dir / "tiny.yaml", kTiny);
+  std::vector<int> fds;
+  std::vector<fs::path> temps;
+  const std::time_t now = std::time(nullptr);
+  for (std::time_t t = now; t < now + 6; ++t) {
+    std::tm tm{};
+    ::gmtime_r(&t, &tm);
+    char when[32];
+    std::strftime(when, sizeof when, "%Y-%m-%dT%H-%M-%SZ", &tm);
+    const fs::path tmp = dir / "out" / (std::string("tiny_seed0_") + when + ".tmp-999999999");
+    write_file(tmp / ".battswarm-run-temporary", "battswarm run (pid 999999999 on other-node since then)\n");
+    fds.push_back(::open((tmp / ".battswarm-run-temporary").c_str(), O_RDONLY | O_CLOEXEC));
+    ASSERT_EQ(::flock(fds.back(), LOCK_EX), 0);
+    temps.push_back(tmp);
+  }
+  const Result r = run_battswarm({"run", "tiny.yaml", "-q"}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const fs::path& tmp : temps) EXPECT_TRUE(fs::exists(tmp / ".battswarm-run-temporary")) << tmp;
+  int written = 0;
+  for (const auto& e : fs::directory_iterator(dir / "out")) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".tmp-") != std::string::npos) continue;
+    ++written;
+    EXPECT_EQ(name.substr(name.size() - 2), "_2") << name;
+    EXPECT_TRUE(fs::exists(e.path() / "summary.csv")) << name;
+  }
+  EXPECT_EQ(written, 1);
+  for (int fd : fds) ::close(fd);
 }
 
 TEST(Rt3Files, BatchTuneAndPlotRefuseAnOutputFolderThatIsASymlink) {

@@ -38,3 +38,12 @@ cases:
     run: [render, r, -o, "a\nb"]
     message: "battswarm render: -o a\\nb: expected a file name ending in .mp4"
     unchanged: ["a\nb"]
+  # a folder is tune's only when it holds nothing but what tune writes: the same tune.yaml there
+  # may be the user's tune file itself (`tune tune.yaml -o .` in a project folder)
+  - name: tune_out_the_folder_of_its_own_tune_file
+    files:
+      tune.yaml: "base: base.yaml\nobjective: {measure: resources_collected, statistic: mean, method: baseline, swarm_size: 2}\nsearch:\n  baseline.retreat_below: {range: [0.05, 0.95], start: 0.5}\nsearch_seeds: 1\nvalidation_seeds: {first: 100, count: 2}\nmax_evaluations: 2\n"
+    run: [tune, tune.yaml, -o, ., -j, "1"]
+    message: "which tune does not write, so it is not a tune's folder (its tune.yaml may be your tune file itself); give a new or empty folder"
+    unchanged: [tune.yaml, base.yaml, tiny.yaml]
+    absent: [tune.csv, tune.md, evals, method.yaml, provenance.json]
