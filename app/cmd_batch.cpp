@@ -79,7 +79,10 @@ BatchOptions parse_options(const Args& args) {
     };
     if (a == "-j" || a == "--jobs") o.jobs = parse_jobs(value());
     else if (a.rfind("-j", 0) == 0 && a.size() > 2) o.jobs = parse_jobs(a.substr(2));
-    else if (a == "-o" || a == "--out") o.out = value();
+    else if (a == "-o" || a == "--out") {
+      o.out = value();
+      if (const std::string why = dash_value_refusal(a, o.out.string(), "a folder"); !why.empty()) throw UsageError(why);
+    }
     else if (a == "--resume") o.resume = true;
     else if (a == "--reuse") {
       while (i + 1 < args.size() && !args[i + 1].starts_with("-")) o.reuse.push_back(args[++i]);

@@ -88,6 +88,7 @@ int cmd_plot(const Args& args) {
       any_flags.push_back(a);
     } else if (a == "-o" || a == "--out" || a.rfind("--out=", 0) == 0) {
       if (!value(a == "-o" ? "-o" : "--out", out)) return bad(a + " needs a folder");
+      if (const std::string why = dash_value_refusal(a == "-o" ? "-o" : "--out", out, "a folder"); !why.empty()) return bad(why);
       out_given = true;
     } else if (a == "--figure" || a.rfind("--figure=", 0) == 0) {
       if (!value("--figure", figure)) return bad("--figure needs a name");

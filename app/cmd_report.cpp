@@ -86,6 +86,7 @@ int cmd_report(const Args& args) {
     } else if (a == "-o") {
       if (i + 1 >= args.size() || args[i + 1].empty()) return bad("-o needs a file name");
       out = args[++i];
+      if (const std::string why = dash_value_refusal(a, out, "a file name"); !why.empty()) return bad(why);
     } else if (a == "--analysis") {
       if (i + 1 >= args.size() || args[i + 1].empty()) return bad("--analysis needs a file name");
       if (!analysis_file.empty()) return bad("--analysis given twice");

@@ -365,6 +365,10 @@ int cmd_run(const Args& args) {
         return 2;
       }
       out = args[++i];
+      if (const std::string why = dash_value_refusal(a, out, "a folder"); !why.empty()) {
+        std::fprintf(stderr, "battswarm run: %s\n", why.c_str());
+        return 2;
+      }
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
     } else if (a == "--force") {

@@ -78,6 +78,7 @@ TuneOptions parse_options(const Args& args) {
       o.jobs = std::stoi(s);
     } else if (a == "-o" || a == "--out") {
       o.out = value();
+      if (const std::string why = dash_value_refusal(a, o.out.string(), "a folder"); !why.empty()) throw UsageError(why);
     } else if (a == "--reuse") {
       while (i + 1 < args.size() && !args[i + 1].starts_with("-")) o.reuse.push_back(args[++i]);
       if (o.reuse.empty()) throw UsageError("--reuse: expected one or more tune or batch folders after it");

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/message_text.h"
+
 namespace battswarm {
 
 using Args = std::vector<std::string>;
@@ -43,5 +45,14 @@ std::vector<std::string> verb_list();
 std::string render_keys_help();
 // The bare keys render takes: its own, then the render.* shorthand.
 std::vector<std::string> render_bare_keys();
+
+// Why the value after `flag` (-o) is refused ("" when taken): one that starts with '-' is the next
+// option, the folder forgotten (`run c.yaml -o --force` would write a folder named --force and
+// force nothing); a name that really starts with '-' is given as ./NAME.
+inline std::string dash_value_refusal(const std::string& flag, const std::string& value, const std::string& what) {
+  if (value.empty() || value[0] != '-') return "";
+  return flag + " needs " + what + ", and got the option '" + message_line(value) + "' (a name that starts with '-' is given as ./" +
+         message_line(value) + ")";
+}
 
 }  // namespace battswarm

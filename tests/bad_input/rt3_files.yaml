@@ -47,3 +47,33 @@ cases:
     message: "which tune does not write, so it is not a tune's folder (its tune.yaml may be your tune file itself); give a new or empty folder"
     unchanged: [tune.yaml, base.yaml, tiny.yaml]
     absent: [tune.csv, tune.md, evals, method.yaml, provenance.json]
+  # -o followed by an option is a forgotten folder, never a folder named like the option (which
+  # would also drop the option: `run -o --force` forced nothing); ./--force names such a folder
+  - name: run_out_followed_by_an_option
+    run: [run, base.yaml, -o, --force, -q]
+    message: "battswarm run: -o needs a folder, and got the option '--force' (a name that starts with '-' is given as ./--force)"
+    absent: ["--force"]
+  - name: multirun_out_followed_by_an_option
+    run: [run, base.yaml, -m, "method=null,baseline", -o, -j, "1"]
+    message: "battswarm run: -o needs a folder, and got the option '-j'"
+    absent: ["-j"]
+  - name: batch_out_followed_by_an_option
+    run: [batch, tiny.yaml, -o, --resume]
+    message: "battswarm batch: -o needs a folder, and got the option '--resume'"
+    absent: ["--resume"]
+  - name: report_out_followed_by_an_option
+    setup: [[run, base.yaml, -o, r, -q]]
+    run: [report, r, -o, --analysis]
+    message: "battswarm report: -o needs a file name, and got the option '--analysis'"
+    absent: ["--analysis", r/report.md]
+  - name: plot_out_followed_by_an_option
+    setup: [[run, base.yaml, -o, r, -q]]
+    run: [plot, r, --out=--format]
+    message: "battswarm plot: --out needs a folder, and got the option '--format'"
+    absent: ["--format", r/figures]
+  - name: tune_out_followed_by_an_option
+    files:
+      t.yaml: "base: base.yaml\nobjective: {measure: resources_collected, statistic: mean, method: baseline, swarm_size: 2}\nsearch:\n  baseline.retreat_below: {range: [0.05, 0.95], start: 0.5}\nsearch_seeds: 1\nvalidation_seeds: {first: 100, count: 2}\nmax_evaluations: 2\n"
+    run: [tune, t.yaml, -o, --reuse]
+    message: "battswarm tune: -o needs a folder, and got the option '--reuse'"
+    absent: ["--reuse", out]
