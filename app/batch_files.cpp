@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "battswarm_libs.h"
@@ -24,6 +25,7 @@
 #include "sim/config_yaml.h"
 #include "sim/formats.h"
 #include "sim/count_text.h"
+#include "sim/message_text.h"
 
 namespace battswarm {
 
@@ -154,6 +156,29 @@ void ensure_version_record(const fs::path& dir) {
                 "(expected one written by this build, " BATTSWARM_VERSION " " BATTSWARM_GIT_COMMIT
                 "; use another -o folder)");
   write_text_atomic(file, expected);
+}
+
+int open_own_log(const fs::path& file, bool truncate) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    const int err = errno;
+    const bool other = err == ELOOP || err == ENXIO;  // a link there, or a FIFO nobody reads
+    throw std::runtime_error((other ? path_text(file.string()) + ": " + (err == ELOOP ? "a symbolic link" : "a FIFO") +
+                                          ", not battswarm's log; it is left as it is (remove it yourself)"
+                                    : "cannot write " + path_text(file.string()) + ": " + std::strerror(err)));
+  }
+  struct stat st {};
+  const char* what = ::fstat(fd, &st) != 0 ? "unreadable" : !S_ISREG(st.st_mode) ? "not a regular file"
+                                                        : st.st_nlink != 1       ? "a hard link to another file"
+                                                                                 : nullptr;
+  if (!what && truncate && ::ftruncate(fd, 0) != 0) what = "not truncatable";
+  if (what) {
+    ::close(fd);
+    throw std::runtime_error(path_text(file.string()) + ": " + what + ", not battswarm's log; it is left as it is (remove it yourself)");
+  }
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags >= 0) ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+  return fd;
 }
 
 bool is_link_path(const fs::path& path) {

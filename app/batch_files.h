@@ -53,6 +53,12 @@ enum class FolderKind {
   NotFolder,  // a file or anything but a folder
 };
 FolderKind folder_kind(const std::filesystem::path& dir);
+// Opens a log battswarm writes (jobs.log, tune.log, a worker's log) for writing, appended or
+// emptied: never through a link, never a FIFO (whose open would block), never a hard link to
+// another file (whose other name would get the lines, or be emptied). Throws std::runtime_error
+// naming the file otherwise; the file is left as it is.
+int open_own_log(const std::filesystem::path& file, bool truncate);
+
 // Whether the output path itself is a symbolic link (a trailing '/' does not hide it): a batch or
 // tune writes into the folder named, never through a link to somewhere else.
 bool is_link_path(const std::filesystem::path& path);

@@ -107,8 +107,7 @@ BatchOptions parse_options(const Args& args) {
 }
 
 void append_line(const fs::path& file, const std::string& line) {
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);  // never through a link
-  if (fd < 0) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
+  const int fd = open_own_log(file, false);
   const std::string text = line + "\n";
   const ssize_t n = ::write(fd, text.data(), text.size());
   const int err = errno;
@@ -196,8 +195,12 @@ class Runner {
     const fs::path tmp = o_.out / "runs" / (run.id + tmp_tag_);
     const fs::path log = tmp.string() + ".log";
     const fs::path config = config_file(o_.out, run);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);  // never through a link
-    if (fd < 0) return fail(run, tmp, log, "cannot create " + log.string() + ": " + std::strerror(errno), "");
+    int fd = -1;
+    try {
+      fd = open_own_log(log, true);
+    } catch (const std::exception& e) {
+      return fail(run, tmp, log, e.what(), "");
+    }
     const std::vector<std::string> argv_s = {self_.string(), "run", config.string(), "-o", tmp.string(), "--quiet"};
     std::vector<char*> argv;
     for (const std::string& s : argv_s) argv.push_back(const_cast<char*>(s.c_str()));

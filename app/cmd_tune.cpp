@@ -218,8 +218,7 @@ class Tuner {
   // the tune is passed on (a Ctrl-C reaches the whole process group anyway).
   int run_child(const std::vector<std::string>& argv_s) {
     const fs::path log = o_.out / "tune.log";
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);  // never through a link
-    if (fd < 0) throw std::runtime_error("cannot write " + path_text(log.string()) + ": " + std::strerror(errno));
+    const int fd = open_own_log(log, false);
     std::vector<char*> argv;
     for (const std::string& s : argv_s) argv.push_back(const_cast<char*>(s.c_str()));
     argv.push_back(nullptr);

@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include <sys/file.h>
+#include <sys/stat.h>
 
 #include "tests/app/app_test_util.h"
 
@@ -169,6 +170,37 @@ TEST(Rt3Files, ASecondPlotIntoTheSameOutFolderIsRefusedWithTheHoldersPid) {
     EXPECT_EQ(r.exit_code, 0) << r.output;
   }
   EXPECT_TRUE(fs::exists(dir / "figs" / "eta.svg"));
+}
+
+TEST(Rt3Files, ALogThatIsAHardLinkOrAFifoIsRefusedNeverWrittenNorWaitedOn) {
+  TempDir dir;
+  write_file(dir / "base.yaml", kTiny);
+  write_file(dir / "tiny.yaml", "base: base.yaml\nsweep:\n  method: [null, baseline]\nseeds: 1\n");
+  write_file(dir / "thesis.txt", "my thesis\n");
+  ASSERT_EQ(run_battswarm({"batch", "tiny.yaml", "-o", "b", "-j", "1"}, dir.path()).exit_code, 0);
+  fs::remove(dir / "b" / "jobs.log");
+  fs::create_hard_link(dir / "thesis.txt", dir / "b" / "jobs.log");
+  const Result linked = run_battswarm({"batch", "tiny.yaml", "-o", "b", "-j", "1"}, dir.path());
+  EXPECT_EQ(linked.exit_code, 1) << linked.output;
+  EXPECT_NE(linked.output.find("b/jobs.log: a hard link to another file, not battswarm's log; it is left as it is"),
+            std::string::npos)
+      << linked.output;
+  EXPECT_EQ(read_file(dir / "thesis.txt"), "my thesis\n");
+  // a FIFO nobody reads: refused at once, where an open for writing would wait forever
+  fs::remove(dir / "b" / "jobs.log");
+  ASSERT_EQ(::mkfifo((dir / "b" / "jobs.log").c_str(), 0644), 0);
+  Spawned fifo({"batch", "tiny.yaml", "-o", "b", "-j", "1"}, dir.path(), dir / "fifo.log");
+  bool ended = false;
+  for (int i = 0; i < 200 && !ended; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    ended = fifo.exited();
+  }
+  EXPECT_TRUE(ended) << "batch waits on a FIFO named jobs.log";
+  if (ended) {
+    EXPECT_EQ(fifo.wait(), 1);
+  }
+  EXPECT_NE(read_file(dir / "fifo.log").find("b/jobs.log: a FIFO, not battswarm's log"), std::string::npos)
+      << read_file(dir / "fifo.log");
 }
 
 TEST(Rt3Files, AFolderNameHoldingANewlineStaysOnTheMessagesOneLine) {
