@@ -182,16 +182,6 @@ std::vector<fs::path> temp_siblings(const fs::path& dir) {
   return found;
 }
 
-// A second run into the same DIR while one writes it is refused with the holder's pid and host
-// (exit 1, bad timing); a killed run's flock is gone with it, so its leftovers never block.
-void refuse_if_busy(const fs::path& dir) {
-  for (const fs::path& tmp : temp_siblings(dir))
-    if (is_our_temp_dir(tmp))
-      if (const auto holder = live_holder(tmp))
-        throw FolderBusy(path_text(dir.string()) + " is being written by " + *holder + " (into " +
-                         path_text(tmp.string()) + "); wait for it to end or stop it, then run this again");
-}
-
 // Whether `p` is a folder (not a link to one) with nothing in it.
 bool is_empty_real_dir(const fs::path& p) {
   struct stat st {};
@@ -205,26 +195,28 @@ bool is_empty_real_dir(const fs::path& p) {
 // nothing but an empty folder, so no file is lost); anything else so named is a user's, left as it
 // is and reported.
 void remove_stale_temp_dirs(const fs::path& dir) {
-  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  const std::string prefix = dir.filename().string() + ".tmp-";
-  std::error_code ec;
-  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() || name.size() > prefix.size() + 9 || name.compare(0, prefix.size(), prefix) != 0)
-      continue;
-    const std::string digits = name.substr(prefix.size());
-    if (!std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) continue;
-    const long pid = std::stol(digits);
+  // one pass over DIR's siblings (a batch's runs/ may hold 100000): a live holder refuses the run
+  // with its pid and host (exit 1, bad timing); a killed run's flock is gone with it, so its
+  // leftover never blocks
+  const std::vector<fs::path> siblings = temp_siblings(dir);
+  for (const fs::path& tmp : siblings)
+    if (is_our_temp_dir(tmp))
+      if (const auto holder = live_holder(tmp))
+        throw FolderBusy(path_text(dir.string()) + " is being written by " + *holder + " (into " +
+                         path_text(tmp.string()) + "); wait for it to end or stop it, then run this again");
+  for (const fs::path& tmp : siblings) {
+    const std::string name = tmp.filename().string();
+    const long pid = std::stol(name.substr(name.rfind(".tmp-") + 5));
     if (pid <= 0 || pid == ::getpid() || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
-    if (is_empty_real_dir(it->path()) && ::rmdir(it->path().c_str()) == 0) continue;
-    if (live_holder(it->path())) continue;  // a live run of another host sharing the folder (same pid number)
-    if (!is_our_temp_dir(it->path())) {
+    if (is_empty_real_dir(tmp) && ::rmdir(tmp.c_str()) == 0) continue;
+    if (live_holder(tmp)) continue;  // a live run of another host sharing the folder (same pid number)
+    if (!is_our_temp_dir(tmp)) {
       std::fprintf(stderr, "battswarm run: left %s as it is: named like a run's temporary folder, but battswarm did "
-                           "not make it\n", path_text((dir.parent_path() / name).string()).c_str());
+                           "not make it\n", path_text(tmp.string()).c_str());
       continue;
     }
     std::error_code rm_ec;
-    fs::remove_all(it->path(), rm_ec);
+    fs::remove_all(tmp, rm_ec);
   }
 }
 
@@ -428,20 +420,11 @@ int cmd_run(const Args& args) {
   fs::path tmp;
   try {
     check_out_dir(dir, force);
-    refuse_if_busy(dir);
-    tmp = make_temp_dir(dir);
-    refuse_if_busy(dir);  // two runs that started together: both see the other's marker, both are refused
+    tmp = make_temp_dir(dir);  // refuses (FolderBusy) while another run writes DIR
   } catch (const FolderRefused& e) {
     std::fprintf(stderr, "battswarm run: %s\n", message_line(e.what()).c_str());
     return 2;
-  } catch (const FolderBusy& e) {
-    if (!tmp.empty()) {
-      std::error_code ec;
-      fs::remove_all(tmp, ec);
-    }
-    std::fprintf(stderr, "battswarm run: %s\n", message_line(e.what()).c_str());
-    return 1;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // the environment, or another run writing DIR (FolderBusy)
     std::fprintf(stderr, "battswarm run: %s\n", message_line(e.what()).c_str());
     return 1;
   }
