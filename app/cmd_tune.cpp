@@ -3,6 +3,7 @@
 // (`battswarm batch`, so parallel, resumable and byte-deterministic), then the best and the start
 // validated on fresh seeds with a BCa interval (docs/tune.md).
 #include <algorithm>
+#include <set>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -28,6 +29,7 @@
 #include "analysis/data.h"
 #include "app/batch_files.h"
 #include "app/commands.h"
+#include "sim/message_text.h"
 #include "app/folder_lock.h"
 #include "app/progress.h"
 #include "app/provenance.h"
@@ -76,6 +78,7 @@ TuneOptions parse_options(const Args& args) {
       o.jobs = std::stoi(s);
     } else if (a == "-o" || a == "--out") {
       o.out = value();
+      if (const std::string why = dash_value_refusal(a, o.out.string(), "a folder"); !why.empty()) throw UsageError(why);
     } else if (a == "--reuse") {
       while (i + 1 < args.size() && !args[i + 1].starts_with("-")) o.reuse.push_back(args[++i]);
       if (o.reuse.empty()) throw UsageError("--reuse: expected one or more tune or batch folders after it");
@@ -215,8 +218,7 @@ class Tuner {
   // the tune is passed on (a Ctrl-C reaches the whole process group anyway).
   int run_child(const std::vector<std::string>& argv_s) {
     const fs::path log = o_.out / "tune.log";
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);  // never through a link
-    if (fd < 0) throw std::runtime_error("cannot write " + path_text(log.string()) + ": " + std::strerror(errno));
+    const int fd = open_own_log(log, false);
     std::vector<char*> argv;
     for (const std::string& s : argv_s) argv.push_back(const_cast<char*>(s.c_str()));
     argv.push_back(nullptr);
@@ -466,6 +468,30 @@ std::string provenance_text(const Provenance& p, const std::string& nlopt_versio
   return j;
 }
 
+// The first entry of an earlier tune's folder `dir` that tune did not write ("" when none): exact
+// names only, and their temporaries (NAME.tmp-PID).
+std::string foreign_tune_entry(const fs::path& dir) {
+  static const std::set<std::string> kFiles = {"tune.yaml", "method.yaml", "reference.yaml", "provenance.json",
+                                               "tune.csv", "tune.md", "tune.log", FolderLock::kFileName};
+  static const std::set<std::string> kFolders = {"evals", "reference", "start", "validation"};
+  std::vector<fs::path> entries;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) entries.push_back(e.path());
+  if (ec) return dir.string();
+  std::sort(entries.begin(), entries.end());
+  for (const fs::path& p : entries) {
+    std::string name = p.filename().string();
+    if (const size_t t = name.rfind(".tmp-"); t != std::string::npos && t + 5 < name.size() &&
+                                              name.find_first_not_of("0123456789", t + 5) == std::string::npos)
+      name.resize(t);
+    const fs::file_status st = fs::symlink_status(p, ec);
+    if (kFiles.count(name) && fs::is_regular_file(st)) continue;
+    if (kFolders.count(name) && fs::is_directory(st) && name == p.filename().string()) continue;
+    return p.string();
+  }
+  return "";
+}
+
 int run_tune(const TuneOptions& o, const Args& args) {
   install_stop_handlers();
   TuneSpec spec;
@@ -480,6 +506,11 @@ int run_tune(const TuneOptions& o, const Args& args) {
   std::error_code ec;
   // a tune goes on in its own folder only: one that holds this tune file, or a new or empty one
   std::string old;
+  if (is_link_path(o.out)) {
+    std::fprintf(stderr, "battswarm tune: %s: is a symbolic link, and tune does not write through one; give the folder itself\n",
+                 path_text(o.out.string()).c_str());
+    return 2;
+  }
   if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec)) {
     std::fprintf(stderr, "battswarm tune: %s: not a folder; give a folder for -o\n", path_text(o.out.string()).c_str());
     return 2;
@@ -495,6 +526,12 @@ int run_tune(const TuneOptions& o, const Args& args) {
   } else if (old != spec.text) {
     std::fprintf(stderr, "battswarm tune: %s: the folder holds a different tune (tune.yaml differs from %s; use another -o folder)\n",
                  path_text(o.out.string()).c_str(), path_text(o.path).c_str());
+    return 2;
+  } else if (const std::string foreign = foreign_tune_entry(o.out); !foreign.empty()) {
+    // the same tune.yaml is no proof: `tune tune.yaml -o .` in a project folder finds the user's own
+    std::fprintf(stderr, "battswarm tune: %s: holds %s, which tune does not write, so it is not a tune's folder (its "
+                         "tune.yaml may be your tune file itself); give a new or empty folder\n",
+                 path_text(o.out.string()).c_str(), path_text(foreign).c_str());
     return 2;
   }
   fs::create_directories(o.out, ec);
@@ -518,7 +555,7 @@ int run_tune(const TuneOptions& o, const Args& args) {
     if (spec.statistic == TuneStatistic::Ratio) write_text_atomic(o.out / "reference.yaml", dump_run_config(spec.reference), false);
     write_text_atomic(o.out / "provenance.json", provenance_text(prov, nlopt_version), false);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm tune: %s\n", e.what());
+    std::fprintf(stderr, "battswarm tune: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
@@ -615,12 +652,12 @@ int run_tune(const TuneOptions& o, const Args& args) {
   } catch (const UsageError& e) {
     if (opt) nlopt_destroy(opt);
     search.progress.reset();
-    std::fprintf(stderr, "battswarm tune: %s\n", e.what());
+    std::fprintf(stderr, "battswarm tune: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
     if (opt) nlopt_destroy(opt);
     search.progress.reset();
-    std::fprintf(stderr, "battswarm tune: %s\n", e.what());
+    std::fprintf(stderr, "battswarm tune: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   return 0;
@@ -633,7 +670,7 @@ int cmd_tune(const Args& args) {
   try {
     o = parse_options(args);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "battswarm tune: %s\n", e.what());
+    std::fprintf(stderr, "battswarm tune: %s\n", message_line(e.what()).c_str());
     return 2;
   }
   return run_tune(o, args);
