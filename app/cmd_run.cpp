@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -251,15 +250,7 @@ fs::path make_temp_dir(const fs::path& dir) {
     throw std::runtime_error("cannot create " + (tmp / kTempMarker).string() + ": " + std::strerror(err));
   }
   g_marker_fd = fd;
-  char host[256] = "unknown host";
-  ::gethostname(host, sizeof host - 1);
-  host[sizeof host - 1] = '\0';
-  char since[32] = "";
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  ::gmtime_r(&now, &tm);
-  std::strftime(since, sizeof since, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  const std::string who = "battswarm run (pid " + std::to_string(::getpid()) + " on " + host + " since " + since + ")\n";
+  const std::string who = lock_holder_line("run");
   [[maybe_unused]] const ssize_t n = ::pwrite(fd, who.data(), who.size(), 0);  // best effort: the flock is the lock
   struct stat a {}, b {};
   if (::stat(dir.c_str(), &a) == 0 && ::stat(tmp.c_str(), &b) == 0 && a.st_dev != b.st_dev) {

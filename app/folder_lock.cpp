@@ -76,6 +76,11 @@ FolderLock::FolderLock(const fs::path& dir, const std::string& verb) {
       refuse("a file holding other text");
   }
   // who holds it, for the message a second writer gets (best effort: the lock itself is the flock)
+  const std::string who = lock_holder_line(verb);
+  if (::ftruncate(fd_, 0) == 0) [[maybe_unused]] ssize_t n = ::pwrite(fd_, who.data(), who.size(), 0);
+}
+
+std::string lock_holder_line(const std::string& verb) {
   char host[256] = "unknown host";
   ::gethostname(host, sizeof host - 1);
   host[sizeof host - 1] = '\0';
@@ -84,9 +89,7 @@ FolderLock::FolderLock(const fs::path& dir, const std::string& verb) {
   std::tm tm{};
   ::gmtime_r(&now, &tm);
   std::strftime(since, sizeof since, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  const std::string who = "battswarm " + verb + " (pid " + std::to_string(::getpid()) + " on " + host + " since " +
-                          since + ")\n";
-  if (::ftruncate(fd_, 0) == 0) [[maybe_unused]] ssize_t n = ::pwrite(fd_, who.data(), who.size(), 0);
+  return "battswarm " + verb + " (pid " + std::to_string(::getpid()) + " on " + host + " since " + since + ")\n";
 }
 
 FolderLock::~FolderLock() {

@@ -23,6 +23,10 @@ struct LockRefused : ConfigError {
   using ConfigError::ConfigError;
 };
 
+// "battswarm VERB (pid P on HOST since T)\n": what a lock's holder writes into its lock file, for
+// the message a second writer gets.
+std::string lock_holder_line(const std::string& verb);
+
 class FolderLock {
  public:
   static constexpr const char* kFileName = ".battswarm.lock";
