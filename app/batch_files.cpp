@@ -201,7 +201,9 @@ std::string resolved_digest_text(const std::string& manifest, const std::vector<
     if (poll) poll();
     part(c);
   }
-  return h.hex() + "  manifest and " + std::to_string(run_configs.size()) + " resolved run configs\n";
+  // the manifest alone too: a lone shard holds too few configs to check the first line
+  return h.hex() + "  manifest and " + std::to_string(run_configs.size()) + " resolved run configs\n" +
+         sha256_hex(manifest) + "  manifest.csv\n";
 }
 
 std::string config_file_name(int index) {

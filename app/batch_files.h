@@ -58,7 +58,7 @@ FolderKind folder_kind(const std::filesystem::path& dir);
 bool holds_only_an_unfinished_marker(const std::filesystem::path& dir);
 
 // The file of a batch folder that names its resolved configs, and its text: the SHA-256 of the
-// manifest and of every run's resolved config in manifest order. Two folders hold runs of one
+// manifest and of every run's resolved config in manifest order, then that of manifest.csv alone. Two folders hold runs of one
 // batch only when these agree; a base file edited between two shards, or a default changed by
 // another build, changes it even where batch.yaml is the same text.
 inline constexpr const char* kResolvedFile = "resolved.sha256";

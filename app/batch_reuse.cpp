@@ -1,6 +1,8 @@
 #include "app/batch_reuse.h"
 
 #include <cstdio>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -9,6 +11,7 @@
 #include "app/provenance.h"
 #include "sim/config_yaml.h"
 #include "sim/count_text.h"
+#include "sim/message_text.h"
 
 namespace battswarm {
 
@@ -48,6 +51,60 @@ std::string build_identity(const std::string& json) {
   return id + json.substr(libs, json.find('}', libs) - libs);
 }
 
+std::string build_record_of(const std::string& json) {
+  const auto value = [&](const char* key) -> std::optional<std::string> {
+    const std::string line = line_of(json, key);
+    if (line.empty()) return std::nullopt;
+    std::string v = line.substr(line.find(": ") + 2);
+    if (v.ends_with(",")) v.pop_back();
+    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+    return v;
+  };
+  std::string record;
+  for (const char* key : {"battswarm_version", "git_commit", "git_dirty", "compiler"}) {
+    const auto v = value(key);
+    if (!v) return "";
+    record += std::string(key) + ": " + *v + "\n";
+  }
+  const size_t libs = json.find("\"libraries\": {");
+  if (libs == std::string::npos) return "";
+  std::stringstream block(json.substr(libs, json.find('}', libs) - libs));
+  std::string line;
+  std::getline(block, line);  // the "libraries" line itself
+  // "    \"ode\": \"0.16.2\"," -> "ode: 0.16.2", as version.yaml writes it
+  while (std::getline(block, line)) {
+    if (line.find_first_not_of(' ') == std::string::npos) continue;  // the indent before the closing brace
+    const size_t q0 = line.find('"'), q1 = line.find("\": \"", q0 + 1), q2 = line.rfind('"');
+    if (q0 == std::string::npos || q1 == std::string::npos || q2 <= q1 + 3) return "";
+    record += line.substr(q0 + 1, q1 - q0 - 1) + ": " + line.substr(q1 + 4, q2 - q1 - 4) + "\n";
+  }
+  return record;
+}
+
+std::string run_build_problem(const fs::path& run_dir, const std::string& version_yaml) {
+  std::string prov, want;
+  const fs::path file = run_dir / "provenance.json";
+  std::stringstream lines(version_yaml);
+  for (std::string l; std::getline(lines, l);)
+    if (!l.starts_with("#")) want += l + "\n";
+  if (!read_text_if_exists(file, prov)) return file.string() + ": missing (expected the record of the build that made the run)";
+  const std::string got = build_record_of(prov);
+  if (got.empty()) return file.string() + ": names no build (expected the record battswarm run writes)";
+  if (got == want) return "";
+  // the first field that differs, so that the user sees which build made the run
+  std::stringstream g(got), w(want);
+  for (std::string gl, wl;;) {
+    const bool more_g = bool(std::getline(g, gl)), more_w = bool(std::getline(w, wl));
+    if (!more_g && !more_w) break;
+    if (!more_g) gl.clear();
+    if (!more_w) wl.clear();
+    if (gl != wl)
+      return file.string() + ": made by another build (" + message_text(gl.empty() ? "nothing" : gl) + ", expected " +
+             message_text(wl.empty() ? "nothing" : wl) + " as in the folder's version.yaml)";
+  }
+  return file.string() + ": made by another build";
+}
+
 RunReuse::RunReuse(const std::vector<fs::path>& dirs, const fs::path& own, const std::function<bool()>& stop) try {
   std::error_code ec;
   for (const fs::path& dir : dirs) {
@@ -63,6 +120,10 @@ RunReuse::RunReuse(const std::vector<fs::path>& dirs, const fs::path& own, const
       if (stop && stop()) return;
       const fs::path run = dir / "runs" / rows[i][0];
       std::string config, planned;
+      if (fs::is_symlink(run, ec)) {  // a link is no run this folder made: its target may be anything's
+        ++damaged_;
+        continue;
+      }
       if (!fs::is_directory(run, ec) || !read_text_if_exists(run / "config.yaml", config)) continue;
       // never copied: a run whose summary is cut short, or that ran another config than its
       // folder planned for it, is no result

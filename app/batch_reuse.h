@@ -60,4 +60,14 @@ std::vector<const BatchRun*> reuse_runs(const RunReuse& reuse, const std::vector
 // libraries, compiler), for telling whether two runs were made by the same build.
 std::string build_identity(const std::string& provenance_json);
 
+// The build fields of a provenance.json text as version.yaml writes them ("battswarm_version: V"
+// a line, then git_commit, git_dirty, compiler and each library), without its comment; "" when
+// a field is missing.
+std::string build_record_of(const std::string& provenance_json);
+
+// "" when run folder `run_dir`'s provenance.json records the build that `version_yaml` (a batch
+// folder's version.yaml) names, else why not, in one line naming the file and the first field
+// that differs.
+std::string run_build_problem(const std::filesystem::path& run_dir, const std::string& version_yaml);
+
 }  // namespace battswarm

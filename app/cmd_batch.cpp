@@ -437,12 +437,21 @@ std::vector<const BatchRun*> prepare_folder(const BatchOptions& o, const BatchSp
   }
   // a finished run is taken as this batch's only if it is whole and ran this batch's config
   // (every shard's: runs.csv lists any finished run the folder holds)
+  // and was made by this build (a run copied in from another batch folder may not have been)
   std::error_code ec;
+  const std::string build = version_record();
   for (const BatchRun& r : spec.runs) {
     poll_stop();
-    if (fs::is_directory(o.out / "runs" / r.id, ec))
-      if (const std::string problem = run_result_problem(o.out / "runs" / r.id, configs[size_t(r.index)]); !problem.empty())
+    const fs::path run = o.out / "runs" / r.id;
+    if (fs::is_symlink(run, ec))
+      throw UsageError(run.string() + ": a link, not a run folder the batch wrote (its target is no result of this "
+                       "folder's; delete the link to run it again)");
+    if (fs::is_directory(run, ec)) {
+      if (const std::string problem = run_result_problem(run, configs[size_t(r.index)]); !problem.empty())
         throw UsageError(problem);
+      if (const std::string problem = run_build_problem(run, build); !problem.empty())
+        throw UsageError(problem + "; delete " + run.string() + " to run it again");
+    }
   }
 
   // writes: runs left half-done by a killed batch start again from scratch; so do half-written files

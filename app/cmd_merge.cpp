@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "app/batch_files.h"
+#include "app/batch_reuse.h"
 #include "app/commands.h"
 #include "app/folder_lock.h"
 #include "app/provenance.h"
@@ -26,6 +27,7 @@
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
 #include "sim/count_text.h"
+#include "sim/sha256.h"
 
 namespace battswarm {
 namespace {
@@ -431,21 +433,29 @@ void check_layout(const std::vector<fs::path>& dirs, const fs::path& out, const 
 }
 
 // The shards' manifest.csv and configs/ against the resolved.sha256 they carry, as `batch`
-// computed it: the run count always, the digest itself once the inputs hold every run's config.
+// computed it: the run count and the manifest's own hash always, the digest of the manifest and
+// every config once the inputs hold every run's config.
 void check_resolved(const std::vector<fs::path>& dirs, const std::string& manifest_text, const Manifest& manifest,
                     const std::string& digest) {
   const fs::path record = dirs[0] / kResolvedFile;
-  const std::string suffix = "  manifest and ";
-  const size_t at = digest.find(suffix);
-  const std::string count = at == std::string::npos ? "" : digest.substr(at + suffix.size());
-  if (at != 64 || digest.find_first_not_of("0123456789abcdef") != 64 || !count.ends_with(" resolved run configs\n"))
+  const std::string suffix = "  manifest and ", own = "  manifest.csv\n";
+  const size_t at = digest.find(suffix), end = digest.find('\n');
+  const std::string count = at == std::string::npos || end == std::string::npos ? "" : digest.substr(at + suffix.size(), end + 1 - at - suffix.size());
+  const std::string second = end == std::string::npos ? "" : digest.substr(end + 1);
+  const auto hex64 = [](const std::string& s) { return s.size() >= 64 && s.find_first_not_of("0123456789abcdef") == 64; };
+  if (at != 64 || !hex64(digest) || !count.ends_with(" resolved run configs\n") || second.size() != 64 + own.size() ||
+      !hex64(second) || !second.ends_with(own))
     throw MergeRefused(record.string() + ": not a record battswarm batch wrote (expected \"SHA256  manifest and N "
-                       "resolved run configs\")");
+                       "resolved run configs\" and \"SHA256  manifest.csv\"; a folder of an older build?)");
   const std::string runs = count.substr(0, count.size() - 22);
   if (runs != std::to_string(manifest.rows.size()))
     throw MergeRefused((dirs[0] / "manifest.csv").string() + ": " + count_text(long(manifest.rows.size()), "run") +
                        ", but " + record.string() + " records " + message_text(runs) +
                        " resolved run configs (the manifest was cut short or edited since the batch wrote it)");
+  // a row edited in place keeps the count: the manifest's own hash tells, even in a lone shard
+  if (sha256_hex(manifest_text) != second.substr(0, 64))
+    throw MergeRefused((dirs[0] / "manifest.csv").string() + " does not hash to the manifest.csv line of " +
+                       record.string() + " (a row edited since the batch wrote it; expected the batch's own manifest)");
   std::vector<std::string> configs;
   for (size_t i = 0; i < manifest.rows.size(); ++i) {
     std::string text;
@@ -557,7 +567,8 @@ int cmd_merge(const Args& args) {
     check_resolved(dirs, manifest, parsed, digest);
     check_layout(dirs, out, parsed);
     std::map<std::string, size_t> index_of;
-    for (size_t i = 0; i < parsed.rows.size(); ++i) index_of[parsed.rows[i][0]] = i;
+    std::vector<std::string> ids;
+    for (size_t i = 0; i < parsed.rows.size(); ++i) index_of[parsed.rows[i][0]] = i, ids.push_back(parsed.rows[i][0]);
 
     std::error_code ec;
     // OUT's own files, and what each shard gives checked against the others and against OUT
@@ -580,11 +591,17 @@ int cmd_merge(const Args& args) {
         throw MergeRefused((out / "batch.yaml").string() + " differs from the merged folders' batch.yaml");
       if (read_text_if_exists(out / "manifest.csv", old) && old != manifest)
         throw MergeRefused((out / "manifest.csv").string() + " differs from the merged folders' manifest.csv");
-      // a run OUT holds already is whole, or nothing is merged into OUT
-      for (const auto& [id, index] : index_of)
-        if (fs::is_directory(out / "runs" / id, ec))
-          if (const std::string problem = finished_run_problem(out / "runs" / id); !problem.empty())
-            throw MergeRefused(problem);
+      // a run OUT holds already is whole, its own (no link) and of the shards' build, or nothing is merged into OUT
+      for (const auto& [id, index] : index_of) {
+        const fs::path run = out / "runs" / id;
+        if (fs::is_symlink(run, ec))
+          throw MergeRefused(run.string() + ": a link, not a run folder (expected the runs battswarm wrote; delete the "
+                             "link and merge again)");
+        if (!fs::is_directory(run, ec)) continue;
+        if (const std::string problem = finished_run_problem(run); !problem.empty()) throw MergeRefused(problem);
+        if (const std::string problem = run_build_problem(run, version); !problem.empty())
+          throw MergeRefused(problem + "; delete " + run.string() + " and merge again");
+      }
     };
     const auto make_plan = [&] {
       Plan plan;
@@ -605,8 +622,17 @@ int cmd_merge(const Args& args) {
             plan.configs.emplace(name, e.path());
           }
         if (!fs::is_directory(d / "runs", ec)) continue;
+        std::set<fs::path> temporaries;  // what a killed batch leaves: never a result, never copied
+        for (const fs::path& t : stale_temporaries(d, ids)) temporaries.insert(t);
         for (const auto& e : fs::directory_iterator(d / "runs")) {
           const std::string name = e.path().filename().string();
+          const bool failure = name.ends_with(".failed") && index_of.count(name.substr(0, name.size() - 7));
+          // every entry is a run of the manifest, its failure record or a temporary: anything
+          // else (a run of another manifest, a renamed run, a link) is not silently left out
+          if (!temporaries.count(e.path()) && (e.is_symlink() || !(index_of.count(name) || failure)))
+            throw MergeRefused(e.path().string() + (e.is_symlink() ? ": a link, not a run folder the batch wrote"
+                                                                    : ": no run of the folder's manifest.csv has this name") +
+                               " (expected only the batch's own runs in runs/; move it out and merge again)");
           if (fs::is_directory(e.symlink_status()) && index_of.count(name)) {
             if (const std::string problem = finished_run_problem(e.path()); !problem.empty()) {
               plan.not_copied.push_back(problem);
@@ -624,6 +650,8 @@ int cmd_merge(const Args& args) {
               throw MergeRefused(ran.string() + " differs from " + given.string() +
                                  " (the run did not run its batch's resolved config; delete " + e.path().string() +
                                  " to run it again)");
+            if (const std::string problem = run_build_problem(e.path(), version); !problem.empty())
+              throw MergeRefused(problem + "; delete " + e.path().string() + " to run it again");
             for (const fs::path& have : {out / "runs" / name, plan.runs.count(name) ? plan.runs[name] : fs::path()})
               if (!have.empty() && fs::is_directory(have, ec))
                 if (const std::string diff = run_difference(have, e.path()); !diff.empty())

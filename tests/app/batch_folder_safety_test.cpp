@@ -156,7 +156,7 @@ TEST_F(BatchFolderSafety, AFinishedRunOfAnotherConfigIsRefusedBeforeAnythingIsWr
 
 TEST_F(BatchFolderSafety, ABaseEditedSinceTheBatchStartedIsRefused) {
   ASSERT_EQ(batch({"-o", "out", "--shard", "0/2"}).exit_code, 0);
-  ASSERT_EQ(read_file(dir / "out" / kResolvedFile).size(), 64 + std::string("  manifest and 8 resolved run configs\n").size());
+  ASSERT_EQ(read_file(dir / "out" / kResolvedFile).size(), 64 + std::string("  manifest and 8 resolved run configs\n").size() + 64 + std::string("  manifest.csv\n").size());
   // the other shard into the same folder, after the base changed: the manifest is the same text
   write_file(dir / "base.yaml", "swarm: {size: 2}\nstop: {time_limit_s: 21}\n");
   const auto before = tree_files(dir / "out", {});

@@ -121,7 +121,7 @@ TEST(ResolvedDigest, SameManifestDifferentResolvedConfigsDiffer) {
   b.runs[1].config.swarm.size = 6;  // a base file edited: same ids, same manifest
   EXPECT_EQ(manifest_csv(a), manifest_csv(b));
   EXPECT_NE(resolved_digest_text(a), resolved_digest_text(b));
-  EXPECT_EQ(resolved_digest_text(a).size(), 64 + std::string("  manifest and 2 resolved run configs\n").size());
+  EXPECT_EQ(resolved_digest_text(a).size(), 64 + std::string("  manifest and 2 resolved run configs\n").size() + 64 + std::string("  manifest.csv\n").size());
 }
 
 }  // namespace

@@ -103,7 +103,7 @@ TEST_F(MergeInputs, AShardWhoseFilesDoNotMatchItsResolvedRecordIsRefused) {
   }
   ASSERT_EQ(rows.size(), 5u);
   write_file(dir / "sw/manifest.csv", rows[0] + rows[2] + rows[1] + rows[3] + rows[4]);
-  refused({"-o", "mt4", "sw"}, "sw/manifest.csv and sw/configs do not hash to sw/resolved.sha256");
+  refused({"-o", "mt4", "sw"}, "sw/manifest.csv does not hash to the manifest.csv line of sw/resolved.sha256");
   fs::copy(dir / "all", dir / "ed", fs::copy_options::recursive);
   fs::remove_all(dir / "ed/runs");
   write_file(dir / "ed/configs/000003.yaml", read_file(dir / "ed/configs/000003.yaml") + "# edited\n");
