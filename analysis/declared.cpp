@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "analysis/csv.h"
+#include "analysis/markdown.h"
 #include "analysis/stats.h"
 #include "sim/message_text.h"
 #include "sim/count_text.h"
@@ -108,9 +109,9 @@ struct Space {
 using Sel = std::vector<std::pair<size_t, std::string>>;
 
 std::string sel_text(const Space& sp, const Sel& s) {
-  if (s.size() == 1 && sp.keys[s[0].first] == "method") return s[0].second;
+  if (s.size() == 1 && sp.keys[s[0].first] == "method") return md_text(s[0].second);
   std::string t;
-  for (const auto& [k, v] : s) append(t, sp.keys[k] + "=" + v);
+  for (const auto& [k, v] : s) append(t, md_text(sp.keys[k]) + "=" + md_text(v));
   return t;
 }
 
@@ -223,7 +224,7 @@ struct Family {
     size_t n = 0;
     for (size_t i = 0; i < over.size(); ++i) n += shown[i];
     for (size_t i = 0; i < over.size(); ++i)
-      if (shown[i]) append(t, sp->keys[over[i]] == "swarm.size" && n == 1 ? pos[i] : sp->keys[over[i]] + "=" + pos[i]);
+      if (shown[i]) append(t, sp->keys[over[i]] == "swarm.size" && n == 1 ? md_text(pos[i]) : md_text(sp->keys[over[i]]) + "=" + md_text(pos[i]));
     return t;
   }
   // "missing methods: a, b" (no ok run) and "no run with a value: c", or "" when all have values
@@ -260,12 +261,12 @@ std::string label_of(const std::string& tmpl, const Family& f, const Sel& t, con
   std::string out;
   for (size_t i = 0; i < tmpl.size(); ++i) {
     if (tmpl[i] != '{') {
-      out += tmpl[i];
+      out += md_text(tmpl.substr(i, 1));
       continue;
     }
     const size_t end = tmpl.find('}', i);
     if (end == std::string::npos) {
-      out += tmpl.substr(i);
+      out += md_text(tmpl.substr(i));
       break;
     }
     const std::string name = tmpl.substr(i + 1, end - i - 1);
@@ -280,7 +281,7 @@ std::string label_of(const std::string& tmpl, const Family& f, const Sel& t, con
     else
       for (size_t k = 0; k < f.over.size(); ++k)
         if (f.sp->keys[f.over[k]] == name || (name == "swarm_size" && f.sp->keys[f.over[k]] == "swarm.size")) v = pos[k];
-    out += v;
+    out += md_text(v);
     i = end;
   }
   return out;
@@ -335,6 +336,8 @@ std::vector<Split> splits(const Space& sp, const std::vector<Group>& groups, con
         if (!varies[i] && (key == "method" || key == "swarm.size")) continue;
         names.push_back(key), shown.push_back(v[i]);
       }
+      for (std::string& n : names) n = md_text(n);
+      for (std::string& v : shown) v = md_text(v);
       out.push_back({extras_label(names, shown), {}});
       it = seen.end() - 1;
     }
@@ -411,9 +414,9 @@ Comparison run_compare(const Group& a, const Group& b, const std::string& measur
 
 Judgement judge_comparisons(const ComparisonDecl& d, const Family& f, const EvalOptions& o) {
   Judgement j;
-  j.entry = d.name;
+  j.entry = md_text(d.name);
   j.claim = d.claim;
-  j.statement = d.statement;
+  j.statement = md_text(d.statement);
   j.kind = "comparison";
   const std::string measure = o.measure.empty() ? d.measure : o.measure;
   const auto pairs = side_pairs(*f.sp, d.treatment, d.reference);
@@ -543,8 +546,8 @@ Judgement judge_comparisons(const ComparisonDecl& d, const Family& f, const Eval
 
 Judgement judge_equivalence(const EquivalenceDecl& d, const Family& f, const EvalOptions& o) {
   Judgement j;
-  j.entry = d.name;
-  j.statement = d.statement;
+  j.entry = md_text(d.name);
+  j.statement = md_text(d.statement);
   j.kind = "equivalence";
   const std::string measure = o.measure.empty() ? d.measure : o.measure;
   const auto pairs = side_pairs(*f.sp, d.treatment, d.reference);
@@ -615,9 +618,9 @@ double diff_of_means(const Samples& s) { return mean_of(s[0]) - mean_of(s[1]); }
 
 Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOptions& o) {
   Judgement j;
-  j.entry = d.name;
+  j.entry = md_text(d.name);
   j.claim = d.claim;
-  j.statement = d.statement;
+  j.statement = md_text(d.statement);
   j.kind = "factor effect";
   const std::string measure = o.measure.empty() ? d.measure : o.measure;
   const Space& sp = *f.sp;
@@ -646,7 +649,7 @@ Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOpt
     // the best treatment by mean: choosing it favours a claim that it beats the reference
     for (const Sel& c : cands)
       if (const Group* g = f.find(c, p, true); g && (!best || g->stats.at(measure).mean > best->stats.at(measure).mean))
-        best = g, who = c[0].second;
+        best = g, who = md_text(c[0].second);
     const std::string label = f.pos_text(p);
     if (b && best) points.push_back({p, p[0], who, best, b});
     else if (const std::string u = f.untestable(b ? cands : std::vector<Sel>{ref}, p, label); !u.empty())
@@ -685,7 +688,7 @@ Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOpt
     // the claim form: the gain inside [low, high] at every level, and the trend as expected
     std::vector<Comparison> family;
     for (const Point& p : points) {
-      const std::string at = p.level;
+      const std::string at = md_text(p.level);
       family.push_back(run_compare(*p.best, *p.base, measure, "gain ≥ " + f4(d.within_low) + " at " + at, d.within_low, true, o.with_ci));
       family.push_back(run_compare(*p.best, *p.base, measure, "gain ≤ " + f4(d.within_high) + " at " + at, d.within_high, false, o.with_ci));
     }
@@ -700,8 +703,8 @@ Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOpt
       Direction dir = Direction::None;
       if (lo.direction == Direction::Against || hi.direction == Direction::Against) dir = Direction::Against;
       else if (lo.direction == Direction::For) dir = Direction::For;
-      j.counts.add(dir, points[k].level);
-      ev << "| " << points[k].level << " | " << points[k].who << " | " << point_cell(points[k].best, measure) << " | "
+      j.counts.add(dir, md_text(points[k].level));
+      ev << "| " << md_text(points[k].level) << " | " << points[k].who << " | " << point_cell(points[k].best, measure) << " | "
          << point_cell(points[k].base, measure) << " | " << ratio_ci_text(lo) << " | " << p_text(lo.welch.p) << ", "
          << p_text(lo.p_holm) << " | " << p_text(hi.welch.p) << ", " << p_text(hi.p_holm) << " | "
          << (dir == Direction::For ? "yes" : (dir == Direction::Against ? "no" : "not shown")) << " |\n";
@@ -740,7 +743,7 @@ Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOpt
     const Samples s = {samples[2 * k], samples[2 * k + 1]};
     const double g = ratio ? ratio_of_means(s) : diff_of_means(s);
     const Interval i = o.with_ci ? bootstrap_bca(s, ratio ? Statistic(ratio_of_means) : Statistic(diff_of_means)) : Interval{kNaN, kNaN};
-    ev << "| " << points[k].level << " | " << points[k].who << " " << mean_ci(points[k].best->stats.at(measure)) << " | "
+    ev << "| " << md_text(points[k].level) << " | " << points[k].who << " " << mean_ci(points[k].best->stats.at(measure)) << " | "
        << mean_ci(points[k].base->stats.at(measure)) << " | " << f4(g) << " [" << f4(i.low) << ", " << f4(i.high) << "] |\n";
   }
   if (o.with_ci && points.size() >= 2) {
@@ -753,7 +756,7 @@ Judgement judge_factor(const FactorEffectDecl& d, const Family& f, const EvalOpt
                        : diff_of_means({q[2], q[3]}) - diff_of_means({q[0], q[1]});
         };
         const Interval i = bootstrap_bca(s, change);
-        ev << "| " << points[a].level << " → " << points[b].level << " | " << f4(change(s)) << " [" << f4(i.low) << ", "
+        ev << "| " << md_text(points[a].level) << " → " << md_text(points[b].level) << " | " << f4(change(s)) << " [" << f4(i.low) << ", "
            << f4(i.high) << "] | " << (i.low > 0 || i.high < 0 ? "yes" : "no") << " |\n";
       }
     ev << "\nTrend: slope of the gain per " << per_long << " " << f4(sl) << " [95% BCa CI " << f4(ci.low) << ", "

@@ -6,12 +6,21 @@
 #include "analysis/claims.h"
 #include "analysis/declared.h"
 #include "analysis/factors.h"
+#include "analysis/markdown.h"
 #include "analysis/report.h"
 #include "sim/count_text.h"
 
 namespace battswarm::analysis {
 
 namespace {
+
+// extras_label of user keys and values, each escaped for the Markdown table it goes into
+std::string md_extras(std::vector<std::string> keys, std::vector<std::string> values) {
+  for (std::string& k : keys) k = md_text(k);
+  for (std::string& v : values) v = md_text(v);
+  return extras_label(keys, values);
+}
+
 
 // the point's extras without the fidelity column
 std::vector<std::string> without(const std::vector<std::string>& extra, size_t col) {
@@ -82,8 +91,8 @@ std::string fidelity_section(const BatchData& batch, const std::vector<Group>& g
         if (h.n_ok == 0 || h.key.extra[col] != ref || h.key.method != g.key.method ||
             h.key.swarm_size != g.key.swarm_size || without(h.key.extra, col) != without(g.key.extra, col))
           continue;
-        const std::string ex = extras_label(other_keys, without(g.key.extra, col));
-        const std::string label = g.key.method + " at " + std::to_string(g.key.swarm_size) + (ex.empty() ? "" : " (" + ex + ")");
+        const std::string ex = md_extras(other_keys, without(g.key.extra, col));
+        const std::string label = md_text(g.key.method) + " at " + std::to_string(g.key.swarm_size) + (ex.empty() ? "" : " (" + ex + ")");
         rows.push_back({&g, &h});
         eta.push_back(compare(g, h, "eta_prime", label));
         r.push_back(compare(g, h, "resources_collected", label));
@@ -97,7 +106,7 @@ std::string fidelity_section(const BatchData& batch, const std::vector<Group>& g
        << " points (η′ and r each a family). A point differs when the Holm-corrected p is below 0.05; \"agree\" "
           "means no difference was detected, not that one was ruled out.\n\n";
     md << "| method | size |";
-    for (const auto& k : other_keys) md << " " << k << " |";
+    for (const auto& k : other_keys) md << " " << md_text(k) << " |";
     md << " η′ " << ref << " | η′ " << fid << " | η′ ratio | Welch p | Holm p | r " << ref << " | r " << fid
        << " | r ratio | r Holm p | verdict |\n|---|---|";
     for (size_t i = 0; i < other_keys.size(); ++i) md << "---|";
@@ -105,8 +114,8 @@ std::string fidelity_section(const BatchData& batch, const std::vector<Group>& g
     int differ_eta = 0, differ_r = 0;
     for (size_t i = 0; i < rows.size(); ++i) {
       const Group& g = *rows[i].a;
-      md << "| " << g.key.method << " | " << g.key.swarm_size << " |";
-      for (const auto& e : without(g.key.extra, col)) md << " " << e << " |";
+      md << "| " << md_text(g.key.method) << " | " << g.key.swarm_size << " |";
+      for (const auto& e : without(g.key.extra, col)) md << " " << md_text(e) << " |";
       md << " " << mean_ci(eta[i].b) << " | " << mean_ci(eta[i].a) << " | " << ratio_ci_text(eta[i]) << " | "
          << p_text(eta[i].welch.p) << " | " << p_text(eta[i].p_holm) << " | " << mean_ci(r[i].b) << " | "
          << mean_ci(r[i].a) << " | " << ratio_ci_text(r[i]) << " | " << p_text(r[i].p_holm) << " | "
@@ -136,15 +145,15 @@ std::string fidelity_section(const BatchData& batch, const std::vector<Group>& g
        << "), **not determined** otherwise (too few runs to tell). Samples without spread on both sides (r where "
           "every run collected everything) are judged by their means.\n\n";
     md << "| method | size |";
-    for (const auto& k : other_keys) md << " " << k << " |";
+    for (const auto& k : other_keys) md << " " << md_text(k) << " |";
     md << " η′ ratio [90% CI] | η′ ±5% | η′ ±10% | r ratio [90% CI] | r ±5% | r ±10% |\n|---|---|";
     for (size_t i = 0; i < other_keys.size(); ++i) md << "---|";
     md << "---|---|---|---|---|---|\n";
     std::vector<std::vector<int>> counts(verdicts.size(), std::vector<int>(3, 0));
     for (size_t i = 0; i < rows.size(); ++i) {
       const Group& g = *rows[i].a;
-      md << "| " << g.key.method << " | " << g.key.swarm_size << " |";
-      for (const auto& e : without(g.key.extra, col)) md << " " << e << " |";
+      md << "| " << md_text(g.key.method) << " | " << g.key.swarm_size << " |";
+      for (const auto& e : without(g.key.extra, col)) md << " " << md_text(e) << " |";
       for (size_t m = 0; m < measures.size(); ++m) {
         const Tost& t = tosts[2 * m][i];
         md << " " << f4(t.estimate) << " [" << f4(t.ci90.low) << ", " << f4(t.ci90.high) << "] | "
@@ -185,7 +194,7 @@ std::string fidelity_section(const BatchData& batch, const std::vector<Group>& g
         same += eq;
         ++total;
         md << "| " << ca[k].id << " |";
-        if (!other_keys.empty()) md << " " << extras_label(other_keys, combo) << " |";
+        if (!other_keys.empty()) md << " " << md_extras(other_keys, combo) << " |";
         md << " " << verdict_name(cb[k].verdict) << " | " << verdict_name(ca[k].verdict) << " | "
            << (eq ? "yes" : "no") << " |\n";
       }

@@ -14,6 +14,7 @@
 #include "analysis/csv.h"
 #include "analysis/factors.h"
 #include "analysis/figures.h"
+#include "analysis/markdown.h"
 #include "analysis/sensitivity.h"
 #include "sim/count_text.h"
 
@@ -60,15 +61,15 @@ std::string readable(const std::string& cell) {
 }
 
 void point_columns(std::ostringstream& md, const BatchData& batch, const Group& g) {
-  md << "| " << g.key.method << " |";
-  for (const auto& e : g.key.extra) md << " " << e << " |";
+  md << "| " << md_text(g.key.method) << " |";
+  for (const auto& e : g.key.extra) md << " " << md_text(e) << " |";
   md << " " << (g.key.swarm_size ? std::to_string(g.key.swarm_size) : "?") << " |";
   (void)batch;
 }
 
 void table_head(std::ostringstream& md, const BatchData& batch, const std::vector<std::string>& cols) {
   md << "| method |";
-  for (const auto& k : batch.extra_keys) md << " " << k << " |";
+  for (const auto& k : batch.extra_keys) md << " " << md_text(k) << " |";
   md << " size |";
   for (const auto& c : cols) md << " " << c << " |";
   md << "\n|---|";
@@ -228,11 +229,11 @@ void gain_section(std::ostringstream& md, const BatchData& batch, const std::vec
   }
   const std::vector<Gain> gains = gains_over_baseline(groups, f);
   if (gains.empty()) return;
-  md << "## Gain over the baseline per level of " << f.name() << "\n\n"
+  md << "## Gain over the baseline per level of " << md_text(f.name()) << "\n\n"
      << "Each method's ratio of mean η′ to the baseline's at the same level and size, 95% BCa CI; Welch's t-test "
         "Holm-corrected over the table: ▲ significantly above 1, ▼ below, no mark not detectably different.\n\n";
   md << "| method | size |";
-  for (const auto& l : f.levels) md << " " << f.keys[0] << "=" << l << " |";
+  for (const auto& l : f.levels) md << " " << md_text(f.keys[0]) << "=" << md_text(l) << " |";
   md << "\n|---|---|";
   for (size_t i = 0; i < f.levels.size(); ++i) md << "---|";
   md << "\n";
@@ -242,7 +243,7 @@ void gain_section(std::ostringstream& md, const BatchData& batch, const std::vec
   for (const auto& row : order) {
     const std::string& m = row.first;  // not a structured binding: clang 14 (the fuzz build) cannot capture one
     const long long size = row.second;
-    md << "| " << m << " | " << size << " |";
+    md << "| " << md_text(m) << " | " << size << " |";
     for (size_t l = 0; l < f.levels.size(); ++l) {
       const auto it = std::find_if(gains.begin(), gains.end(),
                                    [&](const Gain& g) { return g.method == m && g.size == size && g.level == int(l); });
@@ -260,7 +261,7 @@ std::string where_text(const Judgement& j) { return j.split.empty() ? "all runs"
 void declared_section(std::ostringstream& md, const Declaration& d, const std::vector<Judgement>& js,
                       const std::vector<Judgement>& also) {
   md << "## Declared analyses\n\n";
-  md << "From " << d.source << ". Comparisons: Holm-corrected over each entry's family, the declared test deciding "
+  md << "From " << md_text(d.source) << ". Comparisons: Holm-corrected over each entry's family, the declared test deciding "
         "at 0.05; equivalence: TOST (two one-sided Welch tests) against the stated margin; factor effects: the gain "
         "at each level, its change between levels and over the trend (95% BCa CIs), and the interaction F test of "
         "the two-way model (docs/analysis.md). Stability: the share of " << d.stability_resamples
@@ -323,7 +324,7 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
     failed += r.status == "failed";
     missing += r.status == "missing";
   }
-  md << "# battswarm report: " << batch.dir << "\n\n";
+  md << "# battswarm report: " << md_text(batch.dir) << "\n\n";
   md << "## Runs\n\n";
   md << "- runs: " << ok + failed + missing << " (" << ok << " ok, " << failed << " failed, " << missing
      << " missing: listed as missing in runs.csv or only in manifest.csv)\n";
@@ -334,11 +335,11 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
   md << "- failed and missing runs are counted per point below and never enter the statistics\n";
   if (!batch.extra_keys.empty()) {
     md << "- other swept keys (points are grouped by them too): ";
-    for (size_t i = 0; i < batch.extra_keys.size(); ++i) md << (i ? ", " : "") << batch.extra_keys[i];
+    for (size_t i = 0; i < batch.extra_keys.size(); ++i) md << (i ? ", " : "") << md_text(batch.extra_keys[i]);
     md << "\n";
     const auto factors = batch_factors(batch);
     for (const auto& f : factors)
-      if (f.keys.size() > 1) md << "- zip group (its keys vary together): " << f.name() << "\n";
+      if (f.keys.size() > 1) md << "- zip group (its keys vary together): " << md_text(f.name()) << "\n";
   }
   md << "\n";
   // the declared analyses lead; without any, one automatic comparison table
@@ -355,7 +356,7 @@ std::string batch_report(const BatchData& batch, const std::vector<Group>& group
       if ((m.rfind("eta_prime_equal_work", 0) == 0 || m.rfind("eta_charged", 0) == 0) && !batch.has_added_columns) continue;
       o.measure = m;
       auto more = evaluate(decl, batch, groups, o);
-      for (auto& j : more) j.entry += " on " + m;
+      for (auto& j : more) j.entry += " on " + md_text(m);
       also_paper.push_back(more);
       also.insert(also.end(), more.begin(), more.end());
     }
@@ -398,10 +399,10 @@ std::string run_report(const std::string& dir) {
     else t.num_opt(0, t.col(c));
   }
   std::ostringstream md;
-  md << "# battswarm report: " << dir << " (one run)\n\n| key | value |\n| --- | --- |\n";
+  md << "# battswarm report: " << md_text(dir) << " (one run)\n\n| key | value |\n| --- | --- |\n";
   for (const auto& c : summary_columns())
     md << "| " << c << " | "
-       << (t.has(c) ? (t.str(0, t.col(c)).empty() ? "–" : readable(t.str(0, t.col(c)))) : "not recorded") << " |\n";
+       << (t.has(c) ? (t.str(0, t.col(c)).empty() ? "–" : md_text(readable(t.str(0, t.col(c))))) : "not recorded") << " |\n";
   const double r = t.num(0, t.col("resources_collected"));
   const bool has_existed = t.has("resources_existed");
   const double existed = has_existed ? t.num(0, t.col("resources_existed")) : 0.0;

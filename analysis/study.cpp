@@ -12,6 +12,7 @@
 
 #include "analysis/claims.h"
 #include "analysis/csv.h"
+#include "analysis/markdown.h"
 #include "analysis/report.h"
 #include "analysis/sensitivity.h"
 #include "sim/count_text.h"
@@ -161,7 +162,7 @@ BatchCost batch_cost(const std::string& dir) {
 std::string study_report(const std::vector<std::string>& dirs, const std::string& out_dir, const StepDone& step) {
   if (dirs.empty()) throw InputError("study: no batch folders given");
   std::ostringstream md, factors_md;
-  md << "# battswarm study: " << out_dir << "\n\n";
+  md << "# battswarm study: " << md_text(out_dir) << "\n\n";
   const int steps = int(dirs.size());
   int done = 0;
   md << "One batch folder per factor. For each, every method's gain over the baseline (ratio of mean η′, 95% "
@@ -188,9 +189,9 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
     const BatchData batch = load_batch(dir);
     all_groups.push_back(aggregate(batch));
     const std::vector<Group>& groups = all_groups.back();
-    const std::string folder = fs::path(dir).filename().string();
+    const std::string folder = md_text(fs::path(dir).filename().string());
     // links from the study file to the folder's files
-    const std::string link = fs::relative(fs::absolute(dir), fs::absolute(out_dir)).string();
+    const std::string link = md_link(fs::relative(fs::absolute(dir), fs::absolute(out_dir)).string());
     const BatchCost c = batch_cost(dir);
     total.runs += c.runs, total.ok += c.ok, total.failed += c.failed, total.missing += c.missing, total.copied += c.copied;
     total.robot_ticks += c.robot_ticks;
@@ -209,22 +210,22 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
     try {
       f = sensitivity_factor(batch);
     } catch (const InputError& e) {
-      factors_md << "Not a one-factor batch: " << e.what() << ".\n\n";
+      factors_md << "Not a one-factor batch: " << md_text(e.what()) << ".\n\n";
       all_gains.emplace_back();
       if (step) step(++done, steps);
       continue;
     }
     all_gains.push_back(gains_over_baseline(groups, f));
     const std::vector<Gain>& gains = all_gains.back();
-    factors_md << "Factor: " << f.name() << "; levels " ;
-    for (size_t i = 0; i < f.levels.size(); ++i) factors_md << (i ? ", " : "") << f.levels[i];
+    factors_md << "Factor: " << md_text(f.name()) << "; levels " ;
+    for (size_t i = 0; i < f.levels.size(); ++i) factors_md << (i ? ", " : "") << md_text(f.levels[i]);
     factors_md << ". ";
     if (fs::exists(fs::path(dir) / "figures" / "sensitivity.png"))
       factors_md << "\n\n![" << folder << ": gain over the baseline](" << link << "/figures/sensitivity.png)\n\n";
-    factors_md << "Details: [" << link << "/report.md](" << link << "/report.md).\n\n";
+    factors_md << "Details: [" << md_text(fs::relative(fs::absolute(dir), fs::absolute(out_dir)).string()) << "/report.md](" << link << "/report.md).\n\n";
     // gains: one row per (method, size), one column per level
     factors_md << "| method | size |";
-    for (const auto& l : f.levels) factors_md << " " << f.keys[0] << "=" << l << " |";
+    for (const auto& l : f.levels) factors_md << " " << md_text(f.keys[0]) << "=" << md_text(l) << " |";
     factors_md << "\n|---|---|";
     for (size_t i = 0; i < f.levels.size(); ++i) factors_md << "---|";
     factors_md << "\n";
@@ -242,7 +243,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
       }
     }
     for (const auto& key : order) {
-      factors_md << "| " << key.first << " | " << key.second << " |";
+      factors_md << "| " << md_text(key.first) << " | " << key.second << " |";
       for (size_t l = 0; l < f.levels.size(); ++l) {
         const auto it = std::find_if(rows[key].begin(), rows[key].end(), [&](const Gain* g) { return g->level == int(l); });
         factors_md << " " << (it == rows[key].end() ? std::string("–") : ratio_ci_text((*it)->c) + mark((*it)->c.direction))
@@ -252,7 +253,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
     }
     // the claims at each level
     factors_md << "\n| claim |";
-    for (const auto& l : f.levels) factors_md << " " << f.keys[0] << "=" << l << " |";
+    for (const auto& l : f.levels) factors_md << " " << md_text(f.keys[0]) << "=" << md_text(l) << " |";
     factors_md << "\n|---|";
     for (size_t i = 0; i < f.levels.size(); ++i) factors_md << "---|";
     factors_md << "\n";
@@ -279,7 +280,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
   } else {
     md << "| factor | level | size | method | gain [95% BCa CI] | CI above 2 |\n|---|---|---|---|---|---|\n";
     for (const auto& r : reaches)
-      md << "| " << r.factor << " | " << r.level << " | " << r.size << " | " << r.method << " | " << ratio_ci_text(*r.c)
+      md << "| " << md_text(r.factor) << " | " << md_text(r.level) << " | " << r.size << " | " << md_text(r.method) << " | " << ratio_ci_text(*r.c)
          << " | " << (r.c->ratio_ci.low >= 2 ? "yes" : "no") << " |\n";
     md << "\n";
   }
