@@ -15,6 +15,7 @@
 
 #include "analysis/claims.h"
 #include "analysis/csv.h"
+#include "analysis/markdown.h"
 #include "analysis/report.h"
 #include "analysis/sensitivity.h"
 #include "sim/count_text.h"
@@ -235,7 +236,7 @@ FolderResult study_folder(const std::string& dir) {
 std::string study_report(const std::vector<std::string>& dirs, const std::string& out_dir, const StepDone& step) {
   if (dirs.empty()) throw InputError("study: no batch folders given");
   std::ostringstream md, factors_md;
-  md << "# battswarm study: " << out_dir << "\n\n";
+  md << "# battswarm study: " << md_text(out_dir) << "\n\n";
   const int steps = int(dirs.size());
   md << "One batch folder per factor. For each, every method's gain over the baseline (ratio of mean η′, 95% "
         "BCa bootstrap CI) at each level and swarm size, Welch's t-test Holm-corrected across the folder's "
@@ -263,9 +264,9 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
   for (size_t di = 0; di < dirs.size(); ++di) {
     const std::string& dir = dirs[di];
     const FolderResult& res = results[di];
-    const std::string folder = fs::path(dir).filename().string();
+    const std::string folder = md_text(fs::path(dir).filename().string());
     // links from the study file to the folder's files
-    const std::string link = fs::relative(fs::absolute(dir), fs::absolute(out_dir)).string();
+    const std::string link = md_link(fs::relative(fs::absolute(dir), fs::absolute(out_dir)).string());
     const BatchCost& c = res.cost;
     total.runs += c.runs, total.ok += c.ok, total.failed += c.failed, total.missing += c.missing, total.copied += c.copied;
     total.robot_ticks += c.robot_ticks;
@@ -281,20 +282,20 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
 
     factors_md << "## " << folder << "\n\n";
     if (!res.not_one_factor.empty()) {
-      factors_md << "Not a one-factor batch: " << res.not_one_factor << ".\n\n";
+      factors_md << "Not a one-factor batch: " << md_text(res.not_one_factor) << ".\n\n";
       continue;
     }
     const Factor& f = res.factor;
     const std::vector<Gain>& gains = res.gains;
-    factors_md << "Factor: " << f.name() << "; levels " ;
-    for (size_t i = 0; i < f.levels.size(); ++i) factors_md << (i ? ", " : "") << f.levels[i];
+    factors_md << "Factor: " << md_text(f.name()) << "; levels " ;
+    for (size_t i = 0; i < f.levels.size(); ++i) factors_md << (i ? ", " : "") << md_text(f.levels[i]);
     factors_md << ". ";
     if (fs::exists(fs::path(dir) / "figures" / "sensitivity.png"))
       factors_md << "\n\n![" << folder << ": gain over the baseline](" << link << "/figures/sensitivity.png)\n\n";
-    factors_md << "Details: [" << link << "/report.md](" << link << "/report.md).\n\n";
+    factors_md << "Details: [" << md_text(fs::relative(fs::absolute(dir), fs::absolute(out_dir)).string()) << "/report.md](" << link << "/report.md).\n\n";
     // gains: one row per (method, size), one column per level
     factors_md << "| method | size |";
-    for (const auto& l : f.levels) factors_md << " " << f.keys[0] << "=" << l << " |";
+    for (const auto& l : f.levels) factors_md << " " << md_text(f.keys[0]) << "=" << md_text(l) << " |";
     factors_md << "\n|---|---|";
     for (size_t i = 0; i < f.levels.size(); ++i) factors_md << "---|";
     factors_md << "\n";
@@ -312,7 +313,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
       }
     }
     for (const auto& key : order) {
-      factors_md << "| " << key.first << " | " << key.second << " |";
+      factors_md << "| " << md_text(key.first) << " | " << key.second << " |";
       for (size_t l = 0; l < f.levels.size(); ++l) {
         const auto it = std::find_if(rows[key].begin(), rows[key].end(), [&](const Gain* g) { return g->level == int(l); });
         factors_md << " " << (it == rows[key].end() ? std::string("–") : ratio_ci_text((*it)->c) + mark((*it)->c.direction))
@@ -322,7 +323,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
     }
     // the claims at each level
     factors_md << "\n| claim |";
-    for (const auto& l : f.levels) factors_md << " " << f.keys[0] << "=" << l << " |";
+    for (const auto& l : f.levels) factors_md << " " << md_text(f.keys[0]) << "=" << md_text(l) << " |";
     factors_md << "\n|---|";
     for (size_t i = 0; i < f.levels.size(); ++i) factors_md << "---|";
     factors_md << "\n";
@@ -341,7 +342,7 @@ std::string study_report(const std::vector<std::string>& dirs, const std::string
   } else {
     md << "| factor | level | size | method | gain [95% BCa CI] | CI above 2 |\n|---|---|---|---|---|---|\n";
     for (const auto& r : reaches)
-      md << "| " << r.factor << " | " << r.level << " | " << r.size << " | " << r.method << " | " << ratio_ci_text(*r.c)
+      md << "| " << md_text(r.factor) << " | " << md_text(r.level) << " | " << r.size << " | " << md_text(r.method) << " | " << ratio_ci_text(*r.c)
          << " | " << (r.c->ratio_ci.low >= 2 ? "yes" : "no") << " |\n";
     md << "\n";
   }
