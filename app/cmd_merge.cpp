@@ -27,6 +27,7 @@
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
 #include "sim/count_text.h"
+#include "sim/message_text.h"
 #include "sim/sha256.h"
 
 namespace battswarm {
@@ -35,8 +36,6 @@ namespace {
 namespace fs = std::filesystem;
 
 // An error message as one line: paths from the command line may hold line breaks.
-std::string one_line(const std::string& message) { return message_text(message, size_t(1) << 20); }
-
 // Bad input: a one-line error and exit code 2.
 struct MergeRefused : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -493,7 +492,7 @@ int cmd_merge(const Args& args) {
       }
       out = args[++i];
     } else if (!args[i].empty() && args[i][0] == '-') {
-      std::fprintf(stderr, "battswarm merge: unknown option '%s'%s\n", one_line(args[i]).c_str(),
+      std::fprintf(stderr, "battswarm merge: unknown option '%s'%s\n", message_line(args[i]).c_str(),
                    option_hint("merge", args[i]).c_str());
       return 2;
     } else {
@@ -510,7 +509,7 @@ int cmd_merge(const Args& args) {
     for (const fs::path& d : dirs)
       if (fs::absolute(d).lexically_normal().parent_path() != parent) {
         std::fprintf(stderr, "battswarm merge: %s and %s are not in one folder; name the output with -o OUT\n",
-                     one_line(dirs[0].string()).c_str(), one_line(d.string()).c_str());
+                     message_line(dirs[0].string()).c_str(), message_line(d.string()).c_str());
         return 2;
       }
     out = parent;
@@ -733,13 +732,13 @@ int cmd_merge(const Args& args) {
     report_unfinished(out, dirs, parsed, table);
     return table.failed + table.missing > 0 ? 1 : 0;
   } catch (const MergeRefused& e) {
-    std::fprintf(stderr, "battswarm merge: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm merge: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const ConfigError& e) {  // folders of different builds (version.yaml)
-    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "%s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {  // FolderBusy, a full disk, an unreadable shard
-    std::fprintf(stderr, "battswarm merge: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm merge: %s\n", message_line(e.what()).c_str());
     return 1;
   }
 }

@@ -19,6 +19,7 @@
 #include "app/slurm_query.h"
 #include "app/slurm_script.h"
 #include "sim/config_yaml.h"
+#include "sim/message_text.h"
 #include "sim/count_text.h"
 
 namespace battswarm {
@@ -27,8 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 
 // An error message as one line: paths from the command line may hold line breaks.
-std::string one_line(const std::string& message) { return message_text(message, size_t(1) << 20); }
-
 // Bad input found while writing: a one-line error and exit code 2.
 struct SlurmRefused : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -178,13 +177,13 @@ int run_inside_allocation(const BatchSpec& spec, const std::string& batch_path, 
     write_layout(out, Snapshot{batch_path, batch_text, manifest_csv(spec), resolved_digest_text(spec)}, spec, steps,
                  [] {});
   } catch (const SlurmRefused& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const ConfigError& e) {
-    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "%s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   std::fprintf(stderr, "slurm %s: %s in %s of %s in job %s -> %s\n", spec.name.c_str(),
@@ -242,7 +241,7 @@ int cmd_slurm(const Args& args) {
         continue;
       }
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+      std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
       return 2;
     }
     const bool has_value = i + 1 < args.size() && !args[i + 1].empty();  // "" would mean the default
@@ -250,12 +249,12 @@ int cmd_slurm(const Args& args) {
       out = args[++i];
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "battswarm slurm: unknown option or missing value '%s' (see battswarm slurm --help)%s\n",
-                   one_line(a).c_str(), option_hint("slurm", a).c_str());
+                   message_line(a).c_str(), option_hint("slurm", a).c_str());
       return 2;
     } else if (batch_path.empty()) {
       batch_path = a;
     } else {
-      std::fprintf(stderr, "battswarm slurm: unexpected argument '%s'\n", one_line(a).c_str());
+      std::fprintf(stderr, "battswarm slurm: unexpected argument '%s'\n", message_line(a).c_str());
       return 2;
     }
   }
@@ -266,7 +265,7 @@ int cmd_slurm(const Args& args) {
   // each task reads the batch file again when it runs: a pipe or <(...) would be gone by then
   if (std::error_code ec; fs::exists(batch_path, ec) && !fs::is_regular_file(batch_path, ec)) {
     std::fprintf(stderr, "battswarm slurm: %s: not a regular file (the array's tasks read the batch file again when they "
-                 "run; give a file)\n", one_line(batch_path).c_str());
+                 "run; give a file)\n", message_line(batch_path).c_str());
     return 2;
   }
   BatchSpec spec;
@@ -277,13 +276,13 @@ int cmd_slurm(const Args& args) {
     spec = load_batch(batch_path);
     batch_text = spec.text;
   } catch (const ConfigError& e) {
-    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "%s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const SlurmRefused& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   SlurmOptions opts = spec.slurm;
@@ -291,7 +290,7 @@ int cmd_slurm(const Args& args) {
   if (opts.inside_allocation) return run_inside_allocation(spec, batch_path, batch_text, out, opts);
   if (!opts.array) {
     std::fprintf(stderr, "battswarm slurm: expected --array N (or slurm.array in %s; battswarm slurm --help)\n",
-                 one_line(batch_path).c_str());
+                 message_line(batch_path).c_str());
     return 2;
   }
   const int array = *opts.array;
@@ -369,10 +368,10 @@ int cmd_slurm(const Args& args) {
                    shell_word(s.out_dir.string(), out_what)};
     for (int i = 0; i < shards_with_runs(spec, array); ++i) merge_words.push_back(shell_word(shard_dir(s.out_dir, i).string(), out_what));
   } catch (const ScriptRefused& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   try {
@@ -394,13 +393,13 @@ int cmd_slurm(const Args& args) {
     std::printf("resubmit: %s   # task K alone, after it failed or timed out\n", resubmit.text().c_str());
     std::printf("then:     %s\n", ShellLine::command(merge_words).text().c_str());
   } catch (const SlurmRefused& e) {
-    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const ConfigError& e) {  // a folder of another build (version.yaml)
-    std::fprintf(stderr, "%s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "%s\n", message_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {  // FolderBusy, a full disk, an unwritable folder
-    std::fprintf(stderr, "battswarm slurm: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "battswarm slurm: %s\n", message_line(e.what()).c_str());
     return 1;
   }
   return 0;
