@@ -26,6 +26,7 @@
 #include "sim/formats.h"
 #include "sim/count_text.h"
 #include "sim/message_text.h"
+#include "sim/temp_name.h"
 
 namespace battswarm {
 
@@ -246,13 +247,10 @@ std::string config_file_name(int index) {
 
 namespace {
 
-// `name` without a trailing ".tmp-" + digits (a pid), or nullopt when it has none.
+// `name` without a trailing ".tmp-PID" (sim/temp_name.h), or nullopt when it has none.
 std::optional<std::string_view> without_tmp(std::string_view name) {
-  const size_t at = name.rfind(".tmp-");
-  if (at == std::string_view::npos || at + 5 == name.size() || name.size() - at - 5 > 10) return std::nullopt;
-  for (const char c : name.substr(at + 5))
-    if (c < '0' || c > '9') return std::nullopt;
-  return name.substr(0, at);
+  if (const std::optional<TempName> t = split_temp_name(name)) return t->base;
+  return std::nullopt;
 }
 
 // `name` without `suffix`, or nullopt when it does not end so.

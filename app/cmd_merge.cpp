@@ -29,6 +29,7 @@
 #include "sim/count_text.h"
 #include "sim/message_text.h"
 #include "sim/sha256.h"
+#include "sim/temp_name.h"
 
 namespace battswarm {
 namespace {
@@ -142,9 +143,8 @@ void copy_run(const fs::path& from, const fs::path& to) {
 
 // "NAME.tmp-PID" for this NAME: what write_text_atomic leaves when it is killed.
 bool temporary_of(const std::string& file, const std::string& name) {
-  const std::string prefix = name + ".tmp-";
-  return file.size() > prefix.size() && file.starts_with(prefix) &&
-         file.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+  const std::optional<TempName> t = split_temp_name(file);
+  return t && t->base == name;
 }
 
 // The temporaries a killed merge leaves in OUT, matched exactly against the names it makes: a run
@@ -159,15 +159,14 @@ std::vector<fs::path> merge_temporaries(const fs::path& out, const Manifest& man
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(out / "runs", ec)) {
     const std::string n = e.path().filename().string();
-    const size_t dot = n.find(".failed.tmp-");
+    const std::optional<TempName> t = split_temp_name(n);
     if ((n.ends_with(".tmp-merge") && ids.count(n.substr(0, n.size() - 10))) ||
-        (dot != std::string::npos && ids.count(n.substr(0, dot)) && temporary_of(n, n.substr(0, dot) + ".failed")))
+        (t && t->base.ends_with(".failed") && ids.count(std::string(t->base.substr(0, t->base.size() - 7)))))
       found.push_back(e.path());
   }
   for (const auto& e : fs::directory_iterator(out / "configs", ec)) {
     const std::string n = e.path().filename().string();
-    if (const size_t at = n.find(".tmp-"); at != std::string::npos && configs.count(n.substr(0, at)) &&
-                                          temporary_of(n, n.substr(0, at)))
+    if (const std::optional<TempName> t = split_temp_name(n); t && configs.count(std::string(t->base)))
       found.push_back(e.path());
   }
   for (const auto& e : fs::directory_iterator(out, ec)) {

@@ -29,6 +29,7 @@
 #include "sim/config_yaml.h"
 #include "sim/sha256.h"
 #include "sim/count_text.h"
+#include "sim/temp_name.h"
 
 namespace battswarm {
 namespace {
@@ -88,10 +89,12 @@ std::string foreign_file(const fs::path& dir) {
     for (const char* k : kRunFiles)
       if (n == k) return true;
     if (stills.count(n)) return true;
-    // what a render killed outright left staged: video.tmp-PID.mp4, .write-check.tmp-PID
-    const size_t at = n.find(".tmp-");
-    return at != std::string::npos && (n.starts_with("video.tmp-") || n.starts_with(".write-check.tmp-")) &&
-           at + 5 < n.size() && std::isdigit(static_cast<unsigned char>(n[at + 5]));
+    // what a render killed outright left staged: video.tmp-PID.mp4, a still's STEM.tmp-PID.png,
+    // .write-check.tmp-PID (exact names: "video.tmp-1-notes.txt" is a user's)
+    if (const auto v = split_staged_name(n, ".mp4")) return v->base == "video";
+    if (const auto s = split_staged_name(n, ".png")) return stills.count(std::string(s->base) + ".png") > 0;
+    const auto w = split_temp_name(n);
+    return w && w->base == ".write-check";
   };
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
@@ -164,17 +167,13 @@ std::optional<std::string> live_holder(const fs::path& tmp) {
 // DIR.tmp-PID siblings of `dir` (exact names: digits after the dot-tmp-dash), this process's excluded.
 std::vector<fs::path> temp_siblings(const fs::path& dir) {
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  const std::string prefix = dir.filename().string() + ".tmp-";
-  const std::string own = std::to_string(::getpid());
+  const std::string base = dir.filename().string();
   std::vector<fs::path> found;
   std::error_code ec;
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() || name.size() > prefix.size() + 9 || name.compare(0, prefix.size(), prefix) != 0)
-      continue;
-    const std::string digits = name.substr(prefix.size());
-    if (!std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) continue;
-    if (digits == own) continue;
+    const std::optional<TempName> t = split_temp_name(name);
+    if (!t || t->base != base || t->pid == ::getpid()) continue;
     found.push_back(dir.parent_path() / name);  // named as the user named DIR, without a "./"
   }
   std::sort(found.begin(), found.end());
@@ -205,8 +204,8 @@ void remove_stale_temp_dirs(const fs::path& dir) {
                          path_text(tmp.string()) + "); wait for it to end or stop it, then run this again");
   for (const fs::path& tmp : siblings) {
     const std::string name = tmp.filename().string();
-    const long pid = std::stol(name.substr(name.rfind(".tmp-") + 5));
-    if (pid <= 0 || pid == ::getpid() || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
+    const long pid = split_temp_name(name)->pid;  // temp_siblings() kept only such names
+    if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
     if (is_empty_real_dir(tmp) && ::rmdir(tmp.c_str()) == 0) continue;
     if (live_holder(tmp)) continue;  // a live run of another host sharing the folder (same pid number)
     if (!is_our_temp_dir(tmp)) {

@@ -36,6 +36,7 @@
 #include "app/stop_signals.h"
 #include "app/tune_spec.h"
 #include "sim/config_yaml.h"
+#include "sim/temp_name.h"
 
 namespace battswarm {
 namespace {
@@ -481,9 +482,7 @@ std::string foreign_tune_entry(const fs::path& dir) {
   std::sort(entries.begin(), entries.end());
   for (const fs::path& p : entries) {
     std::string name = p.filename().string();
-    if (const size_t t = name.rfind(".tmp-"); t != std::string::npos && t + 5 < name.size() &&
-                                              name.find_first_not_of("0123456789", t + 5) == std::string::npos)
-      name.resize(t);
+    if (const std::optional<TempName> t = split_temp_name(name)) name = std::string(t->base);
     const fs::file_status st = fs::symlink_status(p, ec);
     if (kFiles.count(name) && fs::is_regular_file(st)) continue;
     if (kFolders.count(name) && fs::is_directory(st) && name == p.filename().string()) continue;

@@ -18,6 +18,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "render/av_encoder.h"
+#include "sim/temp_name.h"
 
 namespace battswarm {
 
@@ -89,7 +90,10 @@ std::string foreign_in_render_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string n = e.path().filename().string();
-    const bool render_file = n == "video.mp4" || n.rfind("video.tmp-", 0) == 0 || n.rfind(".write-check.tmp-", 0) == 0 ||
+    const auto staged_video = split_staged_name(n, ".mp4");
+    const auto probe = split_temp_name(n);
+    const bool render_file = n == "video.mp4" || (staged_video && staged_video->base == "video") ||
+                             (probe && probe->base == ".write-check") ||
                              (n.rfind("render_", 0) == 0 && n.size() > 11 && n.compare(n.size() - 4, 4, ".mp4") == 0) ||
                              (n.rfind("frame_", 0) == 0 && n.size() > 10 && n.compare(n.size() - 4, 4, ".png") == 0);
     if (!render_file || !e.is_regular_file(ec) || e.is_symlink(ec)) return e.path().string();
@@ -105,14 +109,10 @@ void remove_orphans(const std::filesystem::path& dir, const std::vector<std::fil
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     for (const std::filesystem::path& out : names) {
-      const std::string head = out.stem().string() + ".tmp-", ext = out.extension().string();
-      if (name.size() <= head.size() + ext.size() || name.rfind(head, 0) != 0 ||
-          name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
-        continue;
-      const std::string pid = name.substr(head.size(), name.size() - head.size() - ext.size());
-      if (pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      const std::optional<TempName> t = split_staged_name(name, out.extension().string());
+      if (!t || t->base != out.stem().string()) continue;
       if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(e.path(), ec))) continue;
-      if (::kill(pid_t(std::stol(pid)), 0) != 0 && errno == ESRCH) std::filesystem::remove(e.path(), ec);
+      if (::kill(pid_t(t->pid), 0) != 0 && errno == ESRCH) std::filesystem::remove(e.path(), ec);
       break;
     }
   }

@@ -102,7 +102,9 @@ TEST_F(BatchFolderSafety, StaleTemporariesAreKnownByExactName) {
   for (const char* n : {"runs/x=a.tmp-1,seed=0", "runs/x=a.tmp-1,seed=0.failed", "runs/x=a.tmp-1,seed=0.tmp-",
                                "runs/x=a.tmp-1,seed=0.tmp-1x", "runs/x=a.tmp-1.tmp-4", "runs/x=c,seed=0.tmp-4",
                                "configs/000002.yaml.tmp-1", "configs/00001.yaml.tmp-1", "configs/000001.yml.tmp-1",
-                               "notes.csv.tmp-3", "runs.csv.tmp-"})
+                               "notes.csv.tmp-3", "runs.csv.tmp-",
+                               // a pid as getpid() never prints one (sim/temp_name.h)
+                               "runs.csv.tmp-007", "jobs.log.tmp-0", "runs/x=b,seed=0.tmp-0012", "batch.yaml.tmp-99999999999"})
     write_file(d / n, "");
   EXPECT_EQ(stale_temporaries(d, ids), std::vector<fs::path>{}) << "none of these is a temporary of the batch";
   const std::vector<std::string> temps = {"batch.yaml.tmp-1", "configs/000001.yaml.tmp-12", "jobs.log.tmp-5",

@@ -150,6 +150,25 @@ TEST_F(UserFilesSafety, ForceRefusesFilesBattswarmDidNotWrite) {
   EXPECT_NE(r.output.find("frame_cover.png"), std::string::npos) << r.output;
 }
 
+// A render's staged names are read exactly (sim/temp_name.h): a user's file that only starts like
+// one ("video.tmp-1-notes.txt", a pid with a leading zero) is not battswarm's, so --force keeps it.
+TEST_F(UserFilesSafety, ForceKeepsFilesNamedLikeARendersTemporary) {
+  ASSERT_EQ(run("rf").exit_code, 0);
+  for (const char* name : {"video.tmp-1-notes.txt", "video.tmp-07.mp4", ".write-check.tmp-1x"}) {
+    write_file(dir / "rf" / name, "MINE\n");
+    const Result r = run("rf", {"--force"});
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.output;
+    EXPECT_EQ(read_file(dir / "rf" / name), "MINE\n") << name;
+    EXPECT_NE(r.output.find(name), std::string::npos) << r.output;
+    fs::remove(dir / "rf" / name);
+  }
+  // what a killed render really leaves (a dead pid's staged video) is still replaced
+  write_file(dir / "rf" / "video.tmp-99997.mp4", "");
+  const Result r = run("rf", {"--force"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "rf" / "video.tmp-99997.mp4"));
+}
+
 TEST_F(UserFilesSafety, ForceStillReplacesARunWithTheFiguresPlotDraws) {
   ASSERT_EQ(run("rf").exit_code, 0);
   const std::string fig = analysis::figure_names(analysis::DirKind::Run).front();
