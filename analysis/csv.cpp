@@ -347,7 +347,10 @@ void CsvTable::require_ascending(size_t c) const {
   }
 }
 
-void write_text_atomic(const std::string& path, const std::string& text, bool sync) {
+namespace {
+
+// Writes `text` into path's temporary (path.tmp-PID, created new) and returns its name.
+std::string write_temporary(const std::string& path, const std::string& text, bool sync) {
   // named by this process, so two writers of one file (two reports of a run) never share it
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   // created new or not at all: a file or link already under that name is a user's, never written through
@@ -375,7 +378,47 @@ void write_text_atomic(const std::string& path, const std::string& text, bool sy
   int err = synced ? 0 : errno;
   if (::close(fd) != 0 && !err) err = errno;
   if (err) throw fail(err);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw fail(errno);
+  return tmp;
+}
+
+// Renames the temporary onto path; on failure removes it and throws naming the OS reason.
+void rename_into_place(const std::string& tmp, const std::string& path) {
+  if (std::rename(tmp.c_str(), path.c_str()) == 0) return;
+  const int err = errno;
+  ::unlink(tmp.c_str());
+  throw std::runtime_error(path + ": cannot write file: " + std::strerror(err));
+}
+
+}  // namespace
+
+void write_text_atomic(const std::string& path, const std::string& text, bool sync) {
+  rename_into_place(write_temporary(path, text, sync), path);
+}
+
+void write_text_guarded(const std::string& path, const std::string& text,
+                        const std::function<bool(const std::string&)>& replaceable) {
+  const std::string tmp = write_temporary(path, text, false);
+  const auto refuse = [&](const std::string& why) {
+    ::unlink(tmp.c_str());
+    return OutputTaken(path_text(path) + ": " + why + "; it is left as it is (give another -o FILE or remove it)");
+  };
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (::link(tmp.c_str(), path.c_str()) == 0) {
+      ::unlink(tmp.c_str());
+      return;
+    }
+    if (errno != EEXIST) break;  // no hard links here (some network file systems): checked and renamed below
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) continue;  // gone again: place it where nothing is
+    if (!S_ISREG(st.st_mode)) throw refuse("appeared while writing and is not a regular file");
+    if (!replaceable(path)) throw refuse("holds a file that is not battswarm's");
+    if (std::rename(tmp.c_str(), path.c_str()) == 0) return;
+    break;
+  }
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0 && (!S_ISREG(st.st_mode) || !replaceable(path)))
+    throw refuse("holds a file that is not battswarm's");
+  rename_into_place(tmp, path);
 }
 
 void write_csv(const std::string& path, const std::vector<std::string>& header,

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -104,6 +106,16 @@ struct TemporaryTaken : InputError {
 // TemporaryTaken when the temporary's name is taken, else std::runtime_error naming the file and the
 // OS reason. The one atomic writer: app's batch files use it too.
 void write_text_atomic(const std::string& path, const std::string& text, bool sync = false);
+// A file at a path the user chose already holds what is not ours to replace: nothing is written.
+struct OutputTaken : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// write_text_atomic for a path the user chose (report -o FILE, a study's study.md): the file is
+// placed only where nothing is (a hard link of the temporary: atomic, fails if a file appeared) or
+// over a regular file that `replaceable` accepts, asked just before the rename. Anything else there,
+// a link or a file that appeared while the text was made, is left as it is: OutputTaken.
+void write_text_guarded(const std::string& path, const std::string& text,
+                        const std::function<bool(const std::string&)>& replaceable);
 
 // Writes rows of cells as CSV, quoting cells that need it, atomically (write_text_atomic).
 void write_csv(const std::string& path, const std::vector<std::string>& header,

@@ -432,8 +432,17 @@ std::string write_report_to(const std::string& dir, const std::string& analysis_
       throw InputError(dir + ": --analysis needs a batch folder (runs.csv); one run has nothing to compare");
     text = run_report(dir);
   }
-  write_text_atomic(out, text);
+  write_text_guarded(out, text, is_report_file);
   return out;
+}
+
+bool is_report_file(const std::string& file) {
+  char head[32] = {};
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  const size_t n = f ? std::fread(head, 1, sizeof head - 1, f) : 0;
+  if (f) std::fclose(f);
+  const std::string_view h(head, n);
+  return h.starts_with("# battswarm report: ") || h.starts_with("# battswarm study: ");
 }
 
 }  // namespace battswarm::analysis

@@ -23,6 +23,10 @@ std::string write_report(const std::string& dir, const std::string& analysis_fil
 // The same report written to `out` (a path of the caller's choice) instead of DIR/report.md.
 std::string write_report_to(const std::string& dir, const std::string& analysis_file, const std::string& out);
 
+// Whether `file` is a report or study battswarm wrote (its first line is one's title): the only
+// file a report's write may replace.
+bool is_report_file(const std::string& file);
+
 // The fidelity section of a batch that sweeps swarm.fidelity ("" when it does not).
 std::string fidelity_section(const BatchData& batch, const std::vector<Group>& groups);
 

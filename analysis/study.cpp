@@ -376,7 +376,7 @@ std::string write_study_report(const std::vector<std::string>& dirs, const std::
   });
   const std::string parent = fs::path(out).parent_path().string();
   const std::string text = study_report(dirs, parent.empty() ? "." : parent, [&](int, int) { shared(); });
-  write_text_atomic(out, text);
+  write_text_guarded(out, text, is_report_file);
   return out;
 }
 

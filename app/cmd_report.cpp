@@ -64,12 +64,7 @@ std::string not_replaceable(const fs::path& file) {
   const fs::file_status st = fs::symlink_status(file, ec);
   if (!fs::exists(st)) return "";
   if (!fs::is_regular_file(st)) return file.string() + ": exists and is not a file; give another -o FILE";
-  char head[32] = {};
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  const size_t n = f ? std::fread(head, 1, sizeof head - 1, f) : 0;
-  if (f) std::fclose(f);
-  const std::string h(head, n);
-  if (h.starts_with("# battswarm report: ") || h.starts_with("# battswarm study: ")) return "";
+  if (analysis::is_report_file(file.string())) return "";
   return file.string() + ": exists and is not a battswarm report, so it is not replaced; give another -o FILE or remove it";
 }
 
@@ -141,6 +136,8 @@ int cmd_report(const Args& args) {
     // bad data, not bad usage: the one located line, without the usage text
     std::fprintf(stderr, "battswarm report: %s\n", message_line(e.what()).c_str());
     return 2;
+  } catch (const analysis::OutputTaken& e) {  // a user's file appeared at -o while the report was made
+    return refuse(e.what());
   } catch (const std::runtime_error& e) {  // the environment, or a folder being written (FolderBusy)
     std::fprintf(stderr, "battswarm report: %s\n", message_line(e.what()).c_str());
     return 1;

@@ -179,3 +179,47 @@ TEST(Csv, FolderAndLongCellsInMessages) {
 
 }  // namespace
 }  // namespace battswarm::analysis
+
+namespace battswarm::analysis {
+namespace {
+
+// write_text_guarded: a path the user chose is written where nothing is, or over a file the caller
+// accepts as its own, asked at the last moment; a user's file, a link or a folder there is kept.
+TEST(GuardedWrite, PlacesNewReplacesOwnAndKeepsEverythingElse) {
+  const std::string dir = testing::temp_dir("guarded");
+  const auto ours = [](const std::string& p) { return testing::read_file(p).starts_with("# ours"); };
+  const auto temporaries = [&] {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) n += e.path().string().find(".tmp-") != std::string::npos;
+    return n;
+  };
+  write_text_guarded(dir + "/new.md", "# ours 1\n", ours);
+  EXPECT_EQ(testing::read_file(dir + "/new.md"), "# ours 1\n");
+  write_text_guarded(dir + "/new.md", "# ours 2\n", ours);
+  EXPECT_EQ(testing::read_file(dir + "/new.md"), "# ours 2\n");
+
+  testing::write_file(dir + "/thesis.md", "my thesis\n");  // appeared after the caller's own check
+  EXPECT_THROW(write_text_guarded(dir + "/thesis.md", "# ours\n", ours), OutputTaken);
+  EXPECT_EQ(testing::read_file(dir + "/thesis.md"), "my thesis\n");
+
+  // a link is never replaced, even to a file the caller would accept
+  std::filesystem::create_symlink("new.md", dir + "/link.md");
+  std::string msg;
+  try {
+    write_text_guarded(dir + "/link.md", "# ours 3\n", ours);
+  } catch (const OutputTaken& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find(dir + "/link.md: appeared while writing and is not a regular file"), std::string::npos) << msg;
+  EXPECT_TRUE(std::filesystem::is_symlink(dir + "/link.md"));
+  EXPECT_EQ(testing::read_file(dir + "/new.md"), "# ours 2\n");
+
+  std::filesystem::create_directory(dir + "/folder.md");
+  EXPECT_THROW(write_text_guarded(dir + "/folder.md", "# ours\n", ours), OutputTaken);
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/folder.md"));
+  EXPECT_EQ(temporaries(), 0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace battswarm::analysis
