@@ -189,6 +189,21 @@ bool is_link_path(const fs::path& path) {
   return fs::is_symlink(fs::symlink_status(s, ec));
 }
 
+std::string batch_parts_problem(const fs::path& dir) {
+  for (const char* part : {"runs", "configs", "batch.yaml", "manifest.csv", kResolvedFile, "runs.csv", "provenance.json"}) {
+    struct stat st {};
+    const fs::path p = dir / part;
+    if (::lstat(p.c_str(), &st) != 0) continue;  // absent: written later, or not needed
+    const bool folder = std::string_view(part).find('.') == std::string_view::npos;
+    if (S_ISLNK(st.st_mode))
+      return path_text(p.string()) + ": is a symbolic link, and a batch folder's own files and folders are never "
+                                     "links (battswarm would read or write through it); remove it, or give another folder";
+    if (folder && !S_ISDIR(st.st_mode))
+      return path_text(p.string()) + ": is not a folder (expected the batch folder's own " + part + "/)";
+  }
+  return "";
+}
+
 FolderKind folder_kind(const fs::path& dir) {
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(dir, ec);

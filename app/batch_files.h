@@ -62,6 +62,11 @@ int open_own_log(const std::filesystem::path& file, bool truncate);
 // Whether the output path itself is a symbolic link (a trailing '/' does not hide it): a batch or
 // tune writes into the folder named, never through a link to somewhere else.
 bool is_link_path(const std::filesystem::path& path);
+// Why batch folder `dir` may not be read or written ("" when it may): one of its own parts (runs/,
+// configs/, batch.yaml, manifest.csv, resolved.sha256, runs.csv, provenance.json) is a symbolic
+// link, or runs/ or configs/ is not a folder. Through such a link a batch would write its runs into
+// a user's folder, a merge would take another batch's, and a resume would delete what is there.
+std::string batch_parts_problem(const std::filesystem::path& dir);
 // Whether `dir` holds nothing but the lock file and version.yaml.tmp-N: a batch killed while it
 // wrote its marker, the first thing it writes, which `batch` takes as an empty folder.
 bool holds_only_an_unfinished_marker(const std::filesystem::path& dir);

@@ -70,6 +70,8 @@ std::vector<SelectedRun> select_runs(const fs::path& batch_dir, const std::strin
   if (folder_kind(batch_dir) != FolderKind::Batch)
     throw std::runtime_error("battswarm " + verb + ": " + path_text(batch_dir.string()) +
                              ": not a batch folder (no version.yaml written by battswarm batch)");
+  if (const std::string problem = batch_parts_problem(batch_dir); !problem.empty())
+    throw std::runtime_error("battswarm " + verb + ": " + problem);
   const fs::path manifest_file = batch_dir / "manifest.csv";
   std::string text;
   if (!read_text_if_exists(manifest_file, text))

@@ -498,6 +498,7 @@ std::string refusal(const fs::path& out) {
   if (kind == FolderKind::Other && !holds_only_an_unfinished_marker(out))
     return path_text(out.string()) + ": the folder is not empty and holds no batch (no version.yaml written by battswarm); "
                           "give a new or empty folder";
+  if (kind == FolderKind::Batch) return batch_parts_problem(out);
   return "";
 }
 

@@ -326,6 +326,7 @@ void check_input(const fs::path& d) {
                     "(expected shards that name their build)");
       throw MergeRefused(d.string() + ": not a batch folder (expected batch.yaml and manifest.csv)");
     case FolderKind::Batch:
+      if (const std::string problem = batch_parts_problem(d); !problem.empty()) throw MergeRefused(problem);
       if (!fs::is_regular_file(d / "batch.yaml", ec) || !fs::is_regular_file(d / "manifest.csv", ec))
         throw MergeRefused(d.string() + ": not a batch folder (expected batch.yaml and manifest.csv)");
       return;
@@ -339,7 +340,9 @@ void check_output(const fs::path& out, const std::vector<fs::path>& dirs) {
   switch (folder_kind(out)) {
     case FolderKind::Absent:
     case FolderKind::Empty:
+      return;
     case FolderKind::Batch:
+      if (const std::string problem = batch_parts_problem(out); !problem.empty()) throw MergeRefused(problem);
       return;
     case FolderKind::NotFolder:
       throw MergeRefused(out.string() + ": not a folder" + advice);

@@ -56,7 +56,9 @@ void prepare_batch_folder(const fs::path& dir, const std::string& what, bool cre
       return;
     }
     case FolderKind::Empty:
+      return;
     case FolderKind::Batch:
+      if (const std::string problem = batch_parts_problem(dir); !problem.empty()) throw SlurmRefused(problem);
       return;
     case FolderKind::NotFolder:
       throw SlurmRefused(dir.string() + ": not a folder (expected a new or empty folder for " + what + ")");

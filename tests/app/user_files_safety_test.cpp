@@ -169,6 +169,41 @@ TEST_F(UserFilesSafety, ForceKeepsFilesNamedLikeARendersTemporary) {
   EXPECT_FALSE(fs::exists(dir / "rf" / "video.tmp-99997.mp4"));
 }
 
+// A batch folder's own parts (runs/, configs/, manifest.csv, ...) are never links: through a
+// linked runs/ a resume wrote its runs into a user's folder, and a merge or --reuse took runs from
+// wherever the link pointed.
+TEST_F(UserFilesSafety, BatchMergeAndReuseRefuseABatchFolderWhosePartsAreLinks) {
+  ASSERT_EQ(run_battswarm({"batch", "b.yaml", "-o", "B", "-j", "1"}, dir.path()).exit_code, 0);
+  write_file(dir / "mine" / "notes.txt", "MINE\n");
+  for (const char* part : {"runs", "configs"}) {
+    fs::rename(dir / "B" / part, dir / "B" / (std::string(part) + ".real"));
+    fs::create_symlink("../mine", dir / "B" / part);
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"batch", "b.yaml", "-o", "B", "-j", "1", "--resume"},
+          std::vector<std::string>{"merge", "B", "-o", "M"},
+          std::vector<std::string>{"batch", "b.yaml", "-o", "C", "-j", "1", "--reuse", "B"}}) {
+      const Result r = run_battswarm(args, dir.path());
+      EXPECT_EQ(r.exit_code, 2) << part << " " << args[0] << ": " << r.output;
+      EXPECT_NE(r.output.find("B/" + std::string(part) + ": is a symbolic link"), std::string::npos) << r.output;
+    }
+    std::vector<std::string> in_mine;
+    for (const auto& e : fs::directory_iterator(dir / "mine")) in_mine.push_back(e.path().filename().string());
+    EXPECT_EQ(in_mine, std::vector<std::string>{"notes.txt"}) << part;
+    fs::remove(dir / "B" / part);
+    fs::rename(dir / "B" / (std::string(part) + ".real"), dir / "B" / part);
+  }
+  EXPECT_FALSE(fs::exists(dir / "M"));
+  EXPECT_FALSE(fs::exists(dir / "C" / "runs"));
+  // a linked manifest is refused as well; the folder as it was resumes
+  fs::rename(dir / "B" / "manifest.csv", dir / "manifest.csv");
+  fs::create_symlink("../manifest.csv", dir / "B" / "manifest.csv");
+  EXPECT_EQ(run_battswarm({"batch", "b.yaml", "-o", "B", "-j", "1", "--resume"}, dir.path()).exit_code, 2);
+  fs::remove(dir / "B" / "manifest.csv");
+  fs::rename(dir / "manifest.csv", dir / "B" / "manifest.csv");
+  const Result r = run_battswarm({"batch", "b.yaml", "-o", "B", "-j", "1", "--resume"}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
 TEST_F(UserFilesSafety, ForceStillReplacesARunWithTheFiguresPlotDraws) {
   ASSERT_EQ(run("rf").exit_code, 0);
   const std::string fig = analysis::figure_names(analysis::DirKind::Run).front();
