@@ -33,23 +33,11 @@ std::string line_of(const std::string& json, const std::string& key) {
 }
 
 const std::string& this_build() {
-  static const std::string id = build_identity(provenance_json(Provenance{}));
+  static const std::string id = build_record_of(provenance_json(Provenance{}));
   return id;
 }
 
 }  // namespace
-
-std::string build_identity(const std::string& json) {
-  std::string id;
-  for (const char* key : {"battswarm_version", "git_commit", "git_dirty", "compiler"}) {
-    const std::string line = line_of(json, key);
-    if (line.empty()) return "";
-    id += line + "\n";
-  }
-  const size_t libs = json.find("\"libraries\": {");
-  if (libs == std::string::npos) return "";
-  return id + json.substr(libs, json.find('}', libs) - libs);
-}
 
 std::string build_record_of(const std::string& json) {
   const auto value = [&](const char* key) -> std::optional<std::string> {
@@ -111,6 +99,8 @@ RunReuse::RunReuse(const std::vector<fs::path>& dirs, const fs::path& own, const
     // a batch folder by its own marker only: a folder that merely holds runs/ is not one
     if (folder_kind(dir) != FolderKind::Batch)
       throw std::invalid_argument("--reuse " + dir.string() + ": not a batch folder (no version.yaml written by battswarm in it)");
+    if (const std::string problem = batch_parts_problem(dir); !problem.empty())
+      throw std::invalid_argument("--reuse " + problem);
     if (fs::exists(own, ec) && fs::equivalent(dir, own, ec)) continue;  // its own runs are done already
     // the folder's own runs only, by their manifest ids: never a temporary or anything else in runs/
     std::string manifest;
@@ -146,7 +136,7 @@ fs::path RunReuse::find(const std::string& config_text) const {
     std::string config, prov;
     if (!read_text_if_exists(it->second / "config.yaml", config) || config != config_text) continue;
     // the same config gives the same bytes only from the same code and libraries
-    if (!read_text_if_exists(it->second / "provenance.json", prov) || build_identity(prov) != this_build()) {
+    if (!read_text_if_exists(it->second / "provenance.json", prov) || build_record_of(prov) != this_build()) {
       ++other_build_;
       continue;
     }

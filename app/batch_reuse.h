@@ -56,11 +56,8 @@ std::vector<const BatchRun*> reuse_runs(const RunReuse& reuse, const std::vector
                                         const std::function<void(const std::string&)>& log,
                                         const std::function<bool()>& stop = {});
 
-// The build fields of a provenance.json text (battswarm_version, git_commit, git_dirty,
-// libraries, compiler), for telling whether two runs were made by the same build.
-std::string build_identity(const std::string& provenance_json);
-
-// The build fields of a provenance.json text as version.yaml writes them ("battswarm_version: V"
+// The build fields of a provenance.json text as version.yaml writes them, the one reading of them
+// (--reuse's same-build check and merge's and resume's run_build_problem) ("battswarm_version: V"
 // a line, then git_commit, git_dirty, compiler and each library), without its comment; "" when
 // a field is missing.
 std::string build_record_of(const std::string& provenance_json);

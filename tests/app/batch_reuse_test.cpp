@@ -126,12 +126,12 @@ TEST(BuildIdentity, NamesTheBuildNotTheRun) {
   Provenance a, b;
   a.kind = "run", a.has_seed = true, a.seed = 3, a.command = {"x"}, a.started_at = "t0";
   b.kind = "batch", b.command = {"y", "z"}, b.ended_at = "t1";
-  const std::string ia = build_identity(provenance_json(a));
+  const std::string ia = build_record_of(provenance_json(a));
   EXPECT_FALSE(ia.empty());
-  EXPECT_EQ(ia, build_identity(provenance_json(b)));
-  for (const char* key : {"battswarm_version", "git_commit", "git_dirty", "compiler", "libraries", "\"ode\""})
+  EXPECT_EQ(ia, build_record_of(provenance_json(b)));
+  for (const char* key : {"battswarm_version: ", "git_commit: ", "git_dirty: ", "compiler: ", "ode: "})
     EXPECT_NE(ia.find(key), std::string::npos) << key;
-  EXPECT_EQ(build_identity("{\n  \"kind\": \"run\"\n}\n"), "");
+  EXPECT_EQ(build_record_of("{\n  \"kind\": \"run\"\n}\n"), "");
 }
 
 }  // namespace
