@@ -256,13 +256,14 @@ int pick_lod(double radius_px) {
 GlRenderer::GlRenderer(int width, int height, int msaa, Antialias aa)
     : width_(width), height_(height), ss_w_(width), ss_h_(height) {
   if (width < 1 || height < 1) throw std::runtime_error("renderer: bad frame size");
-  // llvmpipe frees and reallocates megabytes every frame; glibc's default hands the heap's top
-  // back to the kernel each time and faults it in again (1800 page faults a 720p frame, ~10 %
-  // of its CPU): keep up to 32 MB of free heap, and take blocks under 4 MB from the heap
+  // llvmpipe and the compositor free and reallocate megabytes every frame; glibc's default hands
+  // the heap's top back to the kernel each time, and serves blocks over 4 MB by mmap, both faulted
+  // in again page by page (~10 % of the CPU). Take blocks up to 32 MB (glibc's most; a 1080p
+  // frame's 2x2 read-back is 31.6 MiB) from the heap, and keep up to 64 MB of it free
   static std::once_flag malloc_tuned;
   std::call_once(malloc_tuned, [] {
-    mallopt(M_MMAP_THRESHOLD, 4 << 20);
-    mallopt(M_TRIM_THRESHOLD, 32 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
   });
   const int attribs[] = {OSMESA_FORMAT,     OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                          OSMESA_STENCIL_BITS, 0,         OSMESA_ACCUM_BITS, 0,

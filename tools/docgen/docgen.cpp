@@ -949,6 +949,7 @@ std::string render_table(const fs::path& file, const std::string& name) {
     const std::string kind = bench.substr(0, bench.find('/'));
     std::string label = kind == "BM_RenderFrame" ? "render only"
                         : kind == "BM_RenderEncode" ? "render + H.264"
+                        : kind == "BM_RenderOne" ? "1 run as `render` draws it (compositor, trails, strip) + H.264"
                         : kind == "BM_RenderCompare" ? "2-run comparison + strip + H.264"
                         : kind == "BM_EncodeOnly" ? std::string("H.264 only, ") + (args["libav"] == "1" ? "libavcodec" : "OpenCV writer")
                                                   : kind;
