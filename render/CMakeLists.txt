@@ -3,5 +3,5 @@
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(battswarm_render STATIC ${RENDER_SOURCES})
-target_link_libraries(battswarm_render PUBLIC battswarm_sim PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::LIBAV ${OpenCV_LIBS})
+target_link_libraries(battswarm_render PUBLIC battswarm_sim PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::LIBAV opencv_core opencv_imgproc)
 target_include_directories(battswarm_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

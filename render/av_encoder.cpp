@@ -1,4 +1,5 @@
-// BGR frames -> swscale (yuv420p) -> libx264 -> MP4 muxer.
+// BGR frames -> swscale (yuv420p) -> libx264 (or FFmpeg's mpeg4) -> MP4 muxer; and a written
+// MP4's frame count and first frame, read back.
 #include "render/av_encoder.h"
 
 #include <cmath>
@@ -75,8 +76,8 @@ AvEncoder::AvEncoder(const std::filesystem::path& file, const std::filesystem::p
   m.w = width;
   m.h = height;
   av_log_set_level(AV_LOG_QUIET);  // each failure is one line of ours
-  const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
-  if (!codec) m.fail("libx264 is not available in this FFmpeg", 0);
+  const AVCodec* codec = opt.mpeg4 ? avcodec_find_encoder(AV_CODEC_ID_MPEG4) : avcodec_find_encoder_by_name("libx264");
+  if (!codec) m.fail(opt.mpeg4 ? "MPEG-4 is not available in this FFmpeg" : "libx264 is not available in this FFmpeg", 0);
   int err = avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", path.c_str());
   if (err < 0 || !m.fmt) m.fail("cannot set up an MP4 file", err);
   m.stream = avformat_new_stream(m.fmt, nullptr);
@@ -94,10 +95,16 @@ AvEncoder::AvEncoder(const std::filesystem::path& file, const std::filesystem::p
   m.enc->framerate = rate;
   m.enc->gop_size = std::max(1, int(std::lround(fps * 2)));  // a key frame every 2 s: seeking in a talk
   if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  av_opt_set(m.enc->priv_data, "preset", opt.preset.c_str(), 0);
-  av_opt_set_double(m.enc->priv_data, "crf", opt.crf, 0);
+  if (opt.mpeg4) {
+    // a fixed quantiser (2 best - 31): 4 keeps the states' colours and the text sharp
+    m.enc->flags |= AV_CODEC_FLAG_QSCALE;
+    m.enc->global_quality = FF_QP2LAMBDA * 4;
+  } else {
+    av_opt_set(m.enc->priv_data, "preset", opt.preset.c_str(), 0);
+    av_opt_set_double(m.enc->priv_data, "crf", opt.crf, 0);
+  }
   err = avcodec_open2(m.enc, codec, nullptr);
-  if (err < 0) m.fail("cannot open the H.264 encoder (libx264)", err);
+  if (err < 0) m.fail(opt.mpeg4 ? "cannot open the MPEG-4 encoder" : "cannot open the H.264 encoder (libx264)", err);
   err = avcodec_parameters_from_context(m.stream->codecpar, m.enc);
   if (err < 0) m.fail("cannot set up the video stream", err);
   m.stream->time_base = m.enc->time_base;
@@ -143,6 +150,56 @@ void AvEncoder::close() {
     const int e = m.fmt->pb->error;
     if (avio_closep(&m.fmt->pb) < 0 || e < 0) m.fail("cannot write the video (disk full?)", e);
   }
+}
+
+VideoProbe probe_video(const std::filesystem::path& file) {
+  VideoProbe out;
+  av_log_set_level(AV_LOG_QUIET);
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, file.c_str(), nullptr, nullptr) < 0) return out;
+  AVCodecContext* dec = nullptr;
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  const int index = avformat_find_stream_info(fmt, nullptr) >= 0
+                        ? av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0)
+                        : AVERROR_STREAM_NOT_FOUND;
+  if (index >= 0 && pkt && frame) {
+    const AVStream* st = fmt->streams[index];
+    out.frames = int(st->nb_frames);  // MP4: the sample table's count, read from the index
+    const AVCodec* codec = avcodec_find_decoder(st->codecpar->codec_id);
+    dec = codec ? avcodec_alloc_context3(codec) : nullptr;
+    if (dec && avcodec_parameters_to_context(dec, st->codecpar) >= 0 && avcodec_open2(dec, codec, nullptr) >= 0) {
+      // packets in until the first frame comes out (or the file ends: then the decoder is drained)
+      bool got = false, eof = false;
+      while (!got) {
+        if (!eof) {
+          const int r = av_read_frame(fmt, pkt);
+          if (r < 0) {
+            eof = true;
+            avcodec_send_packet(dec, nullptr);
+          } else {
+            const bool ours = pkt->stream_index == index;
+            const int sent = ours ? avcodec_send_packet(dec, pkt) : 0;
+            av_packet_unref(pkt);
+            if (sent < 0 && sent != AVERROR(EAGAIN)) break;
+          }
+        }
+        const int r = avcodec_receive_frame(dec, frame);
+        if (r == 0) {
+          got = true;
+          out.width = frame->width;
+          out.height = frame->height;
+        } else if (r != AVERROR(EAGAIN) || eof) {
+          break;
+        }
+      }
+    }
+  }
+  avcodec_free_context(&dec);
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avformat_close_input(&fmt);
+  return out;
 }
 
 }  // namespace battswarm

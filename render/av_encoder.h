@@ -1,5 +1,8 @@
 // H.264 (libx264) into MP4 through FFmpeg's libraries directly: OpenCV's VideoWriter cannot pass
-// x264 its options (CRF, preset), so the quality setting would never reach the encoder.
+// x264 its options (CRF, preset), so the quality setting would never reach the encoder. Where
+// libx264 is missing, FFmpeg's own MPEG-4 Part 2 encoder ("mp4v"). And the check of a written
+// video (its frame count and one decoded frame), through the same libraries: the program does not
+// load OpenCV's videoio (and its 240 shared libraries, 0.2 s of every start) for it.
 #pragma once
 
 #include <filesystem>
@@ -13,13 +16,14 @@ namespace battswarm {
 struct AvEncoderOptions {
   int crf = 23;                       // x264 constant rate factor, 0 (lossless) - 51; 23 is x264's own default
   std::string preset = "veryfast";    // x264 preset: encoding speed against file size at one quality
+  bool mpeg4 = false;                 // FFmpeg's MPEG-4 Part 2 ("mp4v", fixed quantiser) instead of H.264
 };
 
 class AvEncoder {
  public:
   // Opens `file` (MP4, by its name) for width x height BGR frames at fps. Errors are
   // std::runtime_error of one line naming `named` (the file's final name; `file` may be a
-  // temporary one), when libx264 or the file cannot be opened, or later a write fails.
+  // temporary one), when the encoder or the file cannot be opened, or later a write fails.
   AvEncoder(const std::filesystem::path& file, const std::filesystem::path& named, int width, int height, double fps,
             const AvEncoderOptions& opt);
   ~AvEncoder();
@@ -36,5 +40,14 @@ class AvEncoder {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// What a video file holds, as its container says: the video stream's frame count (-1 when the
+// file cannot be opened or has no video stream) and the size of its first frame, decoded
+// (0 x 0 when none decodes). Logs nothing.
+struct VideoProbe {
+  int frames = -1;
+  int width = 0, height = 0;
+};
+VideoProbe probe_video(const std::filesystem::path& file);
 
 }  // namespace battswarm

@@ -14,8 +14,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cairo.h>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "render/av_encoder.h"
 #include "sim/temp_name.h"
@@ -24,11 +25,37 @@ namespace battswarm {
 
 namespace {
 
-// cv::imwrite does not report a short write (a full disk leaves a truncated PNG): encode in
-// memory, write with checks into `fd` (closed here).
+// A BGR image as PNG bytes (8-bit RGB), by Cairo's writer: OpenCV's imgcodecs would load GDAL
+// and 130 more shared libraries into every start of the program for it. false on failure.
+bool encode_png(const cv::Mat& bgr, std::vector<unsigned char>& png) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, bgr.cols, bgr.rows);
+  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface);
+    return false;
+  }
+  cairo_surface_flush(surface);
+  // RGB24 is a native-endian 0xXXRRGGBB word a pixel: bytes B, G, R, X here (little-endian)
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "RGB24's byte order is assumed little-endian");
+  cv::Mat bgrx(bgr.rows, bgr.cols, CV_8UC4, cairo_image_surface_get_data(surface),
+               size_t(cairo_image_surface_get_stride(surface)));
+  cv::cvtColor(bgr, bgrx, cv::COLOR_BGR2BGRA);
+  cairo_surface_mark_dirty(surface);
+  png.clear();
+  const auto append = [](void* to, const unsigned char* data, unsigned int n) {
+    auto* v = static_cast<std::vector<unsigned char>*>(to);
+    v->insert(v->end(), data, data + n);
+    return CAIRO_STATUS_SUCCESS;
+  };
+  const cairo_status_t st = cairo_surface_write_to_png_stream(surface, append, &png);
+  cairo_surface_destroy(surface);
+  return st == CAIRO_STATUS_SUCCESS && !png.empty();
+}
+
+// A still: encoded in memory, then written with checks into `fd` (closed here), so that a short
+// write (a full disk) fails the render instead of leaving a truncated PNG.
 void write_png(int fd, const std::filesystem::path& named, const cv::Mat& frame) {
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", frame, png)) {
+  if (!encode_png(frame, png)) {
     ::close(fd);
     throw std::runtime_error(named.string() + ": cannot encode PNG");
   }
@@ -45,25 +72,6 @@ void write_png(int fd, const std::filesystem::path& named, const cv::Mat& frame)
 // (a temporary name is ours only if we made it). -1 with errno on failure.
 int create_new(const std::filesystem::path& file) {
   return ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-}
-
-// Runs f with stderr sent to /dev/null: FFmpeg logs a codec it cannot open or a broken file
-// itself, in several lines, and the one line the caller throws says it better.
-template <class F> void with_quiet_stderr(F f) {
-  std::fflush(stderr);
-  const int saved = ::dup(2), null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-  if (null_fd >= 0) ::dup2(null_fd, 2);
-  try {
-    f();
-  } catch (...) {
-    if (saved >= 0) ::dup2(saved, 2);
-    for (int fd : {saved, null_fd})
-      if (fd >= 0) ::close(fd);
-    throw;
-  }
-  if (saved >= 0) ::dup2(saved, 2);
-  for (int fd : {saved, null_fd})
-    if (fd >= 0) ::close(fd);
 }
 
 // Whether a file can be created in dir, by creating (and removing) one: as root, or on a
@@ -168,37 +176,26 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
     // the temporary name is made ours before any writer opens it (they would write through a symlink)
     if (const int fd = create_new(file); fd >= 0) ::close(fd);
     else throw std::runtime_error(file.string() + ": cannot create the video's temporary file: " + std::strerror(errno));
-    // libx264 through FFmpeg's libraries (CRF and preset reach x264); OpenCV's writer only
-    // where that cannot open
-    try {
-      AvEncoderOptions o;
-      if (out.crf >= 0) o.crf = out.crf;
-      av_ = std::make_unique<AvEncoder>(file, video_file_, cfg.render.width, cfg.render.height, cfg.render.fps, o);
-      fourcc_ = cv::VideoWriter::fourcc('a', 'v', 'c', '1');
-    } catch (const std::runtime_error&) {
-      av_.reset();
-      std::error_code rm;
-      std::filesystem::remove(file, rm);
+    // libx264 through FFmpeg's libraries (CRF and preset reach x264); FFmpeg's own MPEG-4
+    // Part 2 only where that cannot open (what OpenCV's "mp4v" writer was)
+    for (const bool mpeg4 : {false, true}) {
+      try {
+        AvEncoderOptions o;
+        if (out.crf >= 0) o.crf = out.crf;
+        o.mpeg4 = mpeg4;
+        av_ = std::make_unique<AvEncoder>(file, video_file_, cfg.render.width, cfg.render.height, cfg.render.fps, o);
+        h264_ = !mpeg4;
+        break;
+      } catch (const std::runtime_error&) {
+        av_.reset();
+        std::error_code rm;
+        std::filesystem::remove(file, rm);  // what the failed attempt may have left
+      }
     }
-    for (const char* cc : {"avc1", "mp4v"}) {
-      if (av_) break;
-      fourcc_ = cv::VideoWriter::fourcc(cc[0], cc[1], cc[2], cc[3]);
-      bool opened = false;
-      with_quiet_stderr([&] {
-        try {
-          opened = video_.open(file.string(), cv::CAP_FFMPEG, fourcc_, cfg.render.fps, size, true);
-        } catch (const cv::Exception&) {
-          opened = false;  // its text is several lines; ours below names the file
-        }
-      });
-      if (opened) break;
-      std::error_code ec;
-      std::filesystem::remove(file, ec);  // what the failed attempt may have left
-    }
-    if (!av_ && !video_.isOpened())
+    if (!av_)
       throw std::runtime_error(video_file_.string() + ": cannot open a video writer (neither H.264 avc1 nor mp4v, " +
                                std::to_string(cfg.render.width) + "x" + std::to_string(cfg.render.height) + ")");
-    if (fourcc_ != cv::VideoWriter::fourcc('a', 'v', 'c', '1'))
+    if (!h264_)
       std::fprintf(stderr, "render: %s: H.264 (avc1) unavailable, writing MPEG-4 (mp4v) instead\n", video_path().c_str());
     staged_.push_back(video_path());
     for (cv::Mat& m : slots_) m.create(size, CV_8UC3);
@@ -214,8 +211,7 @@ void LiveRenderer::encode_loop() {
     cv::Mat& frame = slots_[head_];
     lock.unlock();
     try {
-      if (av_) av_->write(frame);
-      else video_.write(frame);
+      av_->write(frame);
     } catch (...) {
       lock.lock();
       encode_error_ = std::current_exception();
@@ -324,20 +320,15 @@ void LiveRenderer::finish() {
     }
     av_.reset();
   }
-  if (video_.isOpened()) video_.release();
   if (encode_error_) std::rethrow_exception(std::exchange(encode_error_, nullptr));
 }
 
 void LiveRenderer::verify_video() const {
   const std::filesystem::path file = staged(video_path());
-  int frames = -1;
   // the container's frame count and one decoded frame, not a decode of the whole video
-  with_quiet_stderr([&] {
-    cv::VideoCapture check(file.string(), cv::CAP_FFMPEG);
-    cv::Mat first;
-    if (check.isOpened()) frames = int(check.get(cv::CAP_PROP_FRAME_COUNT));
-    if (frames > 0 && !(check.read(first) && first.cols == cfg_.render.width && first.rows == cfg_.render.height)) frames = -1;
-  });
+  const VideoProbe probe = probe_video(file);
+  int frames = probe.frames;
+  if (frames > 0 && !(probe.width == cfg_.render.width && probe.height == cfg_.render.height)) frames = -1;
   if (frames != frames_)
     throw std::runtime_error(video_path().string() + ": the video is incomplete (" + std::to_string(frames_) +
                              " frames written, " + (frames < 0 ? std::string("unreadable") : std::to_string(frames) + " readable") +

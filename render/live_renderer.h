@@ -15,8 +15,6 @@
 #include <thread>
 #include <vector>
 
-#include <opencv2/videoio.hpp>
-
 #include "render/av_encoder.h"
 #include "render/compose.h"
 #include "render/gl_osmesa.h"
@@ -85,7 +83,6 @@ class LiveRenderer {
   const std::filesystem::path& video_path() const { return video_file_; }
   int frames_written() const { return frames_; }
   int stills_written() const { return stills_; }
-  int fourcc() const { return fourcc_; }  // the codec the video was opened with
 
  private:
   // Where a file with final name `file` is written until commit().
@@ -112,9 +109,8 @@ class LiveRenderer {
   std::filesystem::path stills_dir_;
   std::string stills_prefix_;
   std::unique_ptr<Compositor> compositor_;  // created at the first add() (a run may never need one)
-  std::unique_ptr<AvEncoder> av_;  // H.264 through libavcodec; video_ only where it cannot open
-  cv::VideoWriter video_;
-  int fourcc_ = 0;
+  std::unique_ptr<AvEncoder> av_;  // H.264 through libavcodec; MPEG-4 Part 2 where x264 cannot open
+  bool h264_ = false;
   // H.264 encoding runs on its own thread, overlapping the next frame's rendering; frames pass
   // through kSlots preallocated images (copy, no allocation per frame).
   static constexpr int kSlots = 2;

@@ -1,14 +1,29 @@
 # Tests mirror the source tree: tests/sim, tests/render, tests/analysis, tests/app; the live Slurm
 # test in tests/slurm; benchmarks in tests/bench.
 include(GoogleTest)
-# battswarm_test_dir(NAME LIBS [NEEDS_BINARY]): one gtest executable from this folder's *_test.cpp.
+# battswarm_test_dir(NAME LIBS [NEEDS_BINARY] [VIDEO] [ONLY file...] [EXCEPT file...]): one gtest
+# executable from this folder's *_test.cpp (ONLY: just those; EXCEPT: all but those). VIDEO links
+# OpenCV's videoio and imgcodecs, to decode the videos and read the PNGs a test made: the program
+# does not load them, and every test is a process of its own, so only the executables that decode
+# pay for their 240 shared libraries at each start (docs/render.md).
 function(battswarm_test_dir NAME LIBS)
-  file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  cmake_parse_arguments(T "NEEDS_BINARY;VIDEO" "" "ONLY;EXCEPT" ${ARGN})
+  if(T_ONLY)
+    list(TRANSFORM T_ONLY PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE SOURCES)
+  else()
+    file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+    foreach(_x ${T_EXCEPT})
+      list(REMOVE_ITEM SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${_x})
+    endforeach()
+  endif()
   if(SOURCES)
     add_executable(${NAME} ${SOURCES} ${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.cpp)
     target_link_libraries(${NAME} PRIVATE ${LIBS} GTest::gtest_main)
+    if(T_VIDEO)
+      target_link_libraries(${NAME} PRIVATE ${OpenCV_LIBS})
+    endif()
     target_compile_definitions(${NAME} PRIVATE BATTSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    if("NEEDS_BINARY" IN_LIST ARGN)
+    if(T_NEEDS_BINARY)
       target_compile_definitions(${NAME} PRIVATE BATTSWARM_BINARY="$<TARGET_FILE:battswarm>")
       add_dependencies(${NAME} battswarm)
     endif()

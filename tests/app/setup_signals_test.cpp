@@ -113,10 +113,15 @@ TEST(SetupSignals, ASignalWhileTheConfigLoadsEndsTheRunAsMidRun) {
   for (int i = 0; i < 9999; ++i) frames += "0.00000000000000000000000000000000000000000000000000000000000000000000000000001, ";
   frames += "1]}\n";
   write_file(dir / "big.yaml", "stop: {time_limit_s: 2}\nswarm: {size: 2}\n" + frames);
-  // the CPU time a load takes (CPU, not wall time: other work on the machine does not count)
+  // the CPU time a load takes (CPU, not wall time: other work on the machine does not count),
+  // less the program's own start (the dynamic loader, before main), which comes before any handler
+  write_file(dir / "small.yaml", "stop: {time_limit_s: 2}\nswarm: {size: 2}\n");
   const double cpu0 = children_cpu();
+  const Result small = run_battswarm({"check", "small.yaml"}, dir.path());
+  const double start_cpu = children_cpu() - cpu0;
   const Result checked = run_battswarm({"check", "big.yaml"}, dir.path());
-  const double load_cpu = children_cpu() - cpu0;
+  const double load_cpu = children_cpu() - cpu0 - start_cpu - start_cpu;
+  ASSERT_EQ(small.exit_code, 0) << small.output;
   ASSERT_EQ(checked.exit_code, 0) << checked.output;
   if (load_cpu < 0.2) GTEST_SKIP() << "loading took only " << load_cpu << " s of CPU here: too short to signal into";
   Spawned run({"run", "big.yaml", "-o", "out"}, dir.path(), dir / "big.log");
@@ -124,7 +129,8 @@ TEST(SetupSignals, ASignalWhileTheConfigLoadsEndsTheRunAsMidRun) {
   ASSERT_TRUE(wait_until(run, [&] { return catches(run.pid(), SIGTERM); })) << read_file(dir / "big.log");
   run.signal_group(SIGTERM);
   const double used = cpu_seconds(run.pid());
-  EXPECT_LT(used, load_cpu / 2) << "the handler came only after the config was read";
+  EXPECT_LT(used, start_cpu + load_cpu / 2) << "the handler came only after the config was read (start "
+                                            << start_cpu << " s, load " << load_cpu << " s of CPU)";
   // handled, not the default action: exit 143 with the run's own line once the config is read,
   // and no folder at all
   EXPECT_EQ(run.wait(), 128 + SIGTERM);

@@ -3,5 +3,5 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(SRC ${BENCH_SOURCES})
   get_filename_component(NAME ${SRC} NAME_WE)
   add_executable(${NAME} ${SRC})
-  target_link_libraries(${NAME} PRIVATE battswarm_app benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${NAME} PRIVATE battswarm_app ${OpenCV_LIBS} benchmark::benchmark benchmark::benchmark_main)
 endforeach()
