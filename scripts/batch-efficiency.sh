@@ -2,7 +2,9 @@
 # How well a batch uses its workers: runs a batch (default configs/quick.yaml) at -j 1 and -j 2
 # with each battswarm binary given, the binaries interleaved round by round, and writes one JSON
 # record per batch (wall seconds, the sum of its runs' own seconds from jobs.log, its longest run).
-#   scripts/batch-efficiency.sh [--rounds N] [--batch FILE] [--out FILE.json] [LABEL=]BATTSWARM...
+#   scripts/batch-efficiency.sh [--rounds N] [--batch FILE] [--no-videos] [--out FILE.json] [LABEL=]BATTSWARM...
+# (--no-videos: the batch without its `videos:` list, so that every run is one thread: a video
+# run renders on both cores by itself at -j 1, which no second worker can match.)
 # (LABEL names the binary in the JSON and the table, e.g. before=/tmp/old/battswarm.)
 # Two figures come out, per binary (medians over the rounds):
 #   worker throughput = runs' seconds at -j 1 / runs' seconds at -j 2 (1.0: a worker in a batch
@@ -10,14 +12,15 @@
 #   wall efficiency   = wall at -j 1 / (2 x wall at -j 2) (also bounded by the longest run).
 # Measure on a quiet machine: other work on the cores is counted against the batch.
 set -euo pipefail
-rounds=3 batch= out=
+rounds=3 batch= out= no_videos=0
 bins=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --rounds) rounds=$2; shift 2 ;;
     --batch) batch=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --no-videos) no_videos=1; shift ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     -*) echo "batch-efficiency.sh: unknown option $1" >&2; exit 2 ;;
     *) bins+=("$1"); shift ;;
   esac
@@ -30,6 +33,19 @@ for b in "${bins[@]}"; do [ -x "${b#*=}" ] || { echo "batch-efficiency.sh: ${b#*
 case "$rounds" in ''|*[!0-9]*|0) echo "batch-efficiency.sh: --rounds: a whole number >= 1 (got $rounds)" >&2; exit 2 ;; esac
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+if [ "$no_videos" = 1 ]; then
+  # a copy without `videos:`, its `base:` made absolute (it is read beside the batch file)
+  python3 - "$batch" "$work/$(basename "$batch")" <<'PY'
+import os, sys, yaml
+src, dst = sys.argv[1], sys.argv[2]
+d = yaml.safe_load(open(src))
+d.pop("videos", None)
+if isinstance(d.get("base"), str) and not os.path.isabs(d["base"]):
+    d["base"] = os.path.join(os.path.dirname(os.path.abspath(src)), d["base"])
+yaml.safe_dump(d, open(dst, "w"), sort_keys=False)
+PY
+  batch=$work/$(basename "$batch")
+fi
 records=()
 for ((r = 1; r <= rounds; r++)); do
   for j in 1 2; do
@@ -53,7 +69,7 @@ for ((r = 1; r <= rounds; r++)); do
     done
   done
 done
-json="{\n  \"batch\": \"$(basename "$batch")\",\n  \"date\": \"$(date -u +%Y-%m-%dT%H:%M:%SZ)\",\n  \"cpus\": $(nproc),\n  \"cpu\": \"$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)\",\n  \"records\": [\n    $(IFS=,; echo "${records[*]}" | sed 's/},{/},\n    {/g')\n  ]\n}"
+json="{\n  \"batch\": \"$(basename "$batch")\",\n  \"videos_removed\": $([ "$no_videos" = 1 ] && echo true || echo false),\n  \"date\": \"$(date -u +%Y-%m-%dT%H:%M:%SZ)\",\n  \"cpus\": $(nproc),\n  \"cpu\": \"$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)\",\n  \"records\": [\n    $(IFS=,; echo "${records[*]}" | sed 's/},{/},\n    {/g')\n  ]\n}"
 if [ -n "$out" ]; then printf '%b\n' "$json" > "$out"; fi
 # medians per binary
 printf '%b\n' "$json" | python3 -c '
