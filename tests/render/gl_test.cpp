@@ -12,6 +12,7 @@
 #include "render/demo_scene.h"
 #include "render/gl_osmesa.h"
 #include "render/live_renderer.h"
+#include "render/png.h"
 #include "render/scene.h"
 
 namespace battswarm {
@@ -288,6 +289,22 @@ TEST(Gl, VideoAndStillsFromLiveRenderer) {
       EXPECT_EQ(std::string(line), "h264," + std::to_string(frames_expected) + "\n");
     }
   }
+}
+
+// The stills' PNG (Cairo's writer) read back by an independent decoder (OpenCV's imgcodecs):
+// every pixel and channel as written, in an odd size whose rows Cairo pads
+TEST(Gl, StillPngReadsBackExactlyInItsChannels) {
+  cv::Mat bgr(37, 53, CV_8UC3);
+  cv::randu(bgr, cv::Scalar::all(0), cv::Scalar::all(256));
+  bgr.at<cv::Vec3b>(0, 0) = cv::Vec3b(255, 0, 0);  // pure blue, stored B first
+  std::vector<unsigned char> png;
+  ASSERT_TRUE(encode_png(bgr, png));
+  const cv::Mat back = cv::imdecode(png, cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(back.type(), CV_8UC3);  // RGB, no alpha
+  ASSERT_EQ(back.size(), bgr.size());
+  EXPECT_EQ(cv::norm(back, bgr, cv::NORM_INF), 0.0);
+  EXPECT_EQ(back.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 0, 0));
+  EXPECT_FALSE(encode_png(cv::Mat(4, 4, CV_8UC1), png));  // not a BGR image
 }
 
 TEST(Gl, UnknownCameraFailsBeforeRendering) {
