@@ -161,8 +161,13 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
         break;
       } catch (const std::runtime_error&) {
         av_.reset();
+        // what the failed attempt may have left goes, and the name is made ours again before
+        // the next writer opens it (it would follow a link put there meanwhile)
         std::error_code rm;
-        std::filesystem::remove(file, rm);  // what the failed attempt may have left
+        std::filesystem::remove(file, rm);
+        if (mpeg4) break;
+        if (const int fd = create_new(file); fd >= 0) ::close(fd);
+        else throw std::runtime_error(file.string() + ": cannot create the video's temporary file: " + std::strerror(errno));
       }
     }
     if (!av_)
