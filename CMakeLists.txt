@@ -13,6 +13,7 @@ endif()
 option(BATTSWARM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(BATTSWARM_WERROR "Treat warnings in the project's own code as errors" ON)
 option(BATTSWARM_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(BATTSWARM_DOCGEN "Build docgen and the doc-number tests (label docs)" ON)
 option(BATTSWARM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only, ASan+UBSan)" OFF)
 
 find_package(PkgConfig REQUIRED)
@@ -35,8 +36,13 @@ if(BATTSWARM_WERROR)
 endif()
 if(BATTSWARM_SANITIZE)
   # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++ (std::regex, std::function) under ASan
-  target_compile_options(battswarm_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                         -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+  # The product code (the libraries and the program) under ASan+UBSan; the test executables' own
+  # code (their set-up and checks, target property BATTSWARM_TEST_CODE) under ASan only: UBSan's
+  # null and alignment checks at every pointer and reference doubled its compile time, and that
+  # compile was half of CI's sanitizer stage (docs/testing.md)
+  set(_battswarm_ubsan $<NOT:$<BOOL:$<TARGET_PROPERTY:BATTSWARM_TEST_CODE>>>)
+  target_compile_options(battswarm_flags INTERFACE -fsanitize=address $<${_battswarm_ubsan}:-fsanitize=undefined>
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(battswarm_flags INTERFACE -fsanitize=address,undefined)
 endif()
 target_include_directories(battswarm_flags INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
@@ -76,7 +82,9 @@ add_subdirectory(render)
 add_subdirectory(analysis)
 add_subdirectory(viewer)
 add_subdirectory(app)
-add_subdirectory(tools)
+if(BATTSWARM_DOCGEN)
+  add_subdirectory(tools)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -10,6 +10,7 @@ endforeach()
 
 add_executable(plugin_tests plugin_test.cpp ${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.cpp)
 target_link_libraries(plugin_tests PRIVATE battswarm_app GTest::gtest_main)
+set_target_properties(plugin_tests PROPERTIES BATTSWARM_TEST_CODE ON)
 target_compile_definitions(plugin_tests PRIVATE BATTSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            BATTSWARM_BINARY="$<TARGET_FILE:battswarm>"
                            TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:test_faulty_policy>")
