@@ -1,6 +1,7 @@
 // BGR frames -> swscale (yuv420p) -> libx264 (or FFmpeg's mpeg4) -> MP4 muxer; and a written
 // MP4's frame count and first frame, read back.
 #include "render/av_encoder.h"
+#include "render/media_module.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -23,9 +24,8 @@ std::string av_text(int err) {
   return buf;
 }
 
-}  // namespace
-
-struct AvEncoder::Impl {
+// The encoder behind AvEncoder (render/av_encoder.h documents the calls).
+struct AvDevice final : EncoderDevice {
   std::string name;
   int w = 0, h = 0;
   AVFormatContext* fmt = nullptr;
@@ -55,7 +55,9 @@ struct AvEncoder::Impl {
       if (err < 0) fail("cannot write the video (disk full?)", err);
     }
   }
-  ~Impl() {
+  void write(const cv::Mat& bgr) override;
+  void close() override;
+  ~AvDevice() override {
     if (sws) sws_freeContext(sws);
     av_frame_free(&frame);
     av_packet_free(&pkt);
@@ -67,10 +69,9 @@ struct AvEncoder::Impl {
   }
 };
 
-AvEncoder::AvEncoder(const std::filesystem::path& file, const std::filesystem::path& named, int width, int height,
-                     double fps, const AvEncoderOptions& opt)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
+// Opens the device's file; a throw leaves `m` to free what was opened.
+void open(AvDevice& m, const std::filesystem::path& file, const std::filesystem::path& named, int width, int height,
+          double fps, const AvEncoderOptions& opt) {
   m.name = named.string();
   const std::string path = file.string();
   m.w = width;
@@ -124,10 +125,17 @@ AvEncoder::AvEncoder(const std::filesystem::path& file, const std::filesystem::p
   if (!m.sws) m.fail("cannot set up the colour conversion", 0);
 }
 
-AvEncoder::~AvEncoder() = default;
+}  // namespace
 
-void AvEncoder::write(const cv::Mat& bgr) {
-  Impl& m = *impl_;
+EncoderDevice* av_make_encoder(const std::filesystem::path& file, const std::filesystem::path& named, int width,
+                               int height, double fps, const AvEncoderOptions& opt) {
+  auto dev = std::make_unique<AvDevice>();
+  open(*dev, file, named, width, height, fps, opt);
+  return dev.release();
+}
+
+void AvDevice::write(const cv::Mat& bgr) {
+  AvDevice& m = *this;
   if (bgr.cols != m.w || bgr.rows != m.h || bgr.type() != CV_8UC3)
     m.fail("a frame of another size (" + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) + ")", 0);
   int err = av_frame_make_writable(m.frame);
@@ -139,8 +147,8 @@ void AvEncoder::write(const cv::Mat& bgr) {
   m.encode(m.frame);
 }
 
-void AvEncoder::close() {
-  Impl& m = *impl_;
+void AvDevice::close() {
+  AvDevice& m = *this;
   if (m.closed) return;
   m.closed = true;
   m.encode(nullptr);
@@ -152,7 +160,7 @@ void AvEncoder::close() {
   }
 }
 
-VideoProbe probe_video(const std::filesystem::path& file) {
+VideoProbe av_probe_video(const std::filesystem::path& file) {
   VideoProbe out;
   av_log_set_level(AV_LOG_QUIET);
   AVFormatContext* fmt = nullptr;

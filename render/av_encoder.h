@@ -2,7 +2,9 @@
 // x264 its options (CRF, preset), so the quality setting would never reach the encoder. Where
 // libx264 is missing, FFmpeg's own MPEG-4 Part 2 encoder ("mp4v"). And the check of a written
 // video (its frame count and one decoded frame), through the same libraries: the program does not
-// load OpenCV's videoio (and its 240 shared libraries, 0.2 s of every start) for it.
+// load OpenCV's videoio (and its 240 shared libraries, 0.2 s of every start) for it. AvEncoder and
+// probe_video are handles: FFmpeg's libraries are loaded with the media module, on the first use
+// (render/media_module.h).
 #pragma once
 
 #include <filesystem>
@@ -12,6 +14,8 @@
 #include <opencv2/core.hpp>
 
 namespace battswarm {
+
+class EncoderDevice;
 
 struct AvEncoderOptions {
   int crf = 23;                       // x264 constant rate factor, 0 (lossless) - 51; 23 is x264's own default
@@ -37,8 +41,7 @@ class AvEncoder {
   void close();
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<EncoderDevice> dev_;  // the encoder, in the media module (render/media_module.h)
 };
 
 // What a video file holds, as its container says: the video stream's frame count (-1 when the

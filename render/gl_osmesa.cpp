@@ -1,6 +1,7 @@
 // OSMesa GL backend: fixed-function lighting, unit shapes in display lists, multisample FBO.
 #define GL_GLEXT_PROTOTYPES 1
 #include "render/gl_osmesa.h"
+#include "render/media_module.h"
 
 #include <malloc.h>
 
@@ -205,7 +206,69 @@ struct Batch {
 
 }  // namespace
 
-struct GlRenderer::Batches {
+// The renderer behind GlRenderer (render/gl_osmesa.h documents the calls).
+class OsmesaRenderer final : public GlDevice {
+ public:
+  OsmesaRenderer(int width, int height, int msaa, Antialias aa);
+  ~OsmesaRenderer() override;
+  OsmesaRenderer(const OsmesaRenderer&) = delete;
+  OsmesaRenderer& operator=(const OsmesaRenderer&) = delete;
+
+  void render(const Scene& scene, cv::Mat& out) override;
+  void set_cache_static(bool on) override { cache_static_ = on; }
+  bool last_frame_cached() const override { return last_cached_; }
+  void set_draw_hidden_faces(bool on) override { draw_hidden_ = on; }
+  int samples() const override { return samples_; }
+  double supersample() const override { return supersample_; }
+  const std::string& gl_renderer() const override { return gl_renderer_; }
+
+ private:
+  enum class Part : uint8_t { All, Static, Dynamic };
+  struct StaticKey {
+    Eigen::Matrix4d view, projection;
+    Eigen::Vector3f background;
+    std::vector<Light> lights;
+    std::vector<Primitive> prims;
+    bool operator==(const StaticKey& o) const;
+  };
+  struct Cached {
+    StaticKey key;
+    cv::Mat bgr;  // the static part alone, final size, BGR, top row first
+  };
+  void make_current();
+  void draw(const Scene& scene, Part part);
+  void read_back();
+  // Widens spans_ by the primitive's box on screen; false when part of it is behind the eye.
+  bool cover(const Eigen::Matrix4d& pv, const Primitive& p);
+  const Cached* cached_for(const Scene& scene);
+  // raw_ (as read back) -> out: downsampled, laid over bg when given, BGR, top row first
+  void resolve_into(const cv::Mat* bg, cv::Mat& out);
+
+  bool cache_static_ = true, last_cached_ = false, draw_hidden_ = false;
+  // Over a cached frame: per band of kBand output rows, the columns [first, second) the moving
+  // part can touch; only these are read back and resolved (empty when first >= second).
+  static constexpr int kBand = 16;
+  std::vector<std::pair<int, int>> spans_;
+  bool banded_ = false;  // spans_ hold for the last draw (else: the whole frame)
+  StaticKey key_;                  // this frame's, filled in place
+  std::vector<StaticKey> seen_;    // static parts seen once, not yet cached (newest last)
+  std::vector<Cached> cached_;     // up to 4, one per panel of a comparison
+
+  int width_, height_;
+  int samples_ = 0;
+  double supersample_ = 1.0;
+  int ss_w_, ss_h_;  // px, the drawn (supersampled) frame
+  void* ctx_ = nullptr;  // OSMesaContext
+  std::vector<unsigned char> osmesa_buffer_;
+  unsigned draw_fbo_ = 0, resolve_fbo_ = 0;
+  unsigned rb_[3] = {0, 0, 0};  // colour, depth, resolve colour
+  struct Batches;
+  std::unique_ptr<Batches> batches_;  // per-frame vertex arrays, reused (no per-frame allocation)
+  std::string gl_renderer_;
+  cv::Mat raw_, small_;  // read-back RGBA (bottom-up, supersampled), downsampled (msaa 2)
+};
+
+struct OsmesaRenderer::Batches {
   Mesh box[32];  // by the Face bits left out; built when first wanted
   Mesh cylinder[kLods], open_cylinder[kLods], disc[kLods], soft_disc[kLods], sphere[kLods];
   Batch lit, unlit, translucent, depth;  // depth: static occluders under a cached frame
@@ -253,7 +316,7 @@ int pick_lod(double radius_px) {
 }
 }  // namespace
 
-GlRenderer::GlRenderer(int width, int height, int msaa, Antialias aa)
+OsmesaRenderer::OsmesaRenderer(int width, int height, int msaa, Antialias aa)
     : width_(width), height_(height), ss_w_(width), ss_h_(height) {
   if (width < 1 || height < 1) throw std::runtime_error("renderer: bad frame size");
   // llvmpipe and the compositor free and reallocate megabytes every frame; glibc's default hands
@@ -337,10 +400,9 @@ GlRenderer::GlRenderer(int width, int height, int msaa, Antialias aa)
   }
   batches_ = std::make_unique<Batches>();
   raw_.create(ss_h_, ss_w_, CV_8UC4);
-  frame_.create(height, width, CV_8UC3);
 }
 
-GlRenderer::~GlRenderer() {
+OsmesaRenderer::~OsmesaRenderer() {
   if (!ctx_) return;
   make_current();
   batches_->lit.release();
@@ -354,7 +416,7 @@ GlRenderer::~GlRenderer() {
   OSMesaDestroyContext(static_cast<OSMesaContext>(ctx_));
 }
 
-void GlRenderer::make_current() {
+void OsmesaRenderer::make_current() {
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), osmesa_buffer_.data(), GL_UNSIGNED_BYTE,
                          16, 16))
     throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
@@ -462,7 +524,7 @@ void resolve(const cv::Mat& src, int f, const cv::Mat* bg, cv::Mat& out,
 
 }  // namespace
 
-bool GlRenderer::StaticKey::operator==(const StaticKey& o) const {
+bool OsmesaRenderer::StaticKey::operator==(const StaticKey& o) const {
   if (view != o.view || projection != o.projection || background != o.background) return false;
   if (lights.size() != o.lights.size() || prims.size() != o.prims.size()) return false;
   for (size_t i = 0; i < lights.size(); ++i)
@@ -474,7 +536,7 @@ bool GlRenderer::StaticKey::operator==(const StaticKey& o) const {
   return true;
 }
 
-void GlRenderer::draw(const Scene& scene, Part part) {
+void OsmesaRenderer::draw(const Scene& scene, Part part) {
   const int w = ss_w_, h = ss_h_;
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, 0, w, h);
@@ -566,7 +628,7 @@ void GlRenderer::draw(const Scene& scene, Part part) {
   glDisable(GL_BLEND);
 }
 
-bool GlRenderer::cover(const Eigen::Matrix4d& pv, const Primitive& p) {
+bool OsmesaRenderer::cover(const Eigen::Matrix4d& pv, const Primitive& p) {
   // the primitive's world box (centre +- its bounding radius), its 8 corners projected: under a
   // perspective their screen box holds everything drawn inside, when all are in front
   const double r = p.shape == Shape::Box ? 0.5 * p.size.norm()
@@ -590,7 +652,7 @@ bool GlRenderer::cover(const Eigen::Matrix4d& pv, const Primitive& p) {
   return true;
 }
 
-void GlRenderer::read_back() {
+void OsmesaRenderer::read_back() {
   const int w = ss_w_, h = ss_h_;
   if (samples_ > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
@@ -618,7 +680,7 @@ void GlRenderer::read_back() {
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
 }
 
-void GlRenderer::resolve_into(const cv::Mat* bg, cv::Mat& out) {
+void OsmesaRenderer::resolve_into(const cv::Mat* bg, cv::Mat& out) {
   const int f = ss_w_ / width_;
   if (ss_w_ == f * width_ && ss_h_ == f * height_) {
     resolve(raw_, f, bg, out, bg && banded_ ? &spans_ : nullptr, kBand);
@@ -630,7 +692,7 @@ void GlRenderer::resolve_into(const cv::Mat* bg, cv::Mat& out) {
   resolve(small_, 1, bg, out);
 }
 
-const GlRenderer::Cached* GlRenderer::cached_for(const Scene& scene) {
+const OsmesaRenderer::Cached* OsmesaRenderer::cached_for(const Scene& scene) {
   // this frame's static part, into key_ (capacity kept: no allocation per frame)
   key_.view = scene.camera.view;
   key_.projection = scene.camera.projection;
@@ -662,12 +724,7 @@ const GlRenderer::Cached* GlRenderer::cached_for(const Scene& scene) {
   return &c;
 }
 
-const cv::Mat& GlRenderer::render(const Scene& scene) {
-  render(scene, frame_);
-  return frame_;
-}
-
-void GlRenderer::render(const Scene& scene, cv::Mat& out) {
+void OsmesaRenderer::render(const Scene& scene, cv::Mat& out) {
   if (out.rows != height_ || out.cols != width_ || out.type() != CV_8UC3) out.create(height_, width_, CV_8UC3);
   make_current();
   const Cached* bg = cache_static_ ? cached_for(scene) : nullptr;
@@ -676,7 +733,10 @@ void GlRenderer::render(const Scene& scene, cv::Mat& out) {
   read_back();
   // downsample, lay over the static image, swap to BGR and flip, in one pass
   resolve_into(bg ? &bg->bgr : nullptr, out);
-  draw_overlay(out, scene.overlay, scene.legend);
+}
+
+GlDevice* osmesa_make_renderer(int width, int height, int msaa, Antialias aa) {
+  return new OsmesaRenderer(width, height, msaa, aa);
 }
 
 }  // namespace battswarm

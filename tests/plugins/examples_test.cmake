@@ -25,6 +25,13 @@ run(${CMAKE_COMMAND} -S ${SOURCE}/examples/plugins -B ${WORK}/build-installed -G
     -DBATTSWARM_INCLUDE_DIR=${WORK}/prefix/include)
 run(${CMAKE_COMMAND} --build ${WORK}/build-installed)
 
+# the installed program draws with the installed media module (PREFIX/lib/battswarm)
+run(${CMAKE_COMMAND} -E env LD_DEBUG=libs ${BINARY} run ${SOURCE}/configs/paper.yaml swarm.size=4 stop.time_limit_s=2
+    render.video=true -o ${WORK}/video -q)
+if(NOT last_output MATCHES "init: ${WORK}/prefix/lib/battswarm/libbattswarm_media.so" OR NOT EXISTS ${WORK}/video/video.mp4)
+  message(FATAL_ERROR "the installed battswarm did not render with ${WORK}/prefix/lib/battswarm/libbattswarm_media.so")
+endif()
+
 # 3. a small batch: baseline, fixed_threshold (as baseline's thresholds) and the bandit
 file(WRITE ${WORK}/plugins.yaml "name: plugins
 run:
