@@ -123,7 +123,8 @@ TEST(SetupSignals, ASignalWhileTheConfigLoadsEndsTheRunAsMidRun) {
   const double load_cpu = children_cpu() - cpu0 - start_cpu - start_cpu;
   ASSERT_EQ(small.exit_code, 0) << small.output;
   ASSERT_EQ(checked.exit_code, 0) << checked.output;
-  if (load_cpu < 0.2) GTEST_SKIP() << "loading took only " << load_cpu << " s of CPU here: too short to signal into";
+  // 0.2 s here (10000 items, the most a list takes); the signal comes within 5 ms of the handler
+  if (load_cpu < 0.1) GTEST_SKIP() << "loading took only " << load_cpu << " s of CPU here: too short to signal into";
   Spawned run({"run", "big.yaml", "-o", "out"}, dir.path(), dir / "big.log");
   // the moment the run has its handler, the signal comes: the config is still being read
   ASSERT_TRUE(wait_until(run, [&] { return catches(run.pid(), SIGTERM); })) << read_file(dir / "big.log");
