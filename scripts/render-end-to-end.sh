@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `battswarm render RUN` end to end against its like-for-like benchmark (render_bench's
-# BM_RenderOne: one panel through the compositor, trails, the followed robot, the strip, H.264),
+# BM_RenderOne: one panel through the compositor, trails, the followed robot, the strip, H.264, of
+# the same recording, made in memory by the benchmark),
 # interleaved round by round, as issue 20's "at least 90 % of the benchmark's rate" asks.
 #   scripts/render-end-to-end.sh [--rounds N] [--out FILE.json] [BUILD_DIR]
 # The recording: 256 Null-informed robots, planar, seed 0, 240 s (481 frames at the default

@@ -4,4 +4,6 @@ foreach(SRC ${BENCH_SOURCES})
   get_filename_component(NAME ${SRC} NAME_WE)
   add_executable(${NAME} ${SRC})
   target_link_libraries(${NAME} PRIVATE battswarm_app ${OpenCV_LIBS} benchmark::benchmark benchmark::benchmark_main)
+  # render_bench records its runs from configs/paper.yaml
+  target_compile_definitions(${NAME} PRIVATE BATTSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

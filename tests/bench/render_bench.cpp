@@ -2,17 +2,22 @@
 // 1280x720 and 1920x1080 with 16 and 256 robots. Targets (issue 20), 256 robots with H.264 on
 // 2 cores: 60 frames/s at 720p and 30 at 1080p for one run (about 33 and 66 ms of CPU a frame),
 // 30 at 720p for a two-run comparison with its strip.
+#include <stdlib.h>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/videoio.hpp>
 
+#include "app/run_simulation.h"
 #include "render/av_encoder.h"
 #include "render/chart_strip.h"
 #include "render/compose.h"
@@ -20,6 +25,8 @@
 #include "render/gl_osmesa.h"
 #include "render/live_renderer.h"
 #include "render/scene.h"
+#include "sim/config_yaml.h"
+#include "sim/trajectory.h"
 
 namespace battswarm {
 namespace {
@@ -126,37 +133,75 @@ void BM_EncodeOnly(benchmark::State& state) {
   std::filesystem::remove(out);
 }
 
+// A recorded run, made once per process and kept in memory: what `battswarm render RUN`
+// replays. configs/paper.yaml, planar, seed 0, 240 s, a trajectory sample every 0.5 s (481),
+// the strip's curves read back from its folder as `render` reads them.
+struct Recording {
+  RunConfig cfg;
+  std::vector<Snapshot> samples;
+  RunSeries series;
+};
+
+const Recording& recording(const std::string& method, int robots) {
+  static std::map<std::pair<std::string, int>, Recording> made;
+  auto [it, fresh] = made.try_emplace({method, robots});
+  if (!fresh) return it->second;
+  Recording& rec = it->second;
+  rec.cfg = load_run_config(BATTSWARM_SOURCE_DIR "/configs/paper.yaml",
+                            {"method=" + method, "swarm.size=" + std::to_string(robots), "seed=0",
+                             "stop.time_limit_s=240", "output.trajectory=true"});
+  const char* base = std::getenv("BATTSWARM_BENCH_DIR");
+  std::string tmpl = (std::filesystem::path(base ? base : std::filesystem::temp_directory_path().c_str()) /
+                      "render_bench_rec.XXXXXX").string();
+  if (!::mkdtemp(tmpl.data())) throw std::runtime_error(tmpl + ": cannot create a folder");
+  const std::filesystem::path dir = std::filesystem::path(tmpl) / "run";
+  run_simulation(rec.cfg, dir, RunOptions{});
+  rec.samples = read_trajectory(dir / "trajectory.bin");
+  rec.series = read_run_series(dir, rec.cfg, rec.cfg.render.follow_robot, 0, rec.samples.back().time_s);
+  std::filesystem::remove_all(tmpl);
+  return rec;
+}
+
+// Sample k of a recording played forwards, then backwards, then forwards again, so that every
+// frame moves as much as a real one (no jump back to the start) and the clock keeps going.
+Snapshot recorded_frame(const Recording& rec, int64_t k, double stride_s) {
+  const int64_t n = int64_t(rec.samples.size()), period = 2 * (n - 1);
+  int64_t i = k % period;
+  if (i >= n) i = period - i;
+  Snapshot s = rec.samples[size_t(i)];
+  s.time_s = double(k) * stride_s;
+  return s;
+}
+
 // `panels` runs composed and encoded (Compositor + LiveRenderer::add_frame), as `render` does:
-// each panel of `robots` with trails and the followed robot, the chart strip over 1000 s of curves.
+// each panel a recorded run of `robots` (baseline, then Null-informed) with its trails, its
+// followed robot and its curves in the chart strip, replayed at the recordings' 0.5 s stride.
 void compose_encode(benchmark::State& state, int n_panels) {
-  RunConfig cfg = bench_config(state);
-  cfg.render.video = true;
-  std::vector<Snapshot> snaps(size_t(n_panels), demo_snapshot(cfg, int(state.range(2))));
-  std::vector<RunSeries> series(static_cast<size_t>(n_panels));
+  const RunConfig size = bench_config(state);
+  const char* methods[] = {"baseline", "null"};
+  // one run: the Null-informed run `scripts/render-end-to-end.sh` renders
+  std::vector<const Recording*> recs;
+  for (int i = 0; i < n_panels; ++i) recs.push_back(&recording(methods[n_panels == 1 ? 1 : i], int(state.range(2))));
+  const RunConfig& cfg0 = recs[0]->cfg;
+  const double stride = cfg0.render.stride_s, end_s = recs[0]->samples.back().time_s;
+  std::vector<RunSeries> series;
   std::vector<PanelSpec> panels(static_cast<size_t>(n_panels));
   for (int i = 0; i < n_panels; ++i) {
-    RunSeries& s = series[size_t(i)];
-    s.label = panels[size_t(i)].label = i ? "null, 256 robots, seed 0" : "baseline, 256 robots, seed 0";
-    s.color = panels[size_t(i)].color = panel_color(i);
+    PanelSpec& p = panels[size_t(i)];
+    p.cfg = recs[size_t(i)]->cfg;
+    p.cfg.render.width = size.render.width;
+    p.cfg.render.height = size.render.height;
+    p.cfg.render.msaa = size.render.msaa;
+    p.label = panel_label(p.cfg);
+    p.color = panel_color(i);
+    RunSeries s = recs[size_t(i)]->series;
+    s.label = p.label;
+    s.color = p.color;
     s.dash = i;
-    s.swarm = int(state.range(2));
-    s.end_s = 1000;
-    for (int k = 0; k <= 2000; ++k) {
-      const double t = 0.5 * k;
-      s.t.push_back(t);
-      s.r.push_back(t / 1000.0);
-      std::array<int, kNumStates> n{};
-      n[0] = s.swarm / 2 + (k % 7);
-      n[2] = s.swarm / 4;
-      n[3] = s.swarm - n[0] - n[2];
-      s.states.push_back(n);
-      s.battery.push_back(0.5 + 0.4 * std::sin(t / 50));
-      s.eu.push_back(0.8);
-      s.energy_t.push_back(t);
-      s.energy.push_back(s.swarm * (1 + t / 500));
-    }
-    panels[size_t(i)].cfg = cfg;
+    series.push_back(std::move(s));
   }
+  RunConfig cfg = panels[0].cfg;
+  cfg.render.video = true;
   ComposeOptions opt;
   opt.width = cfg.render.width;
   opt.height = cfg.render.height;
@@ -164,7 +209,7 @@ void compose_encode(benchmark::State& state, int n_panels) {
   opt.trail_s = 5;
   opt.highlight = true;
   const Layout lay = make_layout(n_panels, opt.width, opt.height, true, true);
-  Compositor comp(panels, opt, std::make_unique<ChartStrip>(series, 0, 1000, lay.strip.width, lay.strip.height));
+  Compositor comp(panels, opt, std::make_unique<ChartStrip>(series, 0, end_s, lay.strip.width, lay.strip.height));
   const char* dir = std::getenv("BATTSWARM_BENCH_DIR");
   const std::filesystem::path out = std::filesystem::path(dir ? dir : ".") / "render_bench_out";
   int frame = 0;
@@ -173,13 +218,14 @@ void compose_encode(benchmark::State& state, int n_panels) {
     LiveRenderer live(cfg, out, VideoOutput{out / "cmp.mp4", true, -1, {}, {}});
     // pipelined as `render` does: frame k drawn while frame k-1 is finished and encoded
     double pushed_t = 0;
+    std::vector<Snapshot> snaps(static_cast<size_t>(n_panels));
     std::vector<const Snapshot*> shown;
     for (const Snapshot& s : snaps) shown.push_back(&s);
     const std::vector<bool> ended(size_t(n_panels), false);
     for (auto _ : state) {
-      for (int i = 0; i < n_panels; ++i) step(snaps[size_t(i)], frame + i);
+      for (int i = 0; i < n_panels; ++i) snaps[size_t(i)] = recorded_frame(*recs[size_t(i)], frame, stride);
       ++frame;
-      if (const cv::Mat* done = comp.push(std::fmod(snaps[0].time_s, 1000.0), shown, ended))
+      if (const cv::Mat* done = comp.push(std::fmod(snaps[0].time_s, end_s), shown, ended))
         live.add_frame(*done, pushed_t);
       pushed_t = snaps[0].time_s;
     }
@@ -191,10 +237,13 @@ void compose_encode(benchmark::State& state, int n_panels) {
   std::filesystem::remove_all(out);
 }
 
-// A two-run comparison with its chart strip, as `render A B -o`.
+// A two-run comparison with its chart strip, as `render A B -o`: baseline and Null-informed runs.
 void BM_RenderCompare(benchmark::State& state) { compose_encode(state, 2); }
 // One run as `battswarm render RUN` draws it (trails, the followed robot, its header and the
-// strip): the end-to-end render's like-for-like benchmark, where BM_RenderEncode is `run`'s video.
+// strip), of the recording scripts/render-end-to-end.sh renders (256 Null-informed robots, 240 s):
+// the end-to-end render's like-for-like benchmark, where BM_RenderEncode is `run`'s video. Until
+// 2026-12-18 its robots only jittered in place (demo_snapshot), which x264 and the trails found
+// cheaper than a real run's moving robots (docs/render.md).
 void BM_RenderOne(benchmark::State& state) { compose_encode(state, 1); }
 
 // msaa 4 (the default) for every size; 2 and 1 at 256 robots to show what anti-aliasing costs.

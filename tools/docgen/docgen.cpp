@@ -949,8 +949,8 @@ std::string render_table(const fs::path& file, const std::string& name) {
     const std::string kind = bench.substr(0, bench.find('/'));
     std::string label = kind == "BM_RenderFrame" ? "render only"
                         : kind == "BM_RenderEncode" ? "render + H.264"
-                        : kind == "BM_RenderOne" ? "1 run as `render` draws it (compositor, trails, strip) + H.264"
-                        : kind == "BM_RenderCompare" ? "2-run comparison + strip + H.264"
+                        : kind == "BM_RenderOne" ? "1 recorded run as `render` draws it (compositor, trails, strip) + H.264"
+                        : kind == "BM_RenderCompare" ? "2 recorded runs compared + strip + H.264"
                         : kind == "BM_EncodeOnly" ? std::string("H.264 only, ") + (args["libav"] == "1" ? "libavcodec" : "OpenCV writer")
                                                   : kind;
     if (!args.count("h") || !args.count("robots")) throw GenError(name + ": benchmark " + bench + " has no h: or robots: argument");
