@@ -12,9 +12,7 @@ BUILD_DIR=build-asan scripts/build.sh -DBATTSWARM_SANITIZE=ON -DBATTSWARM_BENCHM
   -DCMAKE_CXX_FLAGS_RELEASE=-O1 "$@"
 cd build-asan
 # -LE: the live Slurm test has its own step (scripts/test-slurm.sh); the doc-number checks (label
-# docs) read only committed files with docgen and take minutes here, so the normal stage runs them
-# left out here, run by scripts/test.sh: the live Slurm test, the doc-number checks, and three sweeps
-# of every verb's usage and error text (hundreds of process starts, a minute under the sanitizers;
-# the bad-input corpus runs those error paths here too)
-ctest --output-on-failure -j "$(nproc)" --timeout 1800 -LE 'slurm|docs' \
-  -E '^(Completion\.BashCompletesVerbsFlagsKeysAndNames|Folders\.EveryErrorMessageHasOneForm|Folders\.EveryVerbListsItsExitCodesAndReturnsThem)$'
+# docs) read only committed files with docgen and take minutes here, so the normal stage runs them.
+# The three sweeps of every verb's usage and error text (hundreds of process starts) run here too:
+# since the program loads OSMesa and FFmpeg only to draw, they take about 30 s here, not minutes.
+ctest --output-on-failure -j "$(nproc)" --timeout 1800 -LE 'slurm|docs'
