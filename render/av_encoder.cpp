@@ -10,7 +10,6 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/error.h>
-#include <libavutil/log.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
@@ -76,7 +75,6 @@ void open(AvDevice& m, const std::filesystem::path& file, const std::filesystem:
   const std::string path = file.string();
   m.w = width;
   m.h = height;
-  av_log_set_level(AV_LOG_QUIET);  // each failure is one line of ours
   const AVCodec* codec = opt.mpeg4 ? avcodec_find_encoder(AV_CODEC_ID_MPEG4) : avcodec_find_encoder_by_name("libx264");
   if (!codec) m.fail(opt.mpeg4 ? "MPEG-4 is not available in this FFmpeg" : "libx264 is not available in this FFmpeg", 0);
   int err = avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", path.c_str());
@@ -162,7 +160,6 @@ void AvDevice::close() {
 
 VideoProbe av_probe_video(const std::filesystem::path& file) {
   VideoProbe out;
-  av_log_set_level(AV_LOG_QUIET);
   AVFormatContext* fmt = nullptr;
   if (avformat_open_input(&fmt, file.c_str(), nullptr, nullptr) < 0) return out;
   AVCodecContext* dec = nullptr;

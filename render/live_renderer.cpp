@@ -17,6 +17,7 @@
 #include <opencv2/core/utils/logger.hpp>
 
 #include "render/av_encoder.h"
+#include "render/media_module.h"
 #include "render/png.h"
 #include "sim/temp_name.h"
 
@@ -116,6 +117,9 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
       stills_prefix_(out.stills_prefix),
       stills_at_(still_times(cfg)) {
   parse_camera(cfg.render.camera);  // throws on an unknown camera before any work is done
+  // so does a media module that cannot be loaded (its own line, not "no video writer" below,
+  // and not at a run's first still)
+  media_module();
   // OpenCV's own warnings (a codec it falls back from, a file it cannot open) come as extra
   // lines; the errors thrown here name the file
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
@@ -151,6 +155,7 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
     else throw std::runtime_error(file.string() + ": cannot create the video's temporary file: " + std::strerror(errno));
     // libx264 through FFmpeg's libraries (CRF and preset reach x264); FFmpeg's own MPEG-4
     // Part 2 only where that cannot open (what OpenCV's "mp4v" writer was)
+    std::string why;  // the last writer's failure
     for (const bool mpeg4 : {false, true}) {
       try {
         AvEncoderOptions o;
@@ -159,7 +164,8 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
         av_ = std::make_unique<AvEncoder>(file, video_file_, cfg.render.width, cfg.render.height, cfg.render.fps, o);
         h264_ = !mpeg4;
         break;
-      } catch (const std::runtime_error&) {
+      } catch (const std::runtime_error& e) {
+        why = e.what();
         av_.reset();
         // what the failed attempt may have left goes, and the name is made ours again before
         // the next writer opens it (it would follow a link put there meanwhile)
@@ -172,7 +178,8 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
     }
     if (!av_)
       throw std::runtime_error(video_file_.string() + ": cannot open a video writer (neither H.264 avc1 nor mp4v, " +
-                               std::to_string(cfg.render.width) + "x" + std::to_string(cfg.render.height) + ")");
+                               std::to_string(cfg.render.width) + "x" + std::to_string(cfg.render.height) +
+                               "; the last: " + why + ")");
     if (!h264_)
       std::fprintf(stderr, "render: %s: H.264 (avc1) unavailable, writing MPEG-4 (mp4v) instead\n", video_path().c_str());
     staged_.push_back(video_path());

@@ -27,16 +27,16 @@ const MediaModule& load_media_module(const fs::path& file) {
   void* lib = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!lib) {
     const char* why = ::dlerror();
-    throw std::runtime_error("render: cannot load the media module " + file.string() + " (" +
+    throw std::runtime_error("cannot load the media module " + file.string() + " (" +
                              (why ? why : "unknown error") + ")");
   }
   // never closed: its code stays for the process's life (and for sanitizer reports)
   using Entry = const MediaModule* (*)();
   const auto entry = reinterpret_cast<Entry>(::dlsym(lib, "battswarm_media_module"));
   const MediaModule* m = entry ? entry() : nullptr;
-  if (!m || !m->build_id) throw std::runtime_error("render: " + file.string() + ": not a battswarm media module");
+  if (!m || !m->build_id) throw std::runtime_error(file.string() + ": not a battswarm media module");
   if (std::strcmp(m->build_id, BATTSWARM_MEDIA_BUILD_ID) != 0)
-    throw std::runtime_error("render: " + file.string() + ": from another build of battswarm (build " + m->build_id +
+    throw std::runtime_error(file.string() + ": from another build of battswarm (build " + m->build_id +
                              ", this program's " + BATTSWARM_MEDIA_BUILD_ID + "); build or install both again");
   return *m;
 }
