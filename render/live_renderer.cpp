@@ -120,8 +120,7 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
   // so does a media module that cannot be loaded (its own line, not "no video writer" below,
   // and not at a run's first still)
   media_module();
-  // OpenCV's own warnings (a codec it falls back from, a file it cannot open) come as extra
-  // lines; the errors thrown here name the file
+  // OpenCV's own warnings would come as extra lines; the errors thrown here name the file
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   // every output is checked before anything is created: without replace_ none may exist yet
   std::vector<std::filesystem::path> stills;

@@ -12,6 +12,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <utility>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -144,22 +146,24 @@ struct Recording {
 
 const Recording& recording(const std::string& method, int robots) {
   static std::map<std::pair<std::string, int>, Recording> made;
-  auto [it, fresh] = made.try_emplace({method, robots});
-  if (!fresh) return it->second;
-  Recording& rec = it->second;
+  if (const auto it = made.find({method, robots}); it != made.end()) return it->second;
+  Recording rec;  // kept only once whole
   rec.cfg = load_run_config(BATTSWARM_SOURCE_DIR "/configs/paper.yaml",
                             {"method=" + method, "swarm.size=" + std::to_string(robots), "seed=0",
                              "stop.time_limit_s=240", "output.trajectory=true"});
   const char* base = std::getenv("BATTSWARM_BENCH_DIR");
-  std::string tmpl = (std::filesystem::path(base ? base : std::filesystem::temp_directory_path().c_str()) /
-                      "render_bench_rec.XXXXXX").string();
+  const std::filesystem::path parent = base ? std::filesystem::path(base) : std::filesystem::temp_directory_path();
+  std::string tmpl = (parent / "render_bench_rec.XXXXXX").string();
   if (!::mkdtemp(tmpl.data())) throw std::runtime_error(tmpl + ": cannot create a folder");
-  const std::filesystem::path dir = std::filesystem::path(tmpl) / "run";
+  struct Gone {  // the run's folder goes however this ends
+    std::filesystem::path dir;
+    ~Gone() { std::error_code ec; std::filesystem::remove_all(dir, ec); }
+  } gone{tmpl};
+  const std::filesystem::path dir = gone.dir / "run";
   run_simulation(rec.cfg, dir, RunOptions{});
   rec.samples = read_trajectory(dir / "trajectory.bin");
   rec.series = read_run_series(dir, rec.cfg, rec.cfg.render.follow_robot, 0, rec.samples.back().time_s);
-  std::filesystem::remove_all(tmpl);
-  return rec;
+  return made.emplace(std::make_pair(method, robots), std::move(rec)).first->second;
 }
 
 // Sample k of a recording played forwards, then backwards, then forwards again, so that every
