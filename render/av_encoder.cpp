@@ -133,28 +133,26 @@ EncoderDevice* av_make_encoder(const std::filesystem::path& file, const std::fil
 }
 
 void AvDevice::write(const cv::Mat& bgr) {
-  AvDevice& m = *this;
-  if (bgr.cols != m.w || bgr.rows != m.h || bgr.type() != CV_8UC3)
-    m.fail("a frame of another size (" + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) + ")", 0);
-  int err = av_frame_make_writable(m.frame);
-  if (err < 0) m.fail("out of memory", err);
+  if (bgr.cols != w || bgr.rows != h || bgr.type() != CV_8UC3)
+    fail("a frame of another size (" + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) + ")", 0);
+  int err = av_frame_make_writable(frame);
+  if (err < 0) fail("out of memory", err);
   const uint8_t* src[1] = {bgr.data};
   const int stride[1] = {int(bgr.step[0])};
-  sws_scale(m.sws, src, stride, 0, m.h, m.frame->data, m.frame->linesize);
-  m.frame->pts = m.pts++;
-  m.encode(m.frame);
+  sws_scale(sws, src, stride, 0, h, frame->data, frame->linesize);
+  frame->pts = pts++;
+  encode(frame);
 }
 
 void AvDevice::close() {
-  AvDevice& m = *this;
-  if (m.closed) return;
-  m.closed = true;
-  m.encode(nullptr);
-  const int err = av_write_trailer(m.fmt);
-  if (err < 0) m.fail("cannot write the video's index (disk full?)", err);
-  if (m.fmt->pb) {
-    const int e = m.fmt->pb->error;
-    if (avio_closep(&m.fmt->pb) < 0 || e < 0) m.fail("cannot write the video (disk full?)", e);
+  if (closed) return;
+  closed = true;
+  encode(nullptr);
+  const int err = av_write_trailer(fmt);
+  if (err < 0) fail("cannot write the video's index (disk full?)", err);
+  if (fmt->pb) {
+    const int e = fmt->pb->error;
+    if (avio_closep(&fmt->pb) < 0 || e < 0) fail("cannot write the video (disk full?)", e);
   }
 }
 

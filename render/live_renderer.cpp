@@ -170,7 +170,7 @@ LiveRenderer::LiveRenderer(const RunConfig& cfg, const std::filesystem::path& ru
         // the next writer opens it (it would follow a link put there meanwhile)
         std::error_code rm;
         std::filesystem::remove(file, rm);
-        if (mpeg4) break;
+        if (mpeg4) break;  // the last writer failed: no name to hold for another
         if (const int fd = create_new(file); fd >= 0) ::close(fd);
         else throw std::runtime_error(file.string() + ": cannot create the video's temporary file: " + std::strerror(errno));
       }
