@@ -6,23 +6,16 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "render/av_encoder.h"
+#include "tests/app/app_test_util.h"
 
 namespace fs = std::filesystem;
 
 namespace battswarm {
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("battswarm_av_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using testing::TempDir;
 
 // n frames of a moving gradient, w x h, into file
 void write_video(const fs::path& file, int n, int w, int h, bool mpeg4) {
@@ -41,7 +34,7 @@ void write_video(const fs::path& file, int n, int w, int h, bool mpeg4) {
 TEST(AvEncoder, H264AndMpeg4AreReadBackWithTheirFrameCountAndSize) {
   TempDir dir;
   for (const bool mpeg4 : {false, true}) {
-    const fs::path f = dir.path / (mpeg4 ? "m.mp4" : "h.mp4");
+    const fs::path f = dir / (mpeg4 ? "m.mp4" : "h.mp4");
     write_video(f, 13, 96, 64, mpeg4);
     const VideoProbe p = probe_video(f);
     EXPECT_EQ(p.frames, 13) << f;
@@ -52,25 +45,25 @@ TEST(AvEncoder, H264AndMpeg4AreReadBackWithTheirFrameCountAndSize) {
 
 TEST(AvEncoder, ACutShortOrForeignFileIsNotReadAsAWholeVideo) {
   TempDir dir;
-  const fs::path f = dir.path / "v.mp4";
+  const fs::path f = dir / "v.mp4";
   write_video(f, 20, 64, 48, false);
   const uintmax_t size = fs::file_size(f);
   // the MP4 index is at the end: without it no frame count is read
   fs::resize_file(f, size / 2);
   EXPECT_LT(probe_video(f).frames, 20);
-  std::ofstream(dir.path / "text.mp4") << "not a video\n";
-  EXPECT_EQ(probe_video(dir.path / "text.mp4").frames, -1);
-  EXPECT_EQ(probe_video(dir.path / "missing.mp4").frames, -1);
+  std::ofstream(dir / "text.mp4") << "not a video\n";
+  EXPECT_EQ(probe_video(dir / "text.mp4").frames, -1);
+  EXPECT_EQ(probe_video(dir / "missing.mp4").frames, -1);
 }
 
 TEST(AvEncoder, AFrameOfAnotherSizeIsRefusedWithTheFilesName) {
   TempDir dir;
-  AvEncoder enc(dir.path / "v.tmp.mp4", dir.path / "v.mp4", 64, 48, 10, {});
+  AvEncoder enc(dir / "v.tmp.mp4", dir / "v.mp4", 64, 48, 10, {});
   try {
     enc.write(cv::Mat(40, 64, CV_8UC3, cv::Scalar(0, 0, 0)));
     FAIL() << "a 64x40 frame was taken by a 64x48 video";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find((dir.path / "v.mp4").string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find((dir / "v.mp4").string()), std::string::npos) << e.what();
   }
 }
 
